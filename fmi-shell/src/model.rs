@@ -1,0 +1,187 @@
+//! The contract between a model core and the FMI adapters: a model is a table of variables
+//! plus a handful of functions over its own data (the Reference FMUs' split). The adapters
+//! own the standard's state machine, argument checks and logging; a model never sees a
+//! value reference that is not in its table, a value of the wrong type, a non-finite Real,
+//! or a call in a state where the standard forbids it.
+
+/// FMI status a model may report. Only the adapter turns it into `fmi2Status`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+pub enum Status {
+    Ok,
+    Warning,
+    Discard,
+    Error,
+    Fatal,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Causality {
+    Parameter,
+    CalculatedParameter,
+    Input,
+    Output,
+    Local,
+    Independent,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Variability {
+    Constant,
+    Fixed,
+    Tunable,
+    Discrete,
+    Continuous,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Initial {
+    Exact,
+    Approx,
+    Calculated,
+}
+
+/// Type and start value of a variable.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Start {
+    Real(Option<f64>),
+    Integer(Option<i32>),
+    Boolean(Option<bool>),
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum VarType {
+    Real,
+    Integer,
+    Boolean,
+}
+
+/// One scalar variable of the model; the table of these is the single source of truth for
+/// the value references, the checks of the adapters and `modelDescription.xml`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Variable {
+    /// Structured name, e.g. `eta[3]`.
+    pub name: String,
+    pub value_reference: u32,
+    pub causality: Causality,
+    pub variability: Variability,
+    /// `None` leaves the attribute out (the standard's default for the combination).
+    pub initial: Option<Initial>,
+    pub start: Start,
+    /// Name of a unit declared in [`ModelInfo::units`].
+    pub unit: Option<&'static str>,
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+    pub description: String,
+    /// For outputs: whether the output depends directly on the inputs (direct feedthrough).
+    /// Listed as explicit `dependencies` in `<ModelStructure>`.
+    pub feedthrough: bool,
+}
+
+impl Variable {
+    pub fn var_type(&self) -> VarType {
+        match self.start {
+            Start::Real(_) => VarType::Real,
+            Start::Integer(_) => VarType::Integer,
+            Start::Boolean(_) => VarType::Boolean,
+        }
+    }
+}
+
+/// An SI unit for `<UnitDefinitions>`: exponents of the base units.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct Unit {
+    pub name: &'static str,
+    pub kg: i32,
+    pub m: i32,
+    pub s: i32,
+    pub rad: i32,
+}
+
+/// Everything `modelDescription.xml` says besides the variables.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ModelInfo {
+    pub model_name: &'static str,
+    /// Name of the shared library in `binaries/linux64/` (without `.so`).
+    pub model_identifier: &'static str,
+    /// `{...}` GUID; fmi2Instantiate refuses any other.
+    pub guid: &'static str,
+    pub description: &'static str,
+    pub author: &'static str,
+    pub version: &'static str,
+    pub generation_tool: &'static str,
+    pub units: &'static [Unit],
+    /// DefaultExperiment: start, stop, step size.
+    pub default_experiment: (f64, f64, f64),
+    pub can_get_and_set_fmu_state: bool,
+    pub can_serialize_fmu_state: bool,
+}
+
+/// A log message a model wants the environment to see (through the callback).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Message {
+    pub status: Status,
+    /// One of the categories declared in the model description (e.g. "logStatusWarning").
+    pub category: &'static str,
+    pub text: String,
+}
+
+/// An error of a model function: the status to return and why.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ModelError {
+    pub status: Status,
+    pub message: String,
+}
+
+impl ModelError {
+    pub fn error(message: impl Into<String>) -> Self {
+        Self { status: Status::Error, message: message.into() }
+    }
+    pub fn discard(message: impl Into<String>) -> Self {
+        Self { status: Status::Discard, message: message.into() }
+    }
+}
+
+pub type ModelResult<T> = Result<T, ModelError>;
+
+/// A model core. Value references passed in are guaranteed by the adapter to be in
+/// [`Model::variables`] with the matching type; Reals are finite.
+pub trait Model: Clone + Send + 'static {
+    fn info() -> &'static ModelInfo;
+    /// The variable table, sorted by value reference.
+    fn variables() -> &'static [Variable];
+
+    /// A fresh instance with every start value applied (used by instantiate and reset).
+    fn new() -> Self;
+
+    fn get_real(&mut self, vr: u32) -> ModelResult<f64>;
+    fn set_real(&mut self, vr: u32, value: f64) -> ModelResult<()>;
+    fn get_integer(&mut self, vr: u32) -> ModelResult<i32> {
+        Err(ModelError::error(format!("no Integer variable with value reference {vr}")))
+    }
+    fn set_integer(&mut self, vr: u32, _value: i32) -> ModelResult<()> {
+        Err(ModelError::error(format!("no Integer variable with value reference {vr}")))
+    }
+    fn get_boolean(&mut self, vr: u32) -> ModelResult<bool> {
+        Err(ModelError::error(format!("no Boolean variable with value reference {vr}")))
+    }
+    fn set_boolean(&mut self, vr: u32, _value: bool) -> ModelResult<()> {
+        Err(ModelError::error(format!("no Boolean variable with value reference {vr}")))
+    }
+
+    /// Called by fmi2ExitInitializationMode: check parameters, compute the initial outputs.
+    fn exit_initialization(&mut self, start_time: f64) -> ModelResult<()>;
+
+    /// Advance from `t` to `t + h` (h > 0, checked by the adapter) with the inputs held.
+    fn do_step(&mut self, t: f64, h: f64) -> ModelResult<()>;
+
+    /// Hand over the messages queued since the last call (the adapter logs them).
+    fn drain_messages(&mut self, _sink: &mut dyn FnMut(Message)) {}
+
+    /// Bytes that [`Model::deserialize`] turns back into this state (for fmi2SerializeFMUstate).
+    fn serialize(&self) -> ModelResult<Vec<u8>> {
+        Err(ModelError::error("serialization of the FMU state is not supported"))
+    }
+    fn deserialize(_bytes: &[u8]) -> ModelResult<Self> {
+        Err(ModelError::error("serialization of the FMU state is not supported"))
+    }
+}
