@@ -1,1 +1,15 @@
-//! (placeholder)
+//! The paper's controller: adaptive region tracking (eqs. 5–22, derived so that V of (26) really
+//! decreases: docs/controller.md) and fault-tolerant thrust allocation (eq. 20), as a library, and
+//! as the FMI 2.0 co-simulation FMU `OdinRegionController` over `fmi-shell`.
+
+pub mod allocation;
+pub mod controller;
+pub mod law;
+pub mod reference;
+pub mod region;
+pub mod regressor;
+
+pub use allocation::{Allocation, AllocationStatus, PseudoinverseAllocator};
+pub use controller::Controller;
+pub use law::{evaluate, Gains, LawOutput};
+pub use reference::{Reference, ScenarioPath};

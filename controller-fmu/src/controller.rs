@@ -1,0 +1,96 @@
+//! The controller as a stateful object: the law, the allocator and the estimate θ̂ integrated
+//! over time. The FMU model, the benchmarks and the Rust checks all drive this one type.
+
+use crate::allocation::{Allocation, PseudoinverseAllocator};
+use crate::law::{evaluate, Gains, LawOutput};
+use crate::reference::{Reference, ScenarioPath};
+use vehicle::{ConfigMatrix, Theta, Thrust, Vec6};
+
+/// θ̂ is integrated with RK4 sub-steps no longer than this, whatever the communication step, so
+/// a 1 s step integrates the same as a hundred 0.01 s steps.
+pub const MAX_SUBSTEP: f64 = 0.01;
+
+/// Where η_d and its derivatives come from.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ReferenceSource {
+    /// The `eta_d*` inputs.
+    Inputs,
+    /// scenario.md's path, evaluated at the controller's own time (region scaling still from inputs).
+    Path(ScenarioPath),
+}
+
+/// Measured state and commands, as held over a communication step.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Inputs {
+    pub eta: Vec6,
+    pub nu: Vec6,
+    /// The reference given as input (η_d part ignored with [`ReferenceSource::Path`]).
+    pub reference: Reference,
+    pub health: Thrust,
+}
+
+impl Default for Inputs {
+    fn default() -> Self {
+        Self { eta: Vec6::zeros(), nu: Vec6::zeros(), reference: Reference::default(), health: Thrust::repeat(1.0) }
+    }
+}
+
+/// What the controller commands at one instant.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Outputs {
+    pub law: LawOutput,
+    pub allocation: Allocation,
+}
+
+#[derive(Clone, Debug)]
+pub struct Controller {
+    pub gains: Gains,
+    pub theta_hat: Theta,
+    pub source: ReferenceSource,
+    allocator: PseudoinverseAllocator,
+}
+
+impl Controller {
+    pub fn new(gains: Gains, theta_hat: Theta, source: ReferenceSource, config: ConfigMatrix) -> Self {
+        Self { gains, theta_hat, source, allocator: PseudoinverseAllocator::new(config) }
+    }
+
+    pub fn allocator(&self) -> &PseudoinverseAllocator {
+        &self.allocator
+    }
+
+    /// The reference in force at time t.
+    pub fn reference_at(&self, t: f64, inputs: &Inputs) -> Reference {
+        match &self.source {
+            ReferenceSource::Inputs => inputs.reference,
+            ReferenceSource::Path(path) => path.reference(t, &inputs.reference),
+        }
+    }
+
+    /// The law and the allocation at time t for the current θ̂.
+    pub fn outputs(&mut self, t: f64, inputs: &Inputs) -> Outputs {
+        self.allocator.set_health(&inputs.health);
+        let law = evaluate(&inputs.eta, &inputs.nu, &self.reference_at(t, inputs), &self.theta_hat, &self.gains);
+        let allocation = self.allocator.allocate(&law.tau);
+        Outputs { law, allocation }
+    }
+
+    fn theta_hat_dot(&self, t: f64, inputs: &Inputs) -> Theta {
+        evaluate(&inputs.eta, &inputs.nu, &self.reference_at(t, inputs), &self.theta_hat, &self.gains).theta_hat_dot
+    }
+
+    /// Integrate θ̂ from t to t + h with the inputs held (zero-order hold, as in co-simulation).
+    /// θ̂̇ of (22) does not depend on θ̂, so RK4 here is Simpson's rule in time: exact for a fixed
+    /// reference, fourth order for the moving path.
+    pub fn advance(&mut self, t: f64, h: f64, inputs: &Inputs) {
+        let n = (h / MAX_SUBSTEP).ceil().max(1.0) as usize;
+        let dt = h / n as f64;
+        for k in 0..n {
+            let t0 = t + k as f64 * dt;
+            let k1 = self.theta_hat_dot(t0, inputs);
+            let k23 = self.theta_hat_dot(t0 + 0.5 * dt, inputs);
+            let k4 = self.theta_hat_dot(t0 + dt, inputs);
+            self.theta_hat += (k1 + k23 * 4.0 + k4) * (dt / 6.0);
+        }
+    }
+}
