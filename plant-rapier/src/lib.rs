@@ -1,1 +1,15 @@
-//! (placeholder: being written)
+//! ODIN's plant for the co-simulation: one `rapier3d-f64` rigid body driven by Fossen's
+//! hydrodynamic, restoring and thruster forces (docs/plant.md), as a library
+//! ([`RapierPlant`]) and as the FMI 2.0 co-simulation FMU `OdinPlant` ([`fmu::PlantModel`]).
+//!
+//! It exists so that the controller is checked against a physics engine it shares no code
+//! with beyond the vehicle's parameters; `vehicle::Rk4Integrator` is the check on the plant.
+
+pub mod config;
+pub mod frames;
+pub mod plant;
+pub mod thrusters;
+
+pub use config::{PlantConfig, PlantError, DEFAULT_F_MAX, DEFAULT_MAX_SUBSTEP};
+pub use plant::RapierPlant;
+pub use vehicle::{Thrust, Vec3, Vec6};

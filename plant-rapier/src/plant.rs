@@ -1,0 +1,286 @@
+//! ODIN as one rapier3d-f64 dynamic body, with Fossen's hydrodynamics as external forces.
+//!
+//! What rapier integrates is a rigid body of mass m + X_u̇ whose centre of mass is the
+//! composite of the dry mass at r_G and the sphere's added mass as a point mass at the origin;
+//! docs/plant.md shows that this body has exactly Fossen's M (and therefore his C(ν)). Gravity is
+//! off; weight, buoyancy, damping and thrust are summed into one world-frame force at the centre
+//! of mass and one torque, set afresh every rapier step.
+
+use crate::config::{PlantConfig, PlantError};
+use crate::frames::{euler_from_rotation, nu_from_rapier, quaternion_from_euler, rapier_from_nu, unwrap_near};
+use crate::thrusters::ThrusterBank;
+use nalgebra::UnitQuaternion;
+use rapier3d_f64::math::{Pose, Vector};
+use rapier3d_f64::prelude::{MassProperties, PhysicsWorld, RigidBodyBuilder, RigidBodyHandle};
+use vehicle::dynamics::relative_velocity;
+use vehicle::{Mat3, Odin, Thrust, Vec3, Vec6};
+
+/// Refuse steps that would need more rapier steps than this (a caller's unit mistake, e.g. ms
+/// passed as s, rather than a simulation anyone wants).
+const MAX_SUBSTEPS_PER_CALL: f64 = 1.0e7;
+
+pub struct RapierPlant {
+    config: PlantConfig,
+    odin: Odin,
+    world: PhysicsWorld,
+    body: RigidBodyHandle,
+    /// Centre of mass of the rapier body in the body frame.
+    r_c: Vec3,
+    thrusters: ThrusterBank,
+    current: Vec3,
+    time: f64,
+    /// η and ν at `time`; φ and ψ unwrapped (continuous), see [`crate::frames::unwrap_near`].
+    eta: Vec6,
+    nu: Vec6,
+}
+
+/// Mass properties of the rapier body: (mass, centre of mass, principal inertia about it).
+fn mass_properties(config: &PlantConfig) -> (f64, Vec3, Vec3) {
+    let p = &config.params;
+    let m_total = p.mass + p.added_mass();
+    // Dry mass at (0, 0, z_G), added mass at the origin.
+    let z_c = p.mass * p.z_g / m_total;
+    // Fossen's I is about the origin; the point mass at the origin adds nothing there, and
+    // the parallel-axis shift to the composite centre of mass removes m_total z_c² about x and y.
+    let i_o = p.inertia();
+    let i_xy = i_o - m_total * z_c * z_c;
+    (m_total, Vec3::new(0.0, 0.0, z_c), Vec3::new(i_xy, i_xy, i_o))
+}
+
+fn build_world(config: &PlantConfig, pose: Pose, linvel: Vector, angvel: Vector) -> (PhysicsWorld, RigidBodyHandle) {
+    let (m_total, r_c, inertia) = mass_properties(config);
+    let mut world = PhysicsWorld::new();
+    world.gravity = Vector::ZERO;
+    world.integration_parameters.dt = config.max_substep;
+    let body = RigidBodyBuilder::dynamic()
+        .pose(pose)
+        .linvel(linvel)
+        .angvel(angvel)
+        .gravity_scale(0.0)
+        .can_sleep(false)
+        // ODIN spins slowly; the flag only lifts rapier's per-step rotation cap.
+        .allow_fast_rotation(true)
+        .additional_mass_properties(MassProperties::new(r_c.into(), m_total, inertia.into()))
+        .build();
+    let handle = world.insert_body(body);
+    (world, handle)
+}
+
+impl RapierPlant {
+    pub fn new(config: PlantConfig) -> Result<Self, PlantError> {
+        config.validate()?;
+        let (_, r_c, _) = mass_properties(&config);
+        let (phi, theta, psi) = (config.eta0[3], config.eta0[4], config.eta0[5]);
+        let q = quaternion_from_euler(phi, theta, psi);
+        let r = *q.to_rotation_matrix().matrix();
+        let (v_com, omega) = rapier_from_nu(&r, &r_c, &config.nu0);
+        let translation = Vec3::new(config.eta0[0], config.eta0[1], config.eta0[2]);
+        let pose = Pose::from_parts(translation.into(), q.into());
+        let (world, body) = build_world(&config, pose, v_com.into(), omega.into());
+        Ok(Self {
+            odin: Odin::new(config.params),
+            world,
+            body,
+            r_c,
+            thrusters: ThrusterBank::new(config.f_max, config.time_constant),
+            current: config.current_ned,
+            time: 0.0,
+            eta: config.eta0,
+            nu: config.nu0,
+            config,
+        })
+    }
+
+    pub fn config(&self) -> &PlantConfig {
+        &self.config
+    }
+
+    /// Commanded forces (N), held until the next call. Non-finite entries are read as 0; use
+    /// [`Self::try_set_thrust_command`] to have them refused instead.
+    pub fn set_thrust_command(&mut self, f: &Thrust) {
+        self.thrusters.set_command(f);
+    }
+
+    pub fn try_set_thrust_command(&mut self, f: &Thrust) -> Result<(), PlantError> {
+        if f.iter().any(|x| !x.is_finite()) {
+            return Err(PlantError::NotFinite("thrust command"));
+        }
+        self.thrusters.set_command(f);
+        Ok(())
+    }
+
+    /// Health of each thruster: 1 healthy, 0 failed, between them an efficiency. Values outside
+    /// [0, 1] are clamped and NaN reads as failed; [`Self::try_set_health`] refuses them.
+    pub fn set_health(&mut self, h: &Thrust) {
+        self.thrusters.set_health(h);
+    }
+
+    pub fn try_set_health(&mut self, h: &Thrust) -> Result<(), PlantError> {
+        for &x in h.iter() {
+            if !(0.0..=1.0).contains(&x) {
+                return Err(PlantError::OutOfRange { what: "thruster health", value: x, expected: "in [0, 1]" });
+            }
+        }
+        self.thrusters.set_health(h);
+        Ok(())
+    }
+
+    /// Constant ocean current in the earth frame (m/s), from now on.
+    pub fn try_set_current(&mut self, current_ned: &Vec3) -> Result<(), PlantError> {
+        if current_ned.iter().any(|x| !x.is_finite()) {
+            return Err(PlantError::NotFinite("current"));
+        }
+        self.current = *current_ned;
+        Ok(())
+    }
+
+    pub fn current(&self) -> Vec3 {
+        self.current
+    }
+
+    /// Advances by `dt` with the command held. A `dt` that is not finite and positive does
+    /// nothing; [`Self::try_step`] says why.
+    pub fn step(&mut self, dt: f64) {
+        let _ = self.try_step(dt);
+    }
+
+    pub fn try_step(&mut self, dt: f64) -> Result<(), PlantError> {
+        if !dt.is_finite() {
+            return Err(PlantError::NotFinite("dt"));
+        }
+        let n = (dt / self.config.max_substep).ceil();
+        if dt <= 0.0 || n > MAX_SUBSTEPS_PER_CALL {
+            return Err(PlantError::OutOfRange {
+                what: "dt",
+                value: dt,
+                expected: "> 0 and at most 1e7 sub-steps",
+            });
+        }
+        let n = (n as usize).max(1);
+        let h = dt / n as f64;
+        self.world.integration_parameters.dt = h;
+        let t0 = self.time;
+        for k in 0..n {
+            self.substep(h);
+            self.time = t0 + (k + 1) as f64 * h;
+        }
+        self.time = t0 + dt;
+        Ok(())
+    }
+
+    fn substep(&mut self, h: f64) {
+        let thrust = self.thrusters.advance(h);
+        let r = self.rotation_matrix();
+        let (eta, nu) = (self.eta, self.nu);
+        let p = &self.config.params;
+
+        // Body frame, about the origin: thrust E·F and damping −D(ν_r)ν_r.
+        let nu_r = relative_velocity(&eta, &nu, &self.current);
+        let tau = self.odin.config * thrust - self.odin.damping_diagonal(&nu_r).component_mul(&nu_r);
+        let f_b = Vec3::new(tau[0], tau[1], tau[2]);
+        let m_o = Vec3::new(tau[3], tau[4], tau[5]);
+        // Moved to the centre of mass and into the world frame.
+        let mut force = r * f_b;
+        let mut torque = r * (m_o - self.r_c.cross(&f_b));
+        // Weight at the centre of gravity, buoyancy at the origin (NED: +z is down).
+        let weight = Vec3::new(0.0, 0.0, p.weight());
+        let buoyancy = Vec3::new(0.0, 0.0, -p.buoyancy());
+        let r_g = Vec3::new(0.0, 0.0, p.z_g);
+        force += weight + buoyancy;
+        torque += (r * (r_g - self.r_c)).cross(&weight) + (r * (-self.r_c)).cross(&buoyancy);
+
+        let rb = &mut self.world.bodies[self.body];
+        rb.reset_forces(false);
+        rb.reset_torques(false);
+        rb.add_force(force.into(), true);
+        rb.add_torque(torque.into(), true);
+        self.world.step();
+        self.read_state();
+    }
+
+    fn rotation_matrix(&self) -> Mat3 {
+        let q: UnitQuaternion<f64> = (*self.world.bodies[self.body].rotation()).into();
+        *q.to_rotation_matrix().matrix()
+    }
+
+    /// Refreshes the cached η, ν from rapier.
+    fn read_state(&mut self) {
+        let rb = &self.world.bodies[self.body];
+        let position: Vec3 = rb.translation().into();
+        let v_com: Vec3 = rb.linvel().into();
+        let omega: Vec3 = rb.angvel().into();
+        let r = self.rotation_matrix();
+        let (phi, theta, psi) = euler_from_rotation(&r);
+        self.eta = Vec6::new(
+            position.x,
+            position.y,
+            position.z,
+            unwrap_near(phi, self.eta[3]),
+            theta,
+            unwrap_near(psi, self.eta[5]),
+        );
+        self.nu = nu_from_rapier(&r, &self.r_c, &v_com, &omega);
+    }
+
+    /// Pose η = [x, y, z, φ, θ, ψ]; φ and ψ continuous (not wrapped to ±π).
+    pub fn eta(&self) -> Vec6 {
+        self.eta
+    }
+
+    /// Body-frame velocity ν = [u, v, w, p, q, r] of the body origin.
+    pub fn nu(&self) -> Vec6 {
+        self.nu
+    }
+
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// Force each thruster delivers now (N): after saturation, lag and health.
+    pub fn delivered_thrust(&self) -> Thrust {
+        self.thrusters.delivered()
+    }
+
+    /// Centre of mass of the rapier body in the body frame (m): (0, 0, m z_G / (m + X_u̇)).
+    pub fn center_of_mass(&self) -> Vec3 {
+        self.r_c
+    }
+
+    /// Mass rapier integrates (kg), read back from rapier (0 before the first step).
+    pub fn rapier_mass(&self) -> f64 {
+        self.world.bodies[self.body].mass()
+    }
+}
+
+/// A fresh rapier world holding the same body state: rapier's pipeline is not `Clone`, and for
+/// one free body the pose and velocities are all the state there is.
+impl Clone for RapierPlant {
+    fn clone(&self) -> Self {
+        let rb = &self.world.bodies[self.body];
+        let (mut world, body) = build_world(&self.config, *rb.position(), rb.linvel(), rb.angvel());
+        world.integration_parameters = self.world.integration_parameters;
+        Self {
+            config: self.config,
+            odin: self.odin.clone(),
+            world,
+            body,
+            r_c: self.r_c,
+            thrusters: self.thrusters.clone(),
+            current: self.current,
+            time: self.time,
+            eta: self.eta,
+            nu: self.nu,
+        }
+    }
+}
+
+impl std::fmt::Debug for RapierPlant {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("RapierPlant")
+            .field("time", &self.time)
+            .field("eta", &self.eta)
+            .field("nu", &self.nu)
+            .field("delivered", &self.thrusters.delivered())
+            .finish_non_exhaustive()
+    }
+}
