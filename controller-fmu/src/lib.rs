@@ -13,3 +13,5 @@ pub use allocation::{Allocation, AllocationStatus, PseudoinverseAllocator};
 pub use controller::Controller;
 pub use law::{evaluate, Gains, LawOutput};
 pub use reference::{Reference, ScenarioPath};
+pub mod fmu;
+pub mod fmi2_exports;

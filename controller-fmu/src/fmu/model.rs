@@ -1,0 +1,298 @@
+//! The controller as an FMI model: reads its inputs and parameters from the variable table's
+//! slots, recomputes the outputs lazily (direct feedthrough: after any fmi2Set* the next fmi2Get*
+//! sees the new inputs) and integrates θ̂ over each communication step.
+
+use super::variables::{vr, INFO, VARIABLES};
+use crate::allocation::AllocationStatus;
+use crate::controller::{Controller, Inputs, ReferenceSource};
+use crate::law::Gains;
+use crate::reference::{Reference, ScenarioPath};
+use fmi_shell::{Message, Model, ModelError, ModelInfo, ModelResult, Start, Status, Variable};
+use vehicle::{Odin, Theta, Thrust, Vec6, N_THETA, N_THRUSTERS};
+
+#[derive(Clone, Debug)]
+pub struct ControllerModel {
+    reals: Vec<f64>,
+    reference: i32,
+    allocation_status: i32,
+    inside_region: bool,
+    time: f64,
+    /// Built from the parameters at exit_initialization (or on demand before, for initial outputs).
+    controller: Option<Controller>,
+    outputs_stale: bool,
+    reported_status: AllocationStatus,
+    messages: Vec<Message>,
+}
+
+fn block<const N: usize>(reals: &[f64], start: u32) -> [f64; N] {
+    let mut out = [0.0; N];
+    out.copy_from_slice(&reals[start as usize..start as usize + N]);
+    out
+}
+
+impl ControllerModel {
+    fn vec6(&self, start: u32) -> Vec6 {
+        Vec6::from(block::<6>(&self.reals, start))
+    }
+
+    fn gains(&self) -> Gains {
+        Gains {
+            kappa_r: self.reals[vr::KAPPA_R as usize],
+            k_p: self.reals[vr::K_P as usize],
+            alpha: self.reals[vr::ALPHA as usize],
+            k_v: self.vec6(vr::K_V),
+            l_d: Theta::from(block::<N_THETA>(&self.reals, vr::L_D)),
+        }
+    }
+
+    fn inputs(&self) -> Inputs {
+        Inputs {
+            eta: self.vec6(vr::ETA),
+            nu: self.vec6(vr::NU),
+            reference: Reference {
+                eta_d: self.vec6(vr::ETA_D),
+                eta_d_dot: self.vec6(vr::ETA_D_DOT),
+                eta_d_ddot: self.vec6(vr::ETA_D_DDOT),
+                scale: self.vec6(vr::REGION_SCALE),
+                scale_dot: self.vec6(vr::REGION_SCALE_DOT),
+                scale_ddot: self.vec6(vr::REGION_SCALE_DDOT),
+            },
+            health: Thrust::from(block::<N_THRUSTERS>(&self.reals, vr::THRUSTER_HEALTH)),
+        }
+    }
+
+    fn build_controller(&self) -> ModelResult<Controller> {
+        let gains = self.gains();
+        gains.validate().map_err(ModelError::error)?;
+        let source = match self.reference {
+            0 => ReferenceSource::Inputs,
+            1 => ReferenceSource::Path(ScenarioPath::default()),
+            other => return Err(ModelError::error(format!("reference must be 0 (inputs) or 1 (scenario path), got {other}"))),
+        };
+        let theta_hat = Theta::from(block::<N_THETA>(&self.reals, vr::THETA_HAT_START));
+        Ok(Controller::new(gains, theta_hat, source, Odin::default().config))
+    }
+
+    /// The controller, built from the current parameters if initialization has not ended.
+    fn controller(&mut self) -> ModelResult<&mut Controller> {
+        if self.controller.is_none() {
+            self.controller = Some(self.build_controller()?);
+        }
+        Ok(self.controller.as_mut().expect("just built"))
+    }
+
+    fn refresh_outputs(&mut self) -> ModelResult<()> {
+        if !self.outputs_stale {
+            return Ok(());
+        }
+        let (time, inputs) = (self.time, self.inputs());
+        let controller = self.controller()?;
+        let out = controller.outputs(time, &inputs);
+        let theta_hat = controller.theta_hat;
+        let values = out.allocation.forces.iter().chain(out.law.tau.iter()).chain(out.allocation.tau_delivered.iter());
+        if values.clone().chain(theta_hat.iter()).any(|v| !v.is_finite()) || !out.law.region.f.is_finite() {
+            return Err(ModelError::error(format!(
+                "the control law is not finite at t = {time} (pitch {} rad: the Euler-angle Jacobian is singular at ±pi/2)",
+                inputs.eta[4]
+            )));
+        }
+        for (slot, v) in self.reals[vr::F_TH as usize..vr::TAU_ALLOC as usize + 6].iter_mut().zip(values) {
+            *slot = *v;
+        }
+        self.reals[vr::REGION_F as usize] = out.law.region.f;
+        self.reals[vr::THETA_HAT as usize..vr::THETA_HAT as usize + N_THETA].copy_from_slice(theta_hat.as_slice());
+        self.inside_region = out.law.region.inside();
+        let status = out.allocation.status;
+        self.allocation_status = status as i32;
+        if status != self.reported_status {
+            self.report_allocation(status, &inputs.health);
+        }
+        self.outputs_stale = false;
+        Ok(())
+    }
+
+    fn report_allocation(&mut self, status: AllocationStatus, health: &Thrust) {
+        let rank = self.controller.as_ref().map_or(0, |c| c.allocator().rank());
+        let failed: Vec<String> = health.iter().enumerate().filter(|(_, h)| **h == 0.0).map(|(i, _)| (i + 1).to_string()).collect();
+        let (msg_status, category, text) = match status {
+            AllocationStatus::Ok => (Status::Ok, "logEvents", format!("allocation: healthy thrusters span 6 DOF again (failed: [{}])", failed.join(", "))),
+            AllocationStatus::RankDeficient => (
+                Status::Warning,
+                "logStatusWarning",
+                format!("allocation: the healthy thrusters span only {rank} of 6 DOF (failed: [{}]); using the least-squares minimum-norm solution", failed.join(", ")),
+            ),
+            AllocationStatus::NoHealthyThruster => (Status::Warning, "logStatusWarning", "allocation: no healthy thruster left; all forces are 0".to_string()),
+            AllocationStatus::Saturated => (Status::Warning, "logStatusWarning", "allocation: thruster limit active".to_string()),
+        };
+        self.messages.push(Message { status: msg_status, category, text });
+        self.reported_status = status;
+    }
+
+    fn check_input(vr: u32, value: f64) -> ModelResult<()> {
+        let in_block = |start: u32, n: u32| (start..start + n).contains(&vr);
+        if in_block(vr::REGION_SCALE, 6) && value <= 0.0 {
+            return Err(ModelError::error(format!("region_scale[{}] must be > 0 (B is nonsingular), got {value}", vr - vr::REGION_SCALE + 1)));
+        }
+        if in_block(vr::THRUSTER_HEALTH, 8) && !(0.0..=1.0).contains(&value) {
+            return Err(ModelError::error(format!("thruster_health[{}] must be in [0, 1], got {value}", vr - vr::THRUSTER_HEALTH + 1)));
+        }
+        Ok(())
+    }
+}
+
+impl Model for ControllerModel {
+    fn info() -> &'static ModelInfo {
+        &INFO
+    }
+
+    fn variables() -> &'static [Variable] {
+        &VARIABLES
+    }
+
+    fn new() -> Self {
+        let mut reals = vec![0.0; vr::N_REAL];
+        for v in VARIABLES.iter() {
+            if let Start::Real(Some(s)) = v.start {
+                reals[v.value_reference as usize] = s;
+            }
+        }
+        Self {
+            reals,
+            reference: 0,
+            allocation_status: 0,
+            inside_region: false,
+            time: 0.0,
+            controller: None,
+            outputs_stale: true,
+            reported_status: AllocationStatus::Ok,
+            messages: Vec::new(),
+        }
+    }
+
+    fn get_real(&mut self, vr: u32) -> ModelResult<f64> {
+        if vr >= vr::F_TH {
+            self.refresh_outputs()?;
+        }
+        Ok(self.reals[vr as usize])
+    }
+
+    fn set_real(&mut self, vr: u32, value: f64) -> ModelResult<()> {
+        Self::check_input(vr, value)?;
+        self.reals[vr as usize] = value;
+        if vr >= vr::KAPPA_R {
+            // A parameter (only settable before initialization ends): rebuild on demand.
+            self.controller = None;
+        }
+        self.outputs_stale = true;
+        Ok(())
+    }
+
+    fn get_integer(&mut self, vr: u32) -> ModelResult<i32> {
+        match vr {
+            vr::REFERENCE => Ok(self.reference),
+            vr::ALLOCATION_STATUS => {
+                self.refresh_outputs()?;
+                Ok(self.allocation_status)
+            }
+            _ => Err(ModelError::error(format!("no Integer variable with value reference {vr}"))),
+        }
+    }
+
+    fn set_integer(&mut self, vr: u32, value: i32) -> ModelResult<()> {
+        match vr {
+            vr::REFERENCE if (0..=1).contains(&value) => {
+                self.reference = value;
+                self.controller = None;
+                self.outputs_stale = true;
+                Ok(())
+            }
+            vr::REFERENCE => Err(ModelError::error(format!("reference must be 0 (inputs) or 1 (scenario path), got {value}"))),
+            _ => Err(ModelError::error(format!("Integer variable {vr} cannot be set"))),
+        }
+    }
+
+    fn get_boolean(&mut self, vr: u32) -> ModelResult<bool> {
+        if vr != vr::INSIDE_REGION {
+            return Err(ModelError::error(format!("no Boolean variable with value reference {vr}")));
+        }
+        self.refresh_outputs()?;
+        Ok(self.inside_region)
+    }
+
+    fn exit_initialization(&mut self, start_time: f64) -> ModelResult<()> {
+        self.time = start_time;
+        self.controller = Some(self.build_controller()?);
+        self.outputs_stale = true;
+        self.refresh_outputs()
+    }
+
+    fn do_step(&mut self, t: f64, h: f64) -> ModelResult<()> {
+        let inputs = self.inputs();
+        let controller = self.controller()?;
+        let before = controller.theta_hat;
+        controller.advance(t, h, &inputs);
+        if controller.theta_hat.iter().any(|v| !v.is_finite()) {
+            controller.theta_hat = before;
+            return Err(ModelError::error(format!("theta_hat diverged in the step from t = {t} with h = {h}")));
+        }
+        self.time = t + h;
+        self.outputs_stale = true;
+        self.refresh_outputs()
+    }
+
+    fn drain_messages(&mut self, sink: &mut dyn FnMut(Message)) {
+        for m in self.messages.drain(..) {
+            sink(m);
+        }
+    }
+
+    fn serialize(&self) -> ModelResult<Vec<u8>> {
+        let theta_hat = self.controller.as_ref().map(|c| c.theta_hat);
+        let mut out = Vec::with_capacity(8 * (vr::N_REAL + 12));
+        for v in &self.reals {
+            out.extend_from_slice(&v.to_le_bytes());
+        }
+        out.extend_from_slice(&self.time.to_le_bytes());
+        out.extend_from_slice(&self.reference.to_le_bytes());
+        out.push(theta_hat.is_some() as u8);
+        for v in theta_hat.unwrap_or_default().iter() {
+            out.extend_from_slice(&v.to_le_bytes());
+        }
+        out.extend_from_slice(&(self.reported_status as i32).to_le_bytes());
+        Ok(out)
+    }
+
+    fn deserialize(bytes: &[u8]) -> ModelResult<Self> {
+        let expected = 8 * vr::N_REAL + 8 + 4 + 1 + 8 * N_THETA + 4;
+        if bytes.len() != expected {
+            return Err(ModelError::error(format!("serialized controller state has {} bytes, expected {expected}", bytes.len())));
+        }
+        let f64_at = |i: usize| f64::from_le_bytes(bytes[i..i + 8].try_into().expect("8 bytes"));
+        let i32_at = |i: usize| i32::from_le_bytes(bytes[i..i + 4].try_into().expect("4 bytes"));
+        let mut m = Self::new();
+        for (k, slot) in m.reals.iter_mut().enumerate() {
+            *slot = f64_at(8 * k);
+        }
+        let mut at = 8 * vr::N_REAL;
+        m.time = f64_at(at);
+        at += 8;
+        m.reference = i32_at(at);
+        at += 4;
+        let initialized = bytes[at] == 1;
+        at += 1;
+        let theta_hat = Theta::from_fn(|i, _| f64_at(at + 8 * i));
+        at += 8 * N_THETA;
+        m.reported_status = match i32_at(at) {
+            0 => AllocationStatus::Ok,
+            1 => AllocationStatus::Saturated,
+            2 => AllocationStatus::RankDeficient,
+            _ => AllocationStatus::NoHealthyThruster,
+        };
+        if initialized {
+            let mut c = m.build_controller()?;
+            c.theta_hat = theta_hat;
+            m.controller = Some(c);
+        }
+        Ok(m)
+    }
+}

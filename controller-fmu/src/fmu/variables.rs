@@ -1,0 +1,258 @@
+//! The controller FMU's variables: this table is the single source of truth for value
+//! references, causality, units and start values, from which `modelDescription.xml` is generated.
+
+use crate::law::{default_theta_hat_start, Gains};
+use fmi_shell::{Causality, Initial, ModelInfo, Start, Unit, Variability, Variable};
+use std::sync::LazyLock;
+
+/// Value references. Reals are numbered 0.. in table order; each block is a structured array.
+pub mod vr {
+    pub const ETA: u32 = 0;
+    pub const NU: u32 = 6;
+    pub const ETA_D: u32 = 12;
+    pub const ETA_D_DOT: u32 = 18;
+    pub const ETA_D_DDOT: u32 = 24;
+    pub const REGION_SCALE: u32 = 30;
+    pub const REGION_SCALE_DOT: u32 = 36;
+    pub const REGION_SCALE_DDOT: u32 = 42;
+    pub const THRUSTER_HEALTH: u32 = 48;
+    pub const KAPPA_R: u32 = 56;
+    pub const K_P: u32 = 57;
+    pub const ALPHA: u32 = 58;
+    pub const K_V: u32 = 59;
+    pub const L_D: u32 = 65;
+    pub const THETA_HAT_START: u32 = 73;
+    pub const F_TH: u32 = 81;
+    pub const TAU: u32 = 89;
+    pub const TAU_ALLOC: u32 = 95;
+    pub const REGION_F: u32 = 101;
+    pub const THETA_HAT: u32 = 102;
+    /// Number of Real variables (value references 0..N_REAL).
+    pub const N_REAL: usize = 110;
+    /// Integer parameter: 0 = the eta_d inputs, 1 = the scenario path built in.
+    pub const REFERENCE: u32 = 110;
+    /// Integer output: 0 ok, 2 rank-deficient, 3 no healthy thruster.
+    pub const ALLOCATION_STATUS: u32 = 111;
+    /// Boolean output: f ≤ 0.
+    pub const INSIDE_REGION: u32 = 112;
+}
+
+pub const GUID: &str = "{5f1c2a9e-7d43-4b8e-9a61-0d2e4c6b8a10}";
+
+const POSE_UNITS: [&str; 6] = ["m", "m", "m", "rad", "rad", "rad"];
+const VELOCITY_UNITS: [&str; 6] = ["m/s", "m/s", "m/s", "rad/s", "rad/s", "rad/s"];
+const ACCELERATION_UNITS: [&str; 6] = ["m/s2", "m/s2", "m/s2", "rad/s2", "rad/s2", "rad/s2"];
+const FORCE_UNITS: [&str; 6] = ["N", "N", "N", "N.m", "N.m", "N.m"];
+const K_V_UNITS: [&str; 6] = ["N.s/m", "N.s/m", "N.s/m", "N.m.s/rad", "N.m.s/rad", "N.m.s/rad"];
+/// Units of θ = [m + X_u̇, m z_G, I, |d_t1|, |d_r1|, |d_r2|, W − B, z_G W].
+const THETA_UNITS: [&str; 8] = ["kg", "kg.m", "kg.m2", "kg/m", "kg.m2", "kg.m2/s", "N", "N.m"];
+
+const fn unit(name: &'static str, kg: i32, m: i32, s: i32, rad: i32) -> Unit {
+    Unit { name, kg, m, s, rad }
+}
+
+static UNITS: [Unit; 17] = [
+    unit("m", 0, 1, 0, 0),
+    unit("rad", 0, 0, 0, 1),
+    unit("m/s", 0, 1, -1, 0),
+    unit("rad/s", 0, 0, -1, 1),
+    unit("m/s2", 0, 1, -2, 0),
+    unit("rad/s2", 0, 0, -2, 1),
+    unit("s-1", 0, 0, -1, 0),
+    unit("s-2", 0, 0, -2, 0),
+    unit("N", 1, 1, -2, 0),
+    unit("N.m", 1, 2, -2, 0),
+    unit("N.s/m", 1, 0, -1, 0),
+    unit("N.m.s/rad", 1, 2, -1, -1),
+    unit("kg", 1, 0, 0, 0),
+    unit("kg.m", 1, 1, 0, 0),
+    unit("kg.m2", 1, 2, 0, 0),
+    unit("kg/m", 1, -1, 0, 0),
+    unit("kg.m2/s", 1, 2, -1, 0),
+];
+
+pub static INFO: ModelInfo = ModelInfo {
+    model_name: "OdinRegionController",
+    model_identifier: "OdinRegionController",
+    guid: GUID,
+    description: "Adaptive region tracking control with fault-tolerant thrust allocation for the ODIN AUV \
+                  (Ismail, Faudzi, Dunnigan 2014), NED / SNAME conventions",
+    author: "odin-region",
+    version: env!("CARGO_PKG_VERSION"),
+    generation_tool: concat!("odin-region fmi-shell ", env!("CARGO_PKG_VERSION")),
+    units: &UNITS,
+    default_experiment: (0.0, 300.0, 0.01),
+    can_get_and_set_fmu_state: true,
+    can_serialize_fmu_state: true,
+};
+
+struct Table(Vec<Variable>);
+
+impl Table {
+    #[allow(clippy::too_many_arguments)]
+    fn push(
+        &mut self,
+        name: String,
+        causality: Causality,
+        variability: Variability,
+        initial: Option<Initial>,
+        start: Start,
+        unit: Option<&'static str>,
+        description: String,
+    ) {
+        let value_reference = self.0.len() as u32;
+        let feedthrough = causality == Causality::Output;
+        self.0.push(Variable {
+            name,
+            value_reference,
+            causality,
+            variability,
+            initial,
+            start,
+            unit,
+            min: None,
+            max: None,
+            description,
+            feedthrough,
+        });
+    }
+
+    fn inputs(&mut self, name: &str, starts: &[f64], units: &[&'static str], description: &str) {
+        for (i, s) in starts.iter().enumerate() {
+            let unit = units.get(i).copied();
+            self.push(format!("{name}[{}]", i + 1), Causality::Input, Variability::Continuous, None, Start::Real(Some(*s)), unit, description.to_string());
+        }
+    }
+
+    fn parameters(&mut self, name: &str, starts: &[f64], units: &[&'static str], description: &str) {
+        for (i, s) in starts.iter().enumerate() {
+            let unit = units.get(i).copied();
+            let name = if starts.len() == 1 { name.to_string() } else { format!("{name}[{}]", i + 1) };
+            self.push(name, Causality::Parameter, Variability::Fixed, Some(Initial::Exact), Start::Real(Some(*s)), unit, description.to_string());
+        }
+    }
+
+    fn outputs(&mut self, name: &str, n: usize, units: &[&'static str], description: &str) {
+        for i in 0..n {
+            let unit = units.get(i).copied();
+            let name = if n == 1 { name.to_string() } else { format!("{name}[{}]", i + 1) };
+            self.push(name, Causality::Output, Variability::Continuous, Some(Initial::Calculated), Start::Real(None), unit, description.to_string());
+        }
+    }
+}
+
+fn build() -> Vec<Variable> {
+    let g = Gains::default();
+    let theta_hat_0 = default_theta_hat_start();
+    let mut t = Table(Vec::with_capacity(113));
+    t.inputs("eta", &[0.0; 6], &POSE_UNITS, "Measured pose [x, y, z, phi, theta, psi] in NED, ZYX Euler angles");
+    t.inputs("nu", &[0.0; 6], &VELOCITY_UNITS, "Measured body velocity [u, v, w, p, q, r]");
+    t.inputs("eta_d", &[0.0; 6], &POSE_UNITS, "Reference point of the region (used when reference = 0)");
+    t.inputs("eta_d_dot", &[0.0; 6], &VELOCITY_UNITS, "Time derivative of eta_d (earth frame rates)");
+    t.inputs("eta_d_ddot", &[0.0; 6], &ACCELERATION_UNITS, "Second time derivative of eta_d");
+    t.inputs("region_scale", &[1.0; 6], &[], "Diagonal of the region scaling B(t), each > 0");
+    t.inputs("region_scale_dot", &[0.0; 6], &["s-1"; 6], "Time derivative of region_scale");
+    t.inputs("region_scale_ddot", &[0.0; 6], &["s-2"; 6], "Second time derivative of region_scale");
+    t.inputs("thruster_health", &[1.0; 8], &[], "Thruster efficiency in [0, 1]: 1 healthy, 0 failed (gets exactly 0 N)");
+    t.parameters("kappa_r", &[g.kappa_r], &[], "Region half-size kappa_r of f = sum s_i (eta_i - eta_d,i)^2 - kappa_r^2 (0.001 = conventional tracking)");
+    t.parameters("k_p", &[g.k_p], &[], "Gain k_p of the region potential P = k_p/2 max(0, f)^2");
+    t.parameters("alpha", &[g.alpha], &[], "Gain alpha of the region error in nu_r and tau");
+    t.parameters("K_v", g.k_v.as_slice(), &K_V_UNITS, "Diagonal of the velocity gain K_v");
+    t.parameters("L_d", g.l_d.as_slice(), &[], "Diagonal of the adaptation gain L_d (units of theta^2 per unit of Y^T r)");
+    t.parameters("theta_hat_start", theta_hat_0.as_slice(), &THETA_UNITS, "Initial estimate of theta = [m+X_udot, m z_G, I, |d_t1|, |d_r1|, |d_r2|, W-B, z_G W]");
+    t.outputs("F_th", 8, &["N"; 8], "Commanded thruster forces (thrusters 1-4 horizontal, 5-8 vertical)");
+    t.outputs("tau", 6, &FORCE_UNITS, "Generalized force demanded by the control law (21)");
+    t.outputs("tau_alloc", 6, &FORCE_UNITS, "Generalized force the allocation delivers, E diag(health) F_th");
+    t.outputs("region_f", 1, &[], "Region function f (<= 0 inside the region)");
+    t.outputs("theta_hat", 8, &THETA_UNITS, "Current parameter estimate theta_hat");
+    debug_assert_eq!(t.0.len(), vr::N_REAL);
+    t.0.push(Variable {
+        name: "reference".into(),
+        value_reference: vr::REFERENCE,
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        initial: Some(Initial::Exact),
+        start: Start::Integer(Some(0)),
+        unit: None,
+        min: Some(0.0),
+        max: Some(1.0),
+        description: "Source of the reference: 0 = the eta_d inputs, 1 = the scenario path built in".into(),
+        feedthrough: false,
+    });
+    t.0.push(Variable {
+        name: "allocation_status".into(),
+        value_reference: vr::ALLOCATION_STATUS,
+        causality: Causality::Output,
+        variability: Variability::Discrete,
+        initial: Some(Initial::Calculated),
+        start: Start::Integer(None),
+        unit: None,
+        min: None,
+        max: None,
+        description: "0 ok, 2 healthy thrusters do not span 6 DOF (least-squares minimum-norm), 3 no healthy thruster".into(),
+        feedthrough: true,
+    });
+    t.0.push(Variable {
+        name: "inside_region".into(),
+        value_reference: vr::INSIDE_REGION,
+        causality: Causality::Output,
+        variability: Variability::Discrete,
+        initial: Some(Initial::Calculated),
+        start: Start::Boolean(None),
+        unit: None,
+        min: None,
+        max: None,
+        description: "True when region_f <= 0".into(),
+        feedthrough: true,
+    });
+    t.0
+}
+
+pub static VARIABLES: LazyLock<Vec<Variable>> = LazyLock::new(build);
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn by_name(name: &str) -> &'static Variable {
+        VARIABLES.iter().find(|v| v.name == name).unwrap_or_else(|| panic!("no variable {name}"))
+    }
+
+    #[test]
+    fn value_reference_constants_name_the_right_variables() {
+        for (name, vr) in [
+            ("eta[1]", vr::ETA),
+            ("nu[1]", vr::NU),
+            ("eta_d[1]", vr::ETA_D),
+            ("eta_d_dot[1]", vr::ETA_D_DOT),
+            ("eta_d_ddot[1]", vr::ETA_D_DDOT),
+            ("region_scale[1]", vr::REGION_SCALE),
+            ("region_scale_dot[1]", vr::REGION_SCALE_DOT),
+            ("region_scale_ddot[1]", vr::REGION_SCALE_DDOT),
+            ("thruster_health[1]", vr::THRUSTER_HEALTH),
+            ("kappa_r", vr::KAPPA_R),
+            ("k_p", vr::K_P),
+            ("alpha", vr::ALPHA),
+            ("K_v[1]", vr::K_V),
+            ("L_d[1]", vr::L_D),
+            ("theta_hat_start[1]", vr::THETA_HAT_START),
+            ("F_th[1]", vr::F_TH),
+            ("tau[1]", vr::TAU),
+            ("tau_alloc[1]", vr::TAU_ALLOC),
+            ("region_f", vr::REGION_F),
+            ("theta_hat[1]", vr::THETA_HAT),
+            ("theta_hat[8]", vr::THETA_HAT + 7),
+            ("reference", vr::REFERENCE),
+            ("allocation_status", vr::ALLOCATION_STATUS),
+            ("inside_region", vr::INSIDE_REGION),
+        ] {
+            assert_eq!(by_name(name).value_reference, vr, "{name}");
+        }
+        for (i, v) in VARIABLES.iter().enumerate() {
+            assert_eq!(v.value_reference as usize, i, "value references are dense and sorted");
+            if let Some(u) = v.unit {
+                assert!(UNITS.iter().any(|d| d.name == u), "{}: unit {u} is not declared", v.name);
+            }
+        }
+    }
+}
