@@ -5,7 +5,7 @@
 pub mod allocation;
 pub mod controller;
 pub mod law;
-pub mod reference;
+pub use scenario::reference;
 pub mod region;
 pub mod regressor;
 

@@ -1,0 +1,8 @@
+//! `shared/scenario.md` as code: what the paper leaves open, fixed once for every crate (the
+//! controller FMU's built-in path, the co-simulation master, the plots).
+
+pub mod cases;
+pub mod reference;
+
+pub use cases::{Case, ControllerKind, Fault};
+pub use reference::{Reference, ScenarioPath};
