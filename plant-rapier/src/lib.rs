@@ -6,10 +6,12 @@
 //! with beyond the vehicle's parameters; `vehicle::Rk4Integrator` is the check on the plant.
 
 pub mod config;
+pub mod fmu;
 pub mod frames;
 pub mod plant;
 pub mod thrusters;
 
 pub use config::{PlantConfig, PlantError, DEFAULT_F_MAX, DEFAULT_MAX_SUBSTEP};
-pub use plant::RapierPlant;
+pub use fmu::PlantModel;
+pub use plant::{RapierPlant, SNAPSHOT_LEN};
 pub use vehicle::{Thrust, Vec3, Vec6};

@@ -252,6 +252,63 @@ impl RapierPlant {
     }
 }
 
+/// Length of [`RapierPlant::snapshot`].
+pub const SNAPSHOT_LEN: usize = 3 + 4 + 3 + 3 + 8 * 3 + 3 + 1 + 6 + 6;
+
+impl RapierPlant {
+    /// The whole dynamic state as numbers: rapier's pose (translation, quaternion x y z w) and
+    /// velocities, the thrusters' command, health and lag state, the current, the time, and the
+    /// cached η, ν (whose unwrapped angles the pose alone does not give back).
+    pub fn snapshot(&self) -> Vec<f64> {
+        let rb = &self.world.bodies[self.body];
+        let pose = rb.position();
+        let mut out = Vec::with_capacity(SNAPSHOT_LEN);
+        out.extend_from_slice(&pose.translation.to_array());
+        out.extend_from_slice(&pose.rotation.to_array());
+        out.extend_from_slice(&rb.linvel().to_array());
+        out.extend_from_slice(&rb.angvel().to_array());
+        out.extend(self.thrusters.command().iter());
+        out.extend(self.thrusters.health().iter());
+        out.extend(self.thrusters.motor().iter());
+        out.extend(self.current.iter());
+        out.push(self.time);
+        out.extend(self.eta.iter());
+        out.extend(self.nu.iter());
+        out
+    }
+
+    /// A plant of `config` in the state [`Self::snapshot`] returned.
+    pub fn from_snapshot(config: PlantConfig, s: &[f64]) -> Result<Self, PlantError> {
+        if s.len() != SNAPSHOT_LEN {
+            return Err(PlantError::OutOfRange {
+                what: "snapshot length",
+                value: s.len() as f64,
+                expected: "SNAPSHOT_LEN numbers",
+            });
+        }
+        if s.iter().any(|x| !x.is_finite()) {
+            return Err(PlantError::NotFinite("snapshot"));
+        }
+        let mut plant = Self::new(config)?;
+        let v3 = |i: usize| Vector::new(s[i], s[i + 1], s[i + 2]);
+        let th = |i: usize| Thrust::from_column_slice(&s[i..i + 8]);
+        let q = rapier3d_f64::math::Rotation::from_xyzw(s[3], s[4], s[5], s[6]);
+        if (q.length() - 1.0).abs() > 1e-9 {
+            return Err(PlantError::OutOfRange { what: "snapshot quaternion norm", value: q.length(), expected: "1" });
+        }
+        let pose = Pose::from_parts(v3(0), q);
+        let (world, body) = build_world(&config, pose, v3(7), v3(10));
+        plant.world = world;
+        plant.body = body;
+        plant.thrusters.restore(th(13), th(21), th(29));
+        plant.current = Vec3::new(s[37], s[38], s[39]);
+        plant.time = s[40];
+        plant.eta = Vec6::from_column_slice(&s[41..47]);
+        plant.nu = Vec6::from_column_slice(&s[47..53]);
+        Ok(plant)
+    }
+}
+
 /// A fresh rapier world holding the same body state: rapier's pipeline is not `Clone`, and for
 /// one free body the pose and velocities are all the state there is.
 impl Clone for RapierPlant {

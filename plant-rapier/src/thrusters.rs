@@ -50,6 +50,18 @@ impl ThrusterBank {
         &self.health
     }
 
+    /// The lag's state (N, before health), for snapshots.
+    pub fn motor(&self) -> &Thrust {
+        &self.motor
+    }
+
+    /// Restores what [`Self::command`], [`Self::health`] and [`Self::motor`] returned.
+    pub fn restore(&mut self, command: Thrust, health: Thrust, motor: Thrust) {
+        self.command = command;
+        self.health = health;
+        self.motor = motor;
+    }
+
     fn saturated(&self) -> Thrust {
         self.command.map(|x| x.clamp(-self.f_max, self.f_max))
     }
