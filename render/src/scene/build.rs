@@ -16,6 +16,8 @@ fn hull_radius() -> f64 {
 /// At most this many trajectory samples become tube segments (the rest are skipped).
 const MAX_SEGMENTS: usize = 3000;
 const FAILED_STUB_M: f64 = 0.25;
+/// Length of the drawn N, E, D axes (m).
+const AXIS_M: f64 = 0.6;
 
 type V3 = Vector3<f64>;
 
@@ -64,7 +66,7 @@ pub(crate) fn camera_for(traj: &Trajectory, opts: &SceneOptions) -> Camera {
         }
     }
     // The D label of the axes, below the floor.
-    pts.push([s.x.0, s.y.0, s.floor + 0.35]);
+    pts.push([s.x.0, s.y.0, s.floor + 0.3]);
     Camera::frame(&pts, opts.yaw_deg, opts.pitch_deg, opts.fov_y_deg, opts.width as f64 / opts.height.max(1) as f64, 1.02)
 }
 
@@ -104,16 +106,16 @@ pub(crate) fn frame(traj: &Trajectory, opts: &SceneOptions, cam: &Camera) -> (Gl
         lines.line(r3([s.x.0, y, s.floor]), r3([s.x.1, y, s.floor]), pal::GRID);
     }
 
-    // NED axes, 1 m long, from a corner 1 m above the floor so D ends on it.
-    let o = [s.x.0, s.y.0, s.floor - 1.0];
+    // NED axes from a corner AXIS_M above the floor, so D ends on it.
+    let o = [s.x.0, s.y.0, s.floor - AXIS_M];
     let (right, up) = cam.screen_axes();
     let axes: [([f64; 3], &[[f64; 2]]); 3] =
         [([1.0, 0.0, 0.0], GLYPH_N), ([0.0, 1.0, 0.0], GLYPH_E), ([0.0, 0.0, 1.0], GLYPH_D)];
     for (d, glyph) in axes {
-        let tip = [o[0] + d[0], o[1] + d[1], o[2] + d[2]];
+        let tip = [0, 1, 2].map(|i| o[i] + AXIS_M * d[i]);
         opaque.arrow(r3(o), r3(tip), tube_r * 1.6, pal::AXES);
-        let size = 0.18;
-        let anchor = r3([o[0] + 1.15 * d[0], o[1] + 1.15 * d[1], o[2] + 1.15 * d[2]]) - right * (0.3 * size) - up * (0.5 * size);
+        let size = 0.15;
+        let anchor = r3([0, 1, 2].map(|i| o[i] + (AXIS_M + 0.15) * d[i])) - right * (0.3 * size) - up * (0.5 * size);
         for w in glyph.chunks(2) {
             let a = anchor + right * (w[0][0] * size) + up * (w[0][1] * size);
             let b = anchor + right * (w[1][0] * size) + up * (w[1][1] * size);

@@ -46,15 +46,17 @@ pub(crate) fn annotate(img: &mut RgbaImage, traj: &Trajectory, opts: &SceneOptio
             root.draw(&Text::new(label.to_string(), (x0 + sw + (px * 0.5) as i32, y), font.clone())).map_err(err)?;
             y += line;
         }
-        let note = format!("κ_r = {:.3} m, NED: N, E axes 1 m on the seabed, D points down{until}", opts.kappa_r);
-        root.draw(&Text::new(note, (x0, h as i32 - (px * 1.8) as i32), font.clone())).map_err(err)?;
+        let note = format!("κ_r = {:.3} m; NED axes 0.6 m, D points down; grid 0.5 m{until}", opts.kappa_r);
+        root.draw(&Text::new(note, (x0, y + line / 3), font.clone())).map_err(err)?;
         for &ts in &opts.snapshot_times {
             let k = traj.index_at(ts);
             let e = &traj.eta[k];
-            // Label just above the hull (0.45 m up is −z in NED).
-            if let Some([u, v]) = cam.project([e[0], e[1], e[2] - 0.75], w, h) {
+            // Centred just above the hull (−z is up in NED).
+            let top = hull_top(e);
+            if let Some([u, v]) = cam.project(top, w, h) {
                 let label = format!("t = {:.0} s", traj.t[k]);
-                let (u, v) = (u as i32 - (px * 1.6) as i32, v as i32 - (px * 0.5) as i32);
+                let width = label.chars().count() as f64 * px * 0.55;
+                let (u, v) = ((u - width / 2.0) as i32, (v - px * 1.5) as i32);
                 root.draw(&Text::new(label, (u, v), font.clone())).map_err(err)?;
             }
         }
@@ -66,4 +68,9 @@ pub(crate) fn annotate(img: &mut RgbaImage, traj: &Trajectory, opts: &SceneOptio
         p[2] = c[2];
     }
     Ok(())
+}
+
+/// The point 5 cm above ODIN's hull.
+fn hull_top(eta: &[f64; 6]) -> [f64; 3] {
+    [eta[0], eta[1], eta[2] - vehicle::OdinParams::paper().radius - 0.05]
 }
