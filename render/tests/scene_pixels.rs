@@ -50,6 +50,13 @@ fn px(img: &RgbaImage, p: [f64; 2]) -> [u8; 4] {
     img.get_pixel(p[0] as u32, p[1] as u32).0
 }
 
+/// The vehicle's yellow (0.95, 0.80, 0.15) under any lighting from 0.4 to 1: red and green
+/// well above blue, red ≥ green.
+fn is_yellow([r, g, b]: [u8; 3]) -> bool {
+    let (r, g, b) = (r as i32, g as i32, b as i32);
+    r > 100 && g > 80 && r >= g && r - b > 70 && g - b > 55
+}
+
 fn hand_pixel(north: f64, east: f64, down: f64) -> [f64; 2] {
     // Camera at east = −5 looking east: right = −north, up = −down, depth = east + 5.
     let t = 20f64.to_radians().tan();
@@ -67,7 +74,7 @@ fn vehicle_background_and_failed_thruster_colours() {
     let h = hand_pixel(0.0, 0.0, 0.0);
     assert!((c[0] - h[0]).abs() < 1e-6 && (c[1] - h[1]).abs() < 1e-6);
     let [r, g, b, _] = px(&img, c);
-    assert!(r > 150 && g > 110 && b < 90 && r as i32 - b as i32 > 100, "hull centre is {r},{g},{b}");
+    assert!(is_yellow([r, g, b]), "hull centre is {r},{g},{b}");
 
     // Top-left corner: background.
     let bg = palette::BACKGROUND.map(|v| (v * 255.0).round() as i32);
@@ -117,7 +124,7 @@ fn deeper_vehicle_is_drawn_lower_and_thrust_arrows_scale() {
     let c = hand_pixel(0.0, 0.0, 1.0);
     assert!(c[1] > H as f64 / 2.0 + 20.0);
     let [r, g, b, _] = px(&img, c);
-    assert!(r > 150 && g > 110 && b < 90, "hull centre (deeper) is {r},{g},{b}");
+    assert!(is_yellow([r, g, b]), "hull centre (deeper) is {r},{g},{b}");
     // Thruster 6 at R(−s, −s, 0): E column 6 is (0,0,−1), so +10 N draws 0.5 m upward. Its
     // shaft at 0.3 m above the mount is in the vertical-thrust colour; at 0.7 m nothing is.
     let s = std::f64::consts::FRAC_1_SQRT_2;
@@ -145,5 +152,5 @@ fn full_hd_snapshot_of_synthetic_run_is_framed() {
     let e = tr.eta[k];
     let p = cam.project([e[0], e[1], e[2]], 960, 540).unwrap();
     let [r, g, b, _] = px(&img, p);
-    assert!(r > 150 && g > 110 && b < 90, "hull at 180 s is {r},{g},{b}");
+    assert!(is_yellow([r, g, b]), "hull at 180 s is {r},{g},{b}");
 }
