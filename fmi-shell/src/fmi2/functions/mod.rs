@@ -1,0 +1,118 @@
+//! The generic FMI 2.0 co-simulation entry points, `M` being the model. `export_fmi2!`
+//! emits one `#[no_mangle] extern "C"` wrapper per function that forwards here.
+//!
+//! Every function that takes an instance goes through [`with_instance`]: NULL and foreign
+//! pointers are refused, panics are caught (the instance goes to `fatal`), the model's queued
+//! messages are logged, and a refusal is logged as `"<function>: <why>"`.
+
+mod fmu_state;
+mod lifecycle;
+mod stepping;
+mod values;
+
+pub use fmu_state::*;
+pub use lifecycle::*;
+pub use stepping::*;
+pub use values::*;
+
+use std::any::Any;
+use std::panic::{catch_unwind, AssertUnwindSafe};
+
+use super::instance::{CallResult, Instance, INSTANCE_TAG};
+use super::state::State;
+use super::types::*;
+use crate::{Model, Status};
+
+/// The text of a panic payload (`panic!` with a literal or a formatted message).
+pub(crate) fn panic_text(payload: &(dyn Any + Send)) -> String {
+    if let Some(s) = payload.downcast_ref::<&str>() {
+        (*s).to_string()
+    } else if let Some(s) = payload.downcast_ref::<String>() {
+        s.clone()
+    } else {
+        "unknown panic payload".to_string()
+    }
+}
+
+/// The instance behind `c`, or None for NULL or a pointer that is not one of ours.
+///
+/// # Safety
+/// `c` must be NULL or point to readable memory of at least an `Instance<M>`.
+pub(crate) unsafe fn instance_mut<'a, M: Model>(c: fmi2Component) -> Option<&'a mut Instance<M>> {
+    let p = c as *mut Instance<M>;
+    if p.is_null() || !p.is_aligned() {
+        return None;
+    }
+    let inst = &mut *p;
+    (inst.tag == INSTANCE_TAG).then_some(inst)
+}
+
+/// Runs `body` on the instance behind `c` and turns its outcome into an `fmi2Status`.
+///
+/// # Safety
+/// `c` must be NULL or a component returned by [`instantiate`] of the same `M` and not freed.
+pub(crate) unsafe fn with_instance<M: Model>(
+    c: fmi2Component,
+    function: &str,
+    body: impl FnOnce(&mut Instance<M>) -> CallResult<Status>,
+) -> fmi2Status {
+    // Without an instance there is no logger to tell: the status is all the caller gets.
+    let Some(inst) = instance_mut::<M>(c) else { return fmi2Status::fmi2Error };
+    if inst.filter.passes(Status::Ok, "logEvents") {
+        inst.log(Status::Ok, "logEvents", &format!("{function} called in state {}", inst.state()));
+    }
+    let outcome = catch_unwind(AssertUnwindSafe(|| {
+        let result = body(inst);
+        inst.drain_model_messages();
+        result
+    }));
+    match outcome {
+        Ok(Ok(status)) => status.into(),
+        Ok(Err(refusal)) => {
+            if refusal.status == Status::Fatal {
+                inst.core.state = State::Fatal;
+            }
+            inst.log(refusal.status, crate::logging::category_for(refusal.status), &format!("{function}: {}", refusal.message));
+            refusal.status.into()
+        }
+        Err(payload) => {
+            // The model may have been left half-updated: nothing but fmi2FreeInstance is safe.
+            inst.core.state = State::Fatal;
+            let text = panic_text(payload.as_ref());
+            inst.log(Status::Fatal, "logStatusFatal", &format!("{function}: panic in the model: {text}"));
+            fmi2Status::fmi2Fatal
+        }
+    }
+}
+
+/// Reads a C string argument; `what` names it in the refusal.
+pub(crate) unsafe fn read_str(s: fmi2String, what: &str) -> CallResult<String> {
+    if s.is_null() {
+        return Err(super::instance::Refusal::error(format!("{what} is NULL")));
+    }
+    std::ffi::CStr::from_ptr(s)
+        .to_str()
+        .map(str::to_owned)
+        .map_err(|_| super::instance::Refusal::error(format!("{what} is not valid UTF-8")))
+}
+
+/// A slice from a C array; NULL is accepted only when `n == 0`.
+pub(crate) unsafe fn read_slice<'a, T>(p: *const T, n: usize, what: &str) -> CallResult<&'a [T]> {
+    if n == 0 {
+        return Ok(&[]);
+    }
+    if p.is_null() {
+        return Err(super::instance::Refusal::error(format!("{what} is NULL but its length is {n}")));
+    }
+    Ok(std::slice::from_raw_parts(p, n))
+}
+
+pub(crate) unsafe fn write_slice<'a, T>(p: *mut T, n: usize, what: &str) -> CallResult<&'a mut [T]> {
+    if n == 0 {
+        return Ok(&mut []);
+    }
+    if p.is_null() {
+        return Err(super::instance::Refusal::error(format!("{what} is NULL but its length is {n}")));
+    }
+    Ok(std::slice::from_raw_parts_mut(p, n))
+}

@@ -1,0 +1,59 @@
+//! Builds the FMU libraries and keeps those that already export the FMI interface.
+
+use std::path::Path;
+use std::process::Command;
+
+use crate::fmus::{Fmu, FMUS};
+use crate::{Paths, Result};
+
+pub fn cargo() -> Command {
+    Command::new(std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into()))
+}
+
+pub fn profile_args(release: bool) -> &'static [&'static str] {
+    if release { &["--release"] } else { &[] }
+}
+
+pub fn profile_dir(paths: &Paths, release: bool) -> std::path::PathBuf {
+    paths.target.join(if release { "release" } else { "debug" })
+}
+
+pub fn run_checked(cmd: &mut Command, what: &str) -> Result<()> {
+    let status = cmd.status().map_err(|e| format!("{what}: cannot start: {e}"))?;
+    if status.success() { Ok(()) } else { Err(format!("{what} failed ({status})")) }
+}
+
+/// Whether the shared library defines `fmi2Instantiate` in its dynamic symbol table.
+fn exports_fmi2(lib: &Path) -> Result<bool> {
+    use object::{Object, ObjectSymbol};
+    let data = std::fs::read(lib).map_err(|e| format!("{}: {e}", lib.display()))?;
+    let file = object::File::parse(&*data).map_err(|e| format!("{}: not a shared library: {e}", lib.display()))?;
+    Ok(file.dynamic_symbols().any(|s| s.is_definition() && s.name() == Ok("fmi2Instantiate")))
+}
+
+/// `cargo build --lib` of every FMU package (a compile error is an error), then the FMUs
+/// whose library exports the FMI 2.0 interface; the others are skipped with a warning.
+pub fn build_ready(paths: &Paths, release: bool) -> Result<Vec<&'static Fmu>> {
+    let mut cmd = cargo();
+    cmd.current_dir(&paths.root).args(["build", "--lib"]).args(profile_args(release));
+    for f in FMUS {
+        cmd.args(["-p", f.package]);
+    }
+    run_checked(&mut cmd, "cargo build --lib of the FMU packages")?;
+    let dir = profile_dir(paths, release);
+    let mut ready = Vec::new();
+    for f in FMUS {
+        let lib = dir.join(f.library_file());
+        if !lib.exists() {
+            eprintln!("warning: skipping {}: {} not built (no cdylib crate type yet?)", f.package, lib.display());
+        } else if !exports_fmi2(&lib)? {
+            eprintln!("warning: skipping {}: {} does not export fmi2Instantiate yet", f.package, lib.display());
+        } else {
+            ready.push(f);
+        }
+    }
+    if ready.is_empty() {
+        return Err("no FMU package exports the FMI 2.0 interface".into());
+    }
+    Ok(ready)
+}
