@@ -1,0 +1,123 @@
+//! `odin-sim`: the paper's experiment end to end (the default, no arguments needed), and the
+//! `render` subcommand that draws images from recorded CSVs.
+
+use anyhow::{Context, Result};
+use clap::{Args, Parser, Subcommand};
+use scenario::Fault;
+use sim::experiment::{run_all, table1, write_outputs, ScenarioFile};
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+#[derive(Parser)]
+#[command(name = "odin-sim", version, about = "Fault-tolerant region control of the ODIN AUV: the paper's co-simulation through the real controller FMU")]
+struct Cli {
+    #[command(subcommand)]
+    command: Option<Command>,
+    #[command(flatten)]
+    run: RunArgs,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Run both cases x region and conventional control (the default).
+    Run(RunArgs),
+    /// Render images from existing CSVs.
+    Render(render::cli::RenderArgs),
+}
+
+#[derive(Args, Clone)]
+struct RunArgs {
+    /// Scenario file (TOML; keys: duration, step, kappa_region, kappa_conventional, faults, eta0, f_max, thruster_time_constant, current).
+    #[arg(long)]
+    scenario: Option<PathBuf>,
+    /// Duration of each run (s).
+    #[arg(long)]
+    duration: Option<f64>,
+    /// Communication step (s).
+    #[arg(long)]
+    step: Option<f64>,
+    /// Fault of case 2 as THRUSTER@TIME; repeat for several (default: 1@120 and 5@120).
+    #[arg(long = "fault", value_parser = parse_fault)]
+    faults: Vec<Fault>,
+    /// kappa_r of region control.
+    #[arg(long)]
+    kappa_r: Option<f64>,
+    /// Output folder.
+    #[arg(long, default_value = "out")]
+    out: PathBuf,
+    /// The controller FMU.
+    #[arg(long, default_value = "target/fmu/OdinRegionController.fmu", env = "ODIN_CONTROLLER_FMU")]
+    fmu: PathBuf,
+    /// Skip the images (plots and 3D scenes).
+    #[arg(long)]
+    no_images: bool,
+    /// No progress bars.
+    #[arg(long)]
+    quiet: bool,
+}
+
+/// The render subcommand's arguments, parsed on their own for the main job's default images.
+#[derive(Parser)]
+struct RenderOnly {
+    #[command(flatten)]
+    args: render::cli::RenderArgs,
+}
+
+fn parse_fault(s: &str) -> Result<Fault, String> {
+    s.parse()
+}
+
+fn run(args: &RunArgs) -> Result<ExitCode> {
+    let mut scenario = match &args.scenario {
+        Some(p) => ScenarioFile::load(p)?,
+        None => ScenarioFile::default(),
+    };
+    if let Some(d) = args.duration {
+        scenario.duration = d;
+    }
+    if let Some(s) = args.step {
+        scenario.step = s;
+    }
+    if let Some(k) = args.kappa_r {
+        scenario.kappa_region = k;
+    }
+    if !args.faults.is_empty() {
+        scenario.faults = args.faults.iter().map(|f| f.to_string()).collect();
+    }
+    if !args.fmu.exists() {
+        anyhow::bail!("{} not found: build it with `cargo xtask fmu` (or run the main job with `cargo xtask paper`)", args.fmu.display());
+    }
+    let specs = scenario.runs()?;
+    let results = run_all(&args.fmu, &specs, !args.quiet)?;
+    let summaries = write_outputs(&args.out, &results)?;
+    for r in &results {
+        for m in r.log.iter().filter(|m| m.status >= 1) {
+            eprintln!("{}_{}: FMU {}: {}", r.spec.case, r.spec.controller, m.category, m.message);
+        }
+    }
+    println!("{}", table1(&summaries));
+    println!("wrote {} (CSV per run, summary.json)", args.out.display());
+    if args.no_images {
+        return Ok(ExitCode::SUCCESS);
+    }
+    let mut render_args = vec!["render".to_string(), "--out".into(), args.out.display().to_string()];
+    render_args.extend(summaries.iter().map(|s| args.out.join(&s.csv).display().to_string()));
+    let render_args = RenderOnly::try_parse_from(render_args).context("render arguments")?;
+    Ok(render::cli::run(&render_args.args))
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match &cli.command {
+        Some(Command::Render(r)) => Ok(render::cli::run(r)),
+        Some(Command::Run(r)) => run(r),
+        None => run(&cli.run),
+    };
+    match result {
+        Ok(code) => code,
+        Err(e) => {
+            eprintln!("odin-sim: error: {e:#}");
+            ExitCode::FAILURE
+        }
+    }
+}

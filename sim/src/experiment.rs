@@ -1,0 +1,221 @@
+//! The paper's experiment: both cases × region and conventional control, run in parallel
+//! through the real FMU, written to CSV + summary.json, and Table 1 beside the paper's numbers.
+
+use crate::fmi2::Fmu;
+use crate::master::{run, Coupling, ReferenceMode, RunResult, RunSpec};
+use crate::metrics::{total_input, tracking, TotalInput, Tracking};
+use crate::record::write_csv;
+use anyhow::{bail, Context, Result};
+use indicatif::{MultiProgress, ProgressBar, ProgressStyle};
+use plant_rapier::PlantConfig;
+use rayon::prelude::*;
+use scenario::cases::{self, Case, ControllerKind, Fault};
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+use std::sync::Arc;
+
+/// A scenario file (TOML). Every key is optional; the defaults are scenario.md's. Unknown keys are
+/// refused, so a typo cannot silently fall back to a default.
+#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct ScenarioFile {
+    pub duration: f64,
+    pub step: f64,
+    pub kappa_region: f64,
+    pub kappa_conventional: f64,
+    /// Faults of case 2, as "THRUSTER@TIME".
+    pub faults: Vec<String>,
+    pub eta0: [f64; 6],
+    /// Thruster saturation of the plant (N).
+    pub f_max: f64,
+    /// Thruster time constant of the plant (s, 0 = no lag).
+    pub thruster_time_constant: f64,
+    /// Ocean current in the earth frame (m/s).
+    pub current: [f64; 3],
+}
+
+impl Default for ScenarioFile {
+    fn default() -> Self {
+        Self {
+            duration: cases::DURATION,
+            step: cases::STEP,
+            kappa_region: cases::KAPPA_REGION,
+            kappa_conventional: cases::KAPPA_CONVENTIONAL,
+            faults: Case::Fault.faults().iter().map(|f| f.to_string()).collect(),
+            eta0: cases::ETA0,
+            f_max: PlantConfig::default().f_max,
+            thruster_time_constant: 0.0,
+            current: [0.0; 3],
+        }
+    }
+}
+
+impl ScenarioFile {
+    pub fn load(path: &Path) -> Result<Self> {
+        let text = std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
+        let s: Self = toml::from_str(&text).with_context(|| format!("{} is not a valid scenario file", path.display()))?;
+        s.fault_list()?;
+        Ok(s)
+    }
+
+    pub fn fault_list(&self) -> Result<Vec<Fault>> {
+        self.faults.iter().map(|f| f.parse::<Fault>().map_err(anyhow::Error::msg)).collect()
+    }
+
+    /// The four runs of the paper.
+    pub fn runs(&self) -> Result<Vec<RunSpec>> {
+        if !(self.step > 0.0 && self.step.is_finite() && self.duration > 0.0 && self.duration.is_finite()) {
+            bail!("duration and step must be positive (got {} and {})", self.duration, self.step);
+        }
+        let plant = PlantConfig {
+            eta0: self.eta0.into(),
+            f_max: self.f_max,
+            time_constant: self.thruster_time_constant,
+            current_ned: self.current.into(),
+            ..PlantConfig::default()
+        };
+        plant.validate().context("plant parameters of the scenario")?;
+        let faults = self.fault_list()?;
+        let mut runs = Vec::new();
+        for case in [Case::NoFault, Case::Fault] {
+            for kind in [ControllerKind::Region, ControllerKind::Conventional] {
+                runs.push(RunSpec {
+                    case: case.name().into(),
+                    controller: kind.name().into(),
+                    kappa_r: if kind == ControllerKind::Region { self.kappa_region } else { self.kappa_conventional },
+                    faults: if case == Case::Fault { faults.clone() } else { vec![] },
+                    duration: self.duration,
+                    step: self.step,
+                    plant: plant.clone(),
+                    coupling: Coupling::Sequential,
+                    reference: ReferenceMode::Inputs,
+                });
+            }
+        }
+        Ok(runs)
+    }
+}
+
+/// One run's line of summary.json (field names as the project's issue fixes them, units in the name).
+#[derive(Clone, Debug, Serialize)]
+#[allow(non_snake_case)]
+pub struct RunSummary {
+    pub case: String,
+    pub controller: String,
+    pub kappa_r: f64,
+    pub faults: Vec<String>,
+    pub total_input_horizontal_Ns: f64,
+    pub total_input_vertical_Ns: f64,
+    pub total_input_Ns: f64,
+    pub total_input_horizontal_sum_N: f64,
+    pub total_input_vertical_sum_N: f64,
+    pub total_input_sum_N: f64,
+    pub sample_interval_s: f64,
+    pub samples: usize,
+    pub rms_error_after_60s: f64,
+    pub max_error_after_60s: f64,
+    pub fraction_outside_after_60s: f64,
+    pub max_abs_force_N: f64,
+    pub wall_time_s: f64,
+    pub csv: String,
+}
+
+fn summarize(r: &RunResult, csv: &str) -> RunSummary {
+    let t: TotalInput = total_input(&r.samples, r.spec.step);
+    let tr: Tracking = tracking(&r.samples, 60.0);
+    RunSummary {
+        case: r.spec.case.clone(),
+        controller: r.spec.controller.clone(),
+        kappa_r: r.spec.kappa_r,
+        faults: r.spec.faults.iter().map(|f| f.to_string()).collect(),
+        total_input_horizontal_Ns: t.horizontal_ns,
+        total_input_vertical_Ns: t.vertical_ns,
+        total_input_Ns: t.total_ns,
+        total_input_horizontal_sum_N: t.horizontal_sum_n,
+        total_input_vertical_sum_N: t.vertical_sum_n,
+        total_input_sum_N: t.total_sum_n,
+        sample_interval_s: t.sample_interval_s,
+        samples: t.samples,
+        rms_error_after_60s: tr.rms_error,
+        max_error_after_60s: tr.max_error,
+        fraction_outside_after_60s: tr.fraction_outside,
+        max_abs_force_N: tr.max_abs_force_n,
+        wall_time_s: r.wall_time_s,
+        csv: csv.to_string(),
+    }
+}
+
+/// Runs the specs in parallel (one FMU instance each, sharing the loaded library), with a
+/// progress bar per run when `progress` is set.
+pub fn run_all(fmu_path: &Path, specs: &[RunSpec], progress: bool) -> Result<Vec<RunResult>> {
+    let fmu = Arc::new(Fmu::load(fmu_path)?);
+    let bars = MultiProgress::new();
+    if !progress {
+        bars.set_draw_target(indicatif::ProgressDrawTarget::hidden());
+    }
+    let style = ProgressStyle::with_template("{prefix:>22} [{bar:40}] {pos:>6}/{len} steps {elapsed_precise}")
+        .expect("valid template")
+        .progress_chars("=> ");
+    specs
+        .par_iter()
+        .map(|spec| {
+            let bar = bars.add(ProgressBar::new(0));
+            bar.set_style(style.clone());
+            bar.set_prefix(format!("{}_{}", spec.case, spec.controller));
+            let result = run(fmu.clone(), spec, |k, n| {
+                bar.set_length(n as u64);
+                bar.set_position(k as u64);
+            });
+            bar.finish();
+            result.with_context(|| format!("run {}_{}", spec.case, spec.controller))
+        })
+        .collect()
+}
+
+/// Writes `<case>_<controller>.csv` and summary.json; returns the summaries.
+pub fn write_outputs(out: &Path, results: &[RunResult]) -> Result<Vec<RunSummary>> {
+    std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
+    let mut summaries = Vec::new();
+    for r in results {
+        let name = format!("{}_{}.csv", r.spec.case, r.spec.controller);
+        write_csv(&out.join(&name), &r.samples)?;
+        summaries.push(summarize(r, &name));
+    }
+    let json = serde_json::to_string_pretty(&summaries)?;
+    std::fs::write(out.join("summary.json"), json + "\n")?;
+    Ok(summaries)
+}
+
+/// The paper's Table 1 (conventional vs proposed): horizontal, vertical, total.
+pub const PAPER_TABLE1: [(f64, f64); 3] = [(487.42, 483.29), (229.53, 218.43), (716.95, 701.72)];
+
+/// Table 1 as the paper lays it out, per case, with the paper's numbers beside.
+pub fn table1(summaries: &[RunSummary]) -> String {
+    let mut s = String::new();
+    for case in ["no_fault", "fault"] {
+        let pick = |c: &str| summaries.iter().find(|r| r.case == case && r.controller == c);
+        let (Some(conv), Some(region)) = (pick("conventional"), pick("region")) else { continue };
+        s += &format!(
+            "\nTable 1, case {case}: total input = sum over the {} samples of ||F||_2, times dt = {} s\n",
+            conv.samples, conv.sample_interval_s
+        );
+        s += &format!("{:<24}{:>26}{:>26}{:>20}\n", "", "Conventional tracking", "Proposed (region)", "paper (conv / reg)");
+        s += &format!("{:<24}{:>13}{:>13}{:>13}{:>13}\n", "", "N*s", "sum N", "N*s", "sum N");
+        let rows = [
+            ("Horizontal thrusters", conv.total_input_horizontal_Ns, conv.total_input_horizontal_sum_N, region.total_input_horizontal_Ns, region.total_input_horizontal_sum_N),
+            ("Vertical thrusters", conv.total_input_vertical_Ns, conv.total_input_vertical_sum_N, region.total_input_vertical_Ns, region.total_input_vertical_sum_N),
+            ("Total input", conv.total_input_Ns, conv.total_input_sum_N, region.total_input_Ns, region.total_input_sum_N),
+        ];
+        for ((label, a, b, c, d), (pc, pr)) in rows.iter().zip(PAPER_TABLE1) {
+            s += &format!("{label:<24}{a:>13.2}{b:>13.1}{c:>13.2}{d:>13.1}{:>20}\n", format!("{pc:.2} / {pr:.2}"));
+        }
+        let change = 100.0 * (region.total_input_Ns - conv.total_input_Ns) / conv.total_input_Ns;
+        s += &format!(
+            "region vs conventional total input: {change:+.1} % (paper: {:+.1} %); rms error after 60 s: {:.4} vs {:.4}\n",
+            100.0 * (PAPER_TABLE1[2].1 - PAPER_TABLE1[2].0) / PAPER_TABLE1[2].0,
+            region.rms_error_after_60s,
+            conv.rms_error_after_60s
+        );
+    }
+    s
+}

@@ -1,0 +1,205 @@
+//! The co-simulation master: the controller FMU (through its C ABI) and the rapier plant,
+//! coupled at a fixed communication step, with the path and the fault schedule driven here.
+
+use crate::fmi2::{Fmu, LogRecord, Slave, VariableType};
+use crate::record::Sample;
+use anyhow::{Context, Result};
+use plant_rapier::{PlantConfig, RapierPlant};
+use scenario::{cases::health_at, Fault, ScenarioPath};
+use std::sync::Arc;
+use std::time::Instant;
+use vehicle::Thrust;
+
+/// Order of the calls in one communication step.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Coupling {
+    /// Plant state at t → controller inputs → controller outputs at t (direct feedthrough) →
+    /// plant and controller step. No delay: what a feedthrough-aware master does.
+    #[default]
+    Sequential,
+    /// Every FMU steps on the values exchanged after the previous step, as libcosim's fixed-step
+    /// algorithm does: the thrust applied over [t, t+h] is the controller's output after its
+    /// previous step. Used to compare with system-level engines call for call.
+    Jacobi,
+}
+
+/// Where the controller takes η_d from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum ReferenceMode {
+    /// The master evaluates the path and sets the `eta_d*` inputs each step (held over the step).
+    #[default]
+    Inputs,
+    /// The controller's built-in scenario path (`reference = 1`), as a system structure file uses it.
+    BuiltIn,
+}
+
+#[derive(Clone, Debug)]
+pub struct RunSpec {
+    pub case: String,
+    pub controller: String,
+    pub kappa_r: f64,
+    pub faults: Vec<Fault>,
+    pub duration: f64,
+    pub step: f64,
+    pub plant: PlantConfig,
+    pub coupling: Coupling,
+    pub reference: ReferenceMode,
+}
+
+pub struct RunResult {
+    pub spec: RunSpec,
+    pub samples: Vec<Sample>,
+    pub wall_time_s: f64,
+    pub log: Vec<LogRecord>,
+}
+
+/// Value references of the controller's variables, looked up by name once.
+struct Ports {
+    eta: Vec<u32>,
+    nu: Vec<u32>,
+    eta_d: Vec<u32>,
+    health: Vec<u32>,
+    f_th: Vec<u32>,
+    tau: Vec<u32>,
+    theta_hat: Vec<u32>,
+    region_f: u32,
+    inside: u32,
+    kappa_r: u32,
+    reference: u32,
+}
+
+impl Ports {
+    fn new(fmu: &Fmu) -> Result<Self> {
+        let md = &fmu.description;
+        let real = VariableType::Real;
+        let mut eta_d = md.array("eta_d", 6, real)?;
+        eta_d.extend(md.array("eta_d_dot", 6, real)?);
+        eta_d.extend(md.array("eta_d_ddot", 6, real)?);
+        Ok(Self {
+            eta: md.array("eta", 6, real)?,
+            nu: md.array("nu", 6, real)?,
+            eta_d,
+            health: md.array("thruster_health", 8, real)?,
+            f_th: md.array("F_th", 8, real)?,
+            tau: md.array("tau", 6, real)?,
+            theta_hat: md.array("theta_hat", 8, real)?,
+            region_f: md.scalar("region_f", real)?,
+            inside: md.scalar("inside_region", VariableType::Boolean)?,
+            kappa_r: md.scalar("kappa_r", real)?,
+            reference: md.scalar("reference", VariableType::Integer)?,
+        })
+    }
+}
+
+struct Controller {
+    slave: Slave,
+    ports: Ports,
+    path: ScenarioPath,
+    reference: ReferenceMode,
+}
+
+/// The controller's outputs read at one point.
+#[derive(Clone)]
+struct Command {
+    f_th: [f64; 8],
+    tau: [f64; 6],
+    theta_hat: [f64; 8],
+    region_f: f64,
+    inside: bool,
+}
+
+impl Controller {
+    fn set_inputs(&mut self, t: f64, plant: &RapierPlant, health: &Thrust) -> Result<[f64; 6]> {
+        let (eta_d, eta_d_dot, eta_d_ddot) = self.path.at(t);
+        self.slave.set_real(&self.ports.eta, plant.eta().as_slice())?;
+        self.slave.set_real(&self.ports.nu, plant.nu().as_slice())?;
+        self.slave.set_real(&self.ports.health, health.as_slice())?;
+        if self.reference == ReferenceMode::Inputs {
+            let mut r = [0.0; 18];
+            r[..6].copy_from_slice(eta_d.as_slice());
+            r[6..12].copy_from_slice(eta_d_dot.as_slice());
+            r[12..].copy_from_slice(eta_d_ddot.as_slice());
+            self.slave.set_real(&self.ports.eta_d, &r)?;
+        }
+        Ok(eta_d.into())
+    }
+
+    fn read(&mut self) -> Result<Command> {
+        let mut c = Command { f_th: [0.0; 8], tau: [0.0; 6], theta_hat: [0.0; 8], region_f: 0.0, inside: false };
+        self.slave.get_real(&self.ports.f_th, &mut c.f_th)?;
+        self.slave.get_real(&self.ports.tau, &mut c.tau)?;
+        self.slave.get_real(&self.ports.theta_hat, &mut c.theta_hat)?;
+        let mut f = [0.0];
+        self.slave.get_real(&[self.ports.region_f], &mut f)?;
+        c.region_f = f[0];
+        c.inside = self.slave.get_boolean(self.ports.inside)?;
+        Ok(c)
+    }
+}
+
+fn sample(t: f64, plant: &RapierPlant, eta_d: [f64; 6], c: &Command, health: &Thrust) -> Sample {
+    Sample {
+        t,
+        eta: plant.eta().into(),
+        nu: plant.nu().into(),
+        eta_d,
+        f_th: c.f_th,
+        tau: c.tau,
+        region_f: c.region_f,
+        inside: c.inside,
+        theta_hat: c.theta_hat,
+        health: (*health).into(),
+    }
+}
+
+/// Runs one case; `progress(k, n)` is called every few hundred steps.
+pub fn run(fmu: Arc<Fmu>, spec: &RunSpec, mut progress: impl FnMut(usize, usize)) -> Result<RunResult> {
+    let started = Instant::now();
+    let ports = Ports::new(&fmu)?;
+    let label = format!("{}_{}", spec.case, spec.controller);
+    let slave = Slave::instantiate(fmu, &label)?;
+    let mut ctrl = Controller { slave, ports, path: ScenarioPath::default(), reference: spec.reference };
+    let mut plant = RapierPlant::new(spec.plant.clone()).context("plant configuration")?;
+    let steps = (spec.duration / spec.step).round() as usize;
+    let time = |k: usize| k as f64 * spec.step;
+
+    ctrl.slave.setup_experiment(0.0, Some(spec.duration))?;
+    ctrl.slave.enter_initialization_mode()?;
+    ctrl.slave.set_real(&[ctrl.ports.kappa_r], &[spec.kappa_r])?;
+    let reference = (spec.reference == ReferenceMode::BuiltIn) as i32;
+    ctrl.slave.set_integer(&[ctrl.ports.reference], &[reference])?;
+    let health0 = health_at(&spec.faults, 0.0);
+    ctrl.set_inputs(0.0, &plant, &health0)?;
+    ctrl.slave.exit_initialization_mode()?;
+
+    let mut samples = Vec::with_capacity(steps + 1);
+    let mut applied = ctrl.read()?; // Jacobi: the command exchanged after initialization.
+    for k in 0..=steps {
+        let t = time(k);
+        let health = health_at(&spec.faults, t);
+        let eta_d = ctrl.set_inputs(t, &plant, &health)?;
+        let command = match spec.coupling {
+            Coupling::Sequential => ctrl.read()?,
+            // The outputs read after the previous step (inputs set since are seen next step).
+            Coupling::Jacobi => applied.clone(),
+        };
+        samples.push(sample(t, &plant, eta_d, &command, &health));
+        if k == steps {
+            break;
+        }
+        plant.set_health(&health);
+        plant.set_thrust_command(&Thrust::from(command.f_th));
+        plant.step(spec.step);
+        ctrl.slave.do_step(t, spec.step)?;
+        if spec.coupling == Coupling::Jacobi {
+            applied = ctrl.read()?;
+        }
+        if k % 500 == 0 {
+            progress(k, steps);
+        }
+    }
+    progress(steps, steps);
+    ctrl.slave.terminate()?;
+    let log = ctrl.slave.take_log();
+    Ok(RunResult { spec: spec.clone(), samples, wall_time_s: started.elapsed().as_secs_f64(), log })
+}

@@ -1,0 +1,59 @@
+//! The paper's closed loop through the real controller FMU (built by `cargo xtask fmu`) and the
+//! rapier plant: the properties the paper claims for its two cases.
+
+use scenario::cases::health_at;
+use sim::experiment::{run_all, ScenarioFile};
+use sim::master::RunResult;
+use std::path::PathBuf;
+
+fn fmu() -> PathBuf {
+    let p = std::env::var_os("ODIN_CONTROLLER_FMU")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../target/fmu/OdinRegionController.fmu")));
+    assert!(p.exists(), "{} is missing: run `cargo xtask fmu` first", p.display());
+    p
+}
+
+fn runs() -> Vec<RunResult> {
+    let specs = ScenarioFile::default().runs().unwrap();
+    run_all(&fmu(), &specs, false).unwrap()
+}
+
+#[test]
+fn paper_cases_hold_through_the_fmu() {
+    let results = runs();
+    assert_eq!(results.len(), 4);
+    for r in &results {
+        let late = r.samples.iter().filter(|s| s.t >= 60.0);
+        let name = format!("{}_{}", r.spec.case, r.spec.controller);
+        assert_eq!(r.samples.len(), 30_001, "{name}: one sample per 0.01 s over 300 s");
+        match r.spec.controller.as_str() {
+            "region" => {
+                for s in late {
+                    // Inside the region (f ≤ 0), recomputed from the recorded pose and path.
+                    let f: f64 = s.eta.iter().zip(&s.eta_d).map(|(a, b)| (a - b).powi(2)).sum::<f64>() - 0.25f64.powi(2);
+                    assert!(f <= 1e-12, "{name}: outside the region at t = {} (f = {f})", s.t);
+                    assert!(s.inside);
+                }
+            }
+            _ => {
+                for s in late {
+                    assert!(s.error() < 0.06, "{name}: ||eta - eta_d|| = {} at t = {}", s.error(), s.t);
+                }
+            }
+        }
+        for s in &r.samples {
+            let h = health_at(&r.spec.faults, s.t);
+            for i in 0..8 {
+                if h[i] == 0.0 {
+                    assert_eq!(s.f_th[i], 0.0, "{name}: failed thruster {} commanded at t = {}", i + 1, s.t);
+                }
+            }
+        }
+        if r.spec.case == "fault" {
+            let after = r.samples.iter().filter(|s| s.t >= 120.0).count();
+            assert!(after > 18_000 && r.samples.iter().filter(|s| s.t >= 120.0).all(|s| s.f_th[0] == 0.0 && s.f_th[4] == 0.0));
+            assert!(r.samples.iter().any(|s| s.t < 120.0 && s.f_th[0] != 0.0), "thruster 1 works before the fault");
+        }
+    }
+}
