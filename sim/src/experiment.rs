@@ -62,8 +62,13 @@ impl ScenarioFile {
         self.faults.iter().map(|f| f.parse::<Fault>().map_err(anyhow::Error::msg)).collect()
     }
 
-    /// The four runs of the paper.
+    /// The four runs of the paper, with the master's default call order and reference.
     pub fn runs(&self) -> Result<Vec<RunSpec>> {
+        self.runs_with(Coupling::Sequential, ReferenceMode::Inputs)
+    }
+
+    /// The four runs with a chosen call order and reference source (to compare with engines).
+    pub fn runs_with(&self, coupling: Coupling, reference: ReferenceMode) -> Result<Vec<RunSpec>> {
         if !(self.step > 0.0 && self.step.is_finite() && self.duration > 0.0 && self.duration.is_finite()) {
             bail!("duration and step must be positive (got {} and {})", self.duration, self.step);
         }
@@ -87,8 +92,8 @@ impl ScenarioFile {
                     duration: self.duration,
                     step: self.step,
                     plant: plant.clone(),
-                    coupling: Coupling::Sequential,
-                    reference: ReferenceMode::Inputs,
+                    coupling,
+                    reference,
                 });
             }
         }

@@ -11,7 +11,7 @@ use std::time::Instant;
 use vehicle::Thrust;
 
 /// Order of the calls in one communication step.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, clap::ValueEnum)]
 pub enum Coupling {
     /// Plant state at t → controller inputs → controller outputs at t (direct feedthrough) →
     /// plant and controller step. No delay: what a feedthrough-aware master does.
@@ -24,7 +24,7 @@ pub enum Coupling {
 }
 
 /// Where the controller takes η_d from.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, clap::ValueEnum)]
 pub enum ReferenceMode {
     /// The master evaluates the path and sets the `eta_d*` inputs each step (held over the step).
     #[default]

@@ -5,6 +5,7 @@ use anyhow::{Context, Result};
 use clap::{Args, Parser, Subcommand};
 use scenario::Fault;
 use sim::experiment::{run_all, table1, write_outputs, ScenarioFile};
+use sim::master::{Coupling, ReferenceMode};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -54,6 +55,12 @@ struct RunArgs {
     /// No progress bars.
     #[arg(long)]
     quiet: bool,
+    /// Order of calls per step: sequential (feedthrough-aware, the default) or jacobi (libcosim's).
+    #[arg(long, value_enum, default_value_t = Coupling::Sequential)]
+    coupling: Coupling,
+    /// Reference: the master sets the eta_d inputs (inputs), or the FMU's built-in path (built-in).
+    #[arg(long, value_enum, default_value_t = ReferenceMode::Inputs)]
+    reference: ReferenceMode,
 }
 
 /// The render subcommand's arguments, parsed on their own for the main job's default images.
@@ -87,7 +94,7 @@ fn run(args: &RunArgs) -> Result<ExitCode> {
     if !args.fmu.exists() {
         anyhow::bail!("{} not found: build it with `cargo xtask fmu` (or run the main job with `cargo xtask paper`)", args.fmu.display());
     }
-    let specs = scenario.runs()?;
+    let specs = scenario.runs_with(args.coupling, args.reference)?;
     let results = run_all(&args.fmu, &specs, !args.quiet)?;
     let summaries = write_outputs(&args.out, &results)?;
     for r in &results {
