@@ -1,0 +1,9 @@
+#!/usr/bin/env bash
+# The main job: the paper's experiment end to end with scenario.md's defaults. Builds the FMUs
+# (release), runs both cases x region and conventional control through the controller FMU,
+# writes out/*.csv, out/summary.json, out/*.png and prints Table 1. Extra arguments go to
+# odin-sim (see `odin-sim --help`).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+cargo xtask fmu
+cargo run --release --quiet -p sim --bin odin-sim -- "$@"
