@@ -32,6 +32,8 @@ pub struct ScenarioFile {
     pub thruster_time_constant: f64,
     /// Ocean current in the earth frame (m/s).
     pub current: [f64; 3],
+    /// Multiplies the controller's default L_d = diag(θ̂(0))² (the paper gives no L_d).
+    pub l_d_scale: f64,
 }
 
 impl Default for ScenarioFile {
@@ -46,6 +48,7 @@ impl Default for ScenarioFile {
             f_max: PlantConfig::default().f_max,
             thruster_time_constant: 0.0,
             current: [0.0; 3],
+            l_d_scale: 1.0,
         }
     }
 }
@@ -69,6 +72,9 @@ impl ScenarioFile {
 
     /// The four runs with a chosen call order and reference source (to compare with engines).
     pub fn runs_with(&self, coupling: Coupling, reference: ReferenceMode) -> Result<Vec<RunSpec>> {
+        if !(self.l_d_scale > 0.0 && self.l_d_scale.is_finite()) {
+            bail!("l_d_scale must be positive, got {}", self.l_d_scale);
+        }
         if !(self.step > 0.0 && self.step.is_finite() && self.duration > 0.0 && self.duration.is_finite()) {
             bail!("duration and step must be positive (got {} and {})", self.duration, self.step);
         }
@@ -94,6 +100,7 @@ impl ScenarioFile {
                     plant: plant.clone(),
                     coupling,
                     reference,
+                    l_d_scale: self.l_d_scale,
                 });
             }
         }

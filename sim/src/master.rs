@@ -44,6 +44,8 @@ pub struct RunSpec {
     pub plant: PlantConfig,
     pub coupling: Coupling,
     pub reference: ReferenceMode,
+    /// Multiplies the FMU's default adaptation gain L_d (the paper gives no L_d).
+    pub l_d_scale: f64,
 }
 
 pub struct RunResult {
@@ -66,6 +68,7 @@ struct Ports {
     inside: u32,
     kappa_r: u32,
     reference: u32,
+    l_d: Vec<u32>,
 }
 
 impl Ports {
@@ -87,6 +90,7 @@ impl Ports {
             inside: md.scalar("inside_region", VariableType::Boolean)?,
             kappa_r: md.scalar("kappa_r", real)?,
             reference: md.scalar("reference", VariableType::Integer)?,
+            l_d: md.array("L_d", 8, real)?,
         })
     }
 }
@@ -166,6 +170,12 @@ pub fn run(fmu: Arc<Fmu>, spec: &RunSpec, mut progress: impl FnMut(usize, usize)
     ctrl.slave.setup_experiment(0.0, Some(spec.duration))?;
     ctrl.slave.enter_initialization_mode()?;
     ctrl.slave.set_real(&[ctrl.ports.kappa_r], &[spec.kappa_r])?;
+    if spec.l_d_scale != 1.0 {
+        let mut l_d = [0.0; 8];
+        ctrl.slave.get_real(&ctrl.ports.l_d, &mut l_d)?;
+        let scaled: Vec<f64> = l_d.iter().map(|l| l * spec.l_d_scale).collect();
+        ctrl.slave.set_real(&ctrl.ports.l_d, &scaled)?;
+    }
     let reference = (spec.reference == ReferenceMode::BuiltIn) as i32;
     ctrl.slave.set_integer(&[ctrl.ports.reference], &[reference])?;
     let health0 = health_at(&spec.faults, 0.0);

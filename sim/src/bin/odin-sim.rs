@@ -43,6 +43,9 @@ struct RunArgs {
     /// kappa_r of region control.
     #[arg(long)]
     kappa_r: Option<f64>,
+    /// Multiply the controller's default adaptation gain L_d = diag(θ̂(0))².
+    #[arg(long)]
+    l_d_scale: Option<f64>,
     /// Output folder.
     #[arg(long, default_value = "out")]
     out: PathBuf,
@@ -84,6 +87,9 @@ fn run(args: &RunArgs) -> Result<ExitCode> {
     }
     if let Some(s) = args.step {
         scenario.step = s;
+    }
+    if let Some(l) = args.l_d_scale {
+        scenario.l_d_scale = l;
     }
     if let Some(k) = args.kappa_r {
         scenario.kappa_region = k;
