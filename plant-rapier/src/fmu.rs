@@ -262,6 +262,7 @@ impl Model for PlantModel {
 
     fn deserialize(bytes: &[u8]) -> ModelResult<Self> {
         let bad = || ModelError::error("OdinPlant: serialized state has the wrong length");
+        #[allow(clippy::manual_is_multiple_of)] // is_multiple_of is newer than rust-version 1.80
         if bytes.len() % 8 != 0 {
             return Err(bad());
         }
@@ -278,10 +279,13 @@ impl Model for PlantModel {
         k += N_THRUSTERS;
         let current = Vec3::new(n[k], n[k + 1], n[k + 2]);
         k += 3;
-        let plant = match (n[k], n.len() == head + SNAPSHOT_LEN) {
-            (f, false) if f == 0.0 => None,
-            (f, true) if f == 1.0 => Some(RapierPlant::from_snapshot(config, &n[k + 1..]).map_err(plant_error)?),
-            _ => return Err(bad()),
+        let has_plant = n.len() == head + SNAPSHOT_LEN;
+        let plant = if n[k] == 0.0 && !has_plant {
+            None
+        } else if n[k] == 1.0 && has_plant {
+            Some(RapierPlant::from_snapshot(config, &n[k + 1..]).map_err(plant_error)?)
+        } else {
+            return Err(bad());
         };
         Ok(Self { config, command, health, current, plant })
     }
