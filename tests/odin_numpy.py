@@ -49,13 +49,19 @@ def jacobian(eta):
     return j
 
 
-def model_terms(theta, eta, nu, nu_r, nu_r_dot):
-    """M(θ) ν̇_r + C(ν; θ) ν_r + D(ν; θ) ν_r + g(η; θ), straight from Fossen's matrices."""
+def mass_matrix(theta):
+    """M = M_RB + M_A with r_G = (0, 0, z_G): θ₁ = m + X_u̇, θ₂ = m z_G, θ₃ = I."""
     m = np.zeros((6, 6))
     m[:3, :3] = theta[0] * np.eye(3)
     m[:3, 3:] = -theta[1] * skew(np.array([0.0, 0.0, 1.0]))
     m[3:, :3] = theta[1] * skew(np.array([0.0, 0.0, 1.0]))
     m[3:, 3:] = theta[2] * np.eye(3)
+    return m
+
+
+def model_terms(theta, eta, nu, nu_r, nu_r_dot):
+    """M(θ) ν̇_r + C(ν; θ) ν_r + D(ν; θ) ν_r + g(η; θ), straight from Fossen's matrices."""
+    m = mass_matrix(theta)
     a1 = m[:3, :3] @ nu[:3] + m[:3, 3:] @ nu[3:]
     a2 = m[3:, :3] @ nu[:3] + m[3:, 3:] @ nu[3:]
     c = np.zeros((6, 6))
@@ -69,6 +75,12 @@ def model_terms(theta, eta, nu, nu_r, nu_r_dot):
         theta[7] * np.cos(th) * np.sin(phi), theta[7] * np.sin(th), 0.0,
     ])
     return m @ nu_r_dot + c @ nu_r + d @ nu_r + g
+
+
+def rates(eta, nu, tau):
+    """(η̇, ν̇) of (A.1) for ODIN's true parameters: M ν̇ = τ − C(ν)ν − D(ν)ν − g(η)."""
+    rest = model_terms(THETA, eta, nu, nu, np.zeros(6))
+    return jacobian(eta) @ nu, np.linalg.solve(mass_matrix(THETA), tau - rest)
 
 
 def regressor(eta, nu, nu_r, nu_r_dot):

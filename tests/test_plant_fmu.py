@@ -16,75 +16,17 @@ import pytest
 from fmpy import read_model_description, simulate_fmu
 from fmpy.validation import validate_fmu
 
+import odin_numpy as ref
+
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 FMU = ROOT / "target" / "fmu" / "OdinPlant.fmu"
 
-# The appendix of Ismail et al. (2014) and scenario.md, written out independently of the Rust code.
-R_ODIN, MASS, Z_G, RHO_V, RHO, G = 0.31, 125.0, 0.05, 965.0, 1000.0, 9.81
-D_T1, D_R1, D_R2 = -248.0, -280.0, -230.0
-R_V, R_H = 0.381, 0.508
-X_UDOT = 2.0 / 3.0 * np.pi * RHO * R_ODIN**3
-INERTIA = 8.0 / 15.0 * np.pi * RHO_V * R_ODIN**5
-WEIGHT = MASS * G
-BUOYANCY = RHO * G * 4.0 / 3.0 * np.pi * R_ODIN**3
-_s = np.sin(np.pi / 4)
-E = np.array([
-    [_s, -_s, -_s, _s, 0, 0, 0, 0],
-    [_s, _s, -_s, -_s, 0, 0, 0, 0],
-    [0, 0, 0, 0, -1, -1, -1, -1],
-    [0, 0, 0, 0, R_V * _s, R_V * _s, -R_V * _s, -R_V * _s],
-    [0, 0, 0, 0, R_V * _s, -R_V * _s, -R_V * _s, R_V * _s],
-    [R_H, -R_H, R_H, -R_H, 0, 0, 0, 0],
-])
+# ODIN's model (A.1), written from the paper's appendix independently of the Rust code.
+E = ref.E
+rates = ref.rates
 ETA0 = np.array([1.5, 0.0, -1.2, 0.0, 0.0, 0.0])
 DT = 0.01
 DURATION = 60.0
-
-
-def skew(a):
-    return np.array([[0, -a[2], a[1]], [a[2], 0, -a[0]], [-a[1], a[0], 0]])
-
-
-R_G = np.array([0.0, 0.0, Z_G])
-M = np.block([
-    [(MASS + X_UDOT) * np.eye(3), -MASS * skew(R_G)],
-    [MASS * skew(R_G), INERTIA * np.eye(3)],
-])
-M_INV = np.linalg.inv(M)
-
-
-def coriolis(nu):
-    """Fossen's skew-symmetric C(nu) from M (rigid body plus added mass)."""
-    a1 = M[:3, :3] @ nu[:3] + M[:3, 3:] @ nu[3:]
-    a2 = M[3:, :3] @ nu[:3] + M[3:, 3:] @ nu[3:]
-    c = np.zeros((6, 6))
-    c[:3, 3:] = -skew(a1)
-    c[3:, :3] = -skew(a1)
-    c[3:, 3:] = -skew(a2)
-    return c
-
-
-def rates(eta, nu, tau):
-    phi, th, psi = eta[3:]
-    cf, sf, ct, st, cp, sp = np.cos(phi), np.sin(phi), np.cos(th), np.sin(th), np.cos(psi), np.sin(psi)
-    rot = np.array([
-        [cp * ct, -sp * cf + cp * st * sf, sp * sf + cp * cf * st],
-        [sp * ct, cp * cf + sf * st * sp, -cp * sf + st * sp * cf],
-        [-st, ct * sf, ct * cf],
-    ])
-    t = np.array([[1, sf * st / ct, cf * st / ct], [0, cf, -sf], [0, sf / ct, cf / ct]])
-    d = -np.concatenate([D_T1 * np.abs(nu[:3]), D_R1 * np.abs(nu[3:]) + D_R2]) * nu
-    g = np.array([
-        (WEIGHT - BUOYANCY) * st,
-        -(WEIGHT - BUOYANCY) * ct * sf,
-        -(WEIGHT - BUOYANCY) * ct * cf,
-        Z_G * WEIGHT * ct * sf,
-        Z_G * WEIGHT * st,
-        0.0,
-    ])
-    eta_dot = np.concatenate([rot @ nu[:3], t @ nu[3:]])
-    nu_dot = M_INV @ (tau - coriolis(nu) @ nu - d - g)
-    return eta_dot, nu_dot
 
 
 def rk4(eta, nu, tau, h):
