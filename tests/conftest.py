@@ -1,0 +1,62 @@
+"""Shared fixtures: where the repository, the built FMUs and fmpy's official FMI headers are.
+
+The FMUs are built by `cargo xtask fmu`; a test that needs one fails (does not skip) with
+that instruction when it is missing, so a forgotten build cannot pass silently.
+"""
+import pathlib
+
+import fmpy
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+FMU_DIR = ROOT / "target" / "fmu"
+FMU_NAMES = ("Dahlquist", "OdinRegionController", "OdinPlant")
+
+
+def _require(path: pathlib.Path) -> pathlib.Path:
+    if not path.exists():
+        pytest.fail(f"{path} is missing: run `cargo xtask fmu` first", pytrace=False)
+    return path
+
+
+@pytest.fixture(scope="session")
+def repo_root() -> pathlib.Path:
+    return ROOT
+
+
+@pytest.fixture(scope="session")
+def fmu_dir() -> pathlib.Path:
+    return _require(FMU_DIR)
+
+
+@pytest.fixture(scope="session")
+def dahlquist_fmu(fmu_dir) -> pathlib.Path:
+    return _require(fmu_dir / "Dahlquist.fmu")
+
+
+@pytest.fixture(scope="session")
+def controller_fmu(fmu_dir) -> pathlib.Path:
+    return _require(fmu_dir / "OdinRegionController.fmu")
+
+
+@pytest.fixture(scope="session")
+def plant_fmu(fmu_dir) -> pathlib.Path:
+    return _require(fmu_dir / "OdinPlant.fmu")
+
+
+@pytest.fixture(scope="session")
+def fmu_paths(fmu_dir) -> list[pathlib.Path]:
+    """Every FMU `cargo xtask fmu` wrote (at least Dahlquist)."""
+    _require(fmu_dir / "Dahlquist.fmu")
+    return sorted(fmu_dir / f"{n}.fmu" for n in FMU_NAMES if (fmu_dir / f"{n}.fmu").exists())
+
+
+@pytest.fixture(scope="session")
+def include_dir(fmu_dir) -> pathlib.Path:
+    return _require(fmu_dir / "include")
+
+
+@pytest.fixture(scope="session")
+def fmi_c_code() -> pathlib.Path:
+    """fmpy's copy of the official FMI headers (fmi2Functions.h 2.0.1)."""
+    return pathlib.Path(fmpy.__file__).parent / "c-code"
