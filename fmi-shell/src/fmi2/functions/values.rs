@@ -64,6 +64,7 @@ fn check_range(v: &Variable, x: f64) -> CallResult {
     Ok(())
 }
 
+#[allow(clippy::too_many_arguments)]
 unsafe fn get_values<M: Model, T: Copy, C>(
     c: fmi2Component,
     function: &str,
@@ -88,6 +89,7 @@ unsafe fn get_values<M: Model, T: Copy, C>(
     })
 }
 
+#[allow(clippy::too_many_arguments)]
 unsafe fn set_values<M: Model, T: Copy, C: Copy>(
     c: fmi2Component,
     function: &str,
