@@ -10,10 +10,11 @@ What is exact and what is not (docs/cosim.md has the numbers):
 - same calls with the same doubles give the same bits: libcosim == fmpy (jacobi, nanosecond clock)
   and Rust jacobi == fmpy (jacobi, float clock), every sample of eta, nu, F_th, theta_hat;
 - libcosim keeps time in integer nanoseconds and hands doStep h = t_{k+1} - t_k, which is 0.01 only
-  to within ~5e-14; OdinPlant cuts a step into ceil(h / 0.0025) rapier sub-steps, so on 11 152 of
-  the 30 000 steps it takes 5 sub-steps instead of 4. That, and not the order of calls, is what
-  separates libcosim from the Rust master (measured 7.7e-3 m over 300 s); the test of the 1e-6
-  requirement xfails with the measured number while the plant has that sensitivity.
+  to within ~5e-14. Both FMUs cut a step into ceil(h / max_substep) sub-steps, so on 11 152 of the
+  30 000 steps the plant takes 5 rapier sub-steps instead of 4 and the controller 2 theta_hat
+  sub-steps instead of 1. That, and not the order of calls, separates libcosim from the Rust master
+  (measured 7.7e-3 m over 300 s with region control, 1.2e-5 m conventional); the test of the 1e-6
+  requirement xfails with the measured number while the FMUs have that sensitivity.
 """
 import importlib.util
 import pathlib
@@ -165,37 +166,28 @@ def test_controller_time_rounding_alone_is_harmless(controller_fmu, plant_fmu, f
     assert d < 1e-9, d
 
 
-def plant_substep_sensitivity(plant_fmu):
-    """|eta| difference after one plant doStep of 0.01 and of 0.01 + 2 ulp, from the same state with
-    the same thrust: ~1e-18 for a plant that is continuous in h, ~1e-9 when the jump from 4 to 5
-    rapier sub-steps makes a different integration."""
-    out = []
-    for h in (0.01, 0.010000000000000002):
-        fmu = lockstep.Fmu(plant_fmu, "probe")
-        try:
-            s = fmu.slave
-            s.setupExperiment(startTime=0.0)
-            s.enterInitializationMode()
-            s.exitInitializationMode()
-            s.setReal(fmu.refs(lockstep.names("F_th", 8)), [2.0, -1.0, 0.5, 1.5, 3.0, -2.0, 1.0, 0.5])
-            s.doStep(currentCommunicationPoint=0.0, communicationStepSize=h)
-            out.append(np.array(s.getReal(fmu.refs(lockstep.names("eta", 6), lockstep.names("nu", 6)))))
-        finally:
-            fmu.close()
-    return float(np.abs(out[0] - out[1]).max())
-
-
 @pytest.mark.parametrize("run", IDS)
-def test_libcosim_matches_rust_master(run, lc_runs, rust_jacobi, plant_fmu):
+def test_libcosim_matches_rust_master(run, lc_runs, rust_jacobi, fmpy_jacobi, controller_fmu, plant_fmu):
     """The issue's requirement: libcosim and the master with the same step and the same order of
-    calls agree on eta within 1e-6 over the whole 300 s."""
-    d = np.abs(lc_block(lc_runs[run], "plant", "eta", 6) - block(rust_jacobi[run], "eta", 6)).max()
+    calls agree on eta within 1e-6 over the whole 300 s.
+
+    Both FMUs cut a step into ceil(h / max_substep) sub-steps (plant-rapier/src/plant.rs,
+    controller-fmu/src/controller.rs), so libcosim's h = 0.01 + ~1 ulp takes 5 rapier sub-steps
+    instead of 4 and 2 theta_hat sub-steps instead of 1 on about a third of the steps. With both
+    ceil()s made tolerant to rounding (tried on a copy: docs/cosim.md) the gap is 4.8e-13 m. Until
+    then this xfails, but only when the gap is shown to come from h alone: libcosim is fmpy with
+    libcosim's (t, h) bit for bit, and libcosim's t with h = 0.01 stays within 1e-9 of the master."""
+    c, k, kappa = RUNS[IDS.index(run)]
+    lc = lc_block(lc_runs[run], "plant", "eta", 6)
+    d = np.abs(lc - block(rust_jacobi[run], "eta", 6)).max()
     if d > REQUIRED:
-        jump = plant_substep_sensitivity(plant_fmu)
-        if jump > 1e-12:
-            pytest.xfail(f"max |d eta| = {d:.3g} m: OdinPlant's ceil(h / 0.0025) sub-step count jumps "
-                         f"with libcosim's ulp-level step jitter (one 2-ulp-longer step moves the state "
-                         f"by {jump:.2g}); fix in plant-rapier, see docs/cosim.md")
+        same_calls = np.array_equal(lc, block(fmpy_jacobi["ns", run], "eta", 6))
+        rows, _ = lockstep.run(plant_fmu, controller_fmu, c, kappa, DURATION, "jacobi", "built-in", "ns-times")
+        t_only = np.abs(block(fmpy_table(rows), "eta", 6) - block(rust_jacobi[run], "eta", 6)).max()
+        if same_calls and t_only < 1e-9:
+            pytest.xfail(f"max |d eta| = {d:.3g} m, all of it from libcosim's ulp-level step sizes "
+                         f"(its times alone: {t_only:.2g} m): the FMUs' ceil(h / max_substep) sub-step "
+                         f"counts jump; see docs/cosim.md")
     assert d <= REQUIRED, f"{run}: max |d eta| = {d:.3g} m"
 
 
