@@ -51,12 +51,12 @@ impl OdinParams {
 
     /// Translational added mass of a sphere, X_u̇ = Y_v̇ = Z_ẇ = (2/3)πρr³ (kg).
     pub fn added_mass(&self) -> f64 {
-        2.0 / 3.0 * PI * self.rho_water * self.radius.powi(3)
+        2.0 / 3.0 * PI * self.rho_water * cube(self.radius)
     }
 
     /// I_xx = I_yy = I_zz = (8/15)πρ_v r⁵ (kg m²): a homogeneous sphere of density ρ_v.
     pub fn inertia(&self) -> f64 {
-        8.0 / 15.0 * PI * self.rho_vehicle * self.radius.powi(5)
+        8.0 / 15.0 * PI * self.rho_vehicle * cube(self.radius) * self.radius * self.radius
     }
 
     /// Weight W = m g (N).
@@ -66,7 +66,7 @@ impl OdinParams {
 
     /// Buoyancy B = ρ g (4/3)π r³ (N).
     pub fn buoyancy(&self) -> f64 {
-        self.rho_water * self.gravity * 4.0 / 3.0 * PI * self.radius.powi(3)
+        self.rho_water * self.gravity * 4.0 / 3.0 * PI * cube(self.radius)
     }
 
     /// The true parameter vector of the adaptive law, in scenario.md's order:
@@ -87,6 +87,13 @@ impl OdinParams {
     /// Names of the entries of [`Self::theta`], for logs and files.
     pub const THETA_NAMES: [&'static str; 8] =
         ["m+X_udot", "m*z_G", "I", "|d_t1|", "|d_r1|", "|d_r2|", "W-B", "z_G*W"];
+}
+
+/// x³ by multiplication: `powi` may be evaluated differently by an optimised and a debug build
+/// (constant folding vs. the runtime routine), and the FMU's start values must not depend on the
+/// build profile (modelDescription.xml is compared byte for byte).
+fn cube(x: f64) -> f64 {
+    x * x * x
 }
 
 impl Default for OdinParams {
