@@ -27,8 +27,11 @@ def estimates():
         for bench_json in sorted(CRITERION.glob(f"{group}/*/new/benchmark.json")):
             full_id = json.loads(bench_json.read_text())["full_id"]
             est = json.loads((bench_json.parent / "estimates.json").read_text())
-            ci = est["mean"]["confidence_interval"]
-            out[full_id] = {"mean_ns": est["mean"]["point_estimate"], "lo_ns": ci["lower_bound"], "hi_ns": ci["upper_bound"],
+            # The slope of time against iteration count is what criterion prints for its linear
+            # sampling; the mean of per-sample averages when it sampled flat.
+            kind = "slope" if est.get("slope") else "mean"
+            ci = est[kind]["confidence_interval"]
+            out[full_id] = {"estimate": kind, "ns": est[kind]["point_estimate"], "lo_ns": ci["lower_bound"], "hi_ns": ci["upper_bound"],
                             "median_ns": est["median"]["point_estimate"]}
     return out
 
@@ -44,15 +47,15 @@ def main():
     est = estimates()
     if not est:
         sys.exit(f"no criterion results under {CRITERION}: run the benches first (see --help)")
-    base = est.get(BASELINE, {}).get("mean_ns")
-    print("| benchmark | mean (95 % CI) | median | × mat6·vec6 |")
+    base = est.get(BASELINE, {}).get("ns")
+    print("| benchmark | estimate (95 % CI) | median | × mat6·vec6 |")
     print("| --- | --- | --- | --- |")
     for name, e in est.items():
-        ratio = f"{e['mean_ns'] / base:.0f}" if base else "n/a"
-        print(f"| {name} | {fmt(e['mean_ns'])} ({fmt(e['lo_ns'])} – {fmt(e['hi_ns'])}) | {fmt(e['median_ns'])} | {ratio} |")
+        ratio = f"{e['ns'] / base:.0f}" if base else "n/a"
+        print(f"| {name} | {fmt(e['ns'])} {e['estimate']} ({fmt(e['lo_ns'])} – {fmt(e['hi_ns'])}) | {fmt(e['median_ns'])} | {ratio} |")
     ratios = {}
     if FMI in est and IN_PROCESS in est:
-        ratios["fmi_over_in_process"] = est[FMI]["mean_ns"] / est[IN_PROCESS]["mean_ns"]
+        ratios["fmi_over_in_process"] = est[FMI]["ns"] / est[IN_PROCESS]["ns"]
         print(f"\nFMI step / in-process step: {ratios['fmi_over_in_process']:.2f}")
     if args.json:
         args.json.write_text(json.dumps({"estimates": est, "ratios": ratios}, indent=2))

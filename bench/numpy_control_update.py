@@ -91,11 +91,12 @@ class Controller:
 
 
 def rust_estimate(group, name):
-    """Criterion's mean estimate (s) for a benchmark id, or None if that bench has not run."""
+    """Criterion's estimate (s) for a benchmark id (the slope it prints, else the mean), or None if
+    that bench has not run."""
     for bench_json in CRITERION.glob(f"{group}/*/new/benchmark.json"):
         if json.loads(bench_json.read_text()).get("function_id") == name:
             est = json.loads((bench_json.parent / "estimates.json").read_text())
-            return est["mean"]["point_estimate"] * 1e-9
+            return est["slope" if est.get("slope") else "mean"]["point_estimate"] * 1e-9
     return None
 
 
@@ -147,7 +148,7 @@ def main():
         print("no criterion estimate for control_update/outputs: run `cargo bench -p controller-fmu --bench control_update` for the Rust ratio")
     else:
         ratios |= {"numpy_over_rust": numpy_s / rust, "fmpy_over_rust": fmpy_s / rust}
-        print(f"Rust Controller::outputs (criterion mean): {rust * 1e9:.0f} ns")
+        print(f"Rust Controller::outputs (criterion estimate): {rust * 1e9:.0f} ns")
         print(f"numpy / Rust: {numpy_s / rust:.0f}x (target >= 50x: {'met' if numpy_s / rust >= 50 else 'NOT met'})")
         print(f"fmpy-through-FMU / Rust: {fmpy_s / rust:.0f}x")
     if args.json:
