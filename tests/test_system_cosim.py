@@ -25,7 +25,9 @@ import numpy as np
 import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
-ODIN_SIM = ROOT / "target" / "release" / "odin-sim"
+# The test command builds the workspace in the test profile; a release build is used if it is newer.
+_CANDIDATES = [ROOT / "target" / p / "odin-sim" for p in ("release", "debug")]
+ODIN_SIM = max((c for c in _CANDIDATES if c.exists()), key=lambda c: c.stat().st_mtime, default=_CANDIDATES[1])
 DURATION = 300.0
 N = round(DURATION / 0.01)
 RUNS = [("no_fault", "region", 0.25), ("no_fault", "conventional", 0.001),
@@ -73,7 +75,7 @@ def lc_block(r, sim, base, n):
 
 def odin_sim(out, *flags):
     if not ODIN_SIM.exists():
-        pytest.fail(f"{ODIN_SIM} is missing: run `cargo build --release -p sim`", pytrace=False)
+        pytest.fail(f"{ODIN_SIM} is missing: run `cargo build -p sim` (scripts/test.sh does)", pytrace=False)
     subprocess.run([str(ODIN_SIM), "--out", str(out), "--no-images", "--quiet", "--duration", str(DURATION), *flags],
                    check=True, cwd=ROOT, stdout=subprocess.DEVNULL)
     return {f"{c}_{k}": read_csv(out / f"{c}_{k}.csv") for c, k, _ in RUNS}

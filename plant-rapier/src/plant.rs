@@ -148,7 +148,10 @@ impl RapierPlant {
         if !dt.is_finite() {
             return Err(PlantError::NotFinite("dt"));
         }
-        let n = (dt / self.config.max_substep).ceil();
+        // A step an ulp longer than a multiple of max_substep (libcosim's nanosecond clock gives
+        // 0.010000000000000002) must not add a sub-step: relative slack of 1e-9.
+        let ratio = dt / self.config.max_substep;
+        let n = (ratio - 1e-9 * ratio.max(1.0)).ceil().max(1.0);
         if dt <= 0.0 || n > MAX_SUBSTEPS_PER_CALL {
             return Err(PlantError::OutOfRange {
                 what: "dt",
