@@ -16,9 +16,19 @@ fn type_name(t: VarType) -> &'static str {
     }
 }
 
+/// The variable with value reference `vr`, in O(1) when the table is dense (the value
+/// reference is its index, as in every model of this project), else by binary search (the
+/// table is sorted by value reference, a `Model` contract).
+pub(crate) fn find_variable(vars: &'static [Variable], vr: u32) -> Option<&'static Variable> {
+    match vars.get(vr as usize) {
+        Some(v) if v.value_reference == vr => Some(v),
+        _ => vars.binary_search_by_key(&vr, |v| v.value_reference).ok().map(|i| &vars[i]),
+    }
+}
+
 /// The variable with value reference `vr` and type `t`.
 pub(crate) fn lookup<M: Model>(vr: u32, t: VarType) -> CallResult<&'static Variable> {
-    match M::variables().iter().find(|v| v.value_reference == vr) {
+    match find_variable(M::variables(), vr) {
         None => Err(Refusal::error(format!("unknown value reference {vr}: no {} variable has it", type_name(t)))),
         Some(v) if v.var_type() != t => Err(Refusal::error(format!(
             "value reference {vr} ({}) is a {} variable, not {}",
@@ -104,14 +114,16 @@ unsafe fn set_values<M: Model, T: Copy, C: Copy>(
         inst.check_state(Call::Set)?;
         let vrs = read_slice(vr, nvr, "vr")?;
         let vals = read_slice(value, nvr, "value")?;
-        let mut checked = Vec::with_capacity(nvr);
+        // Two passes instead of a buffer of checked values: the hot path allocates nothing,
+        // and nothing is applied unless every element passed (a refused call changes nothing).
         for (&r, &x) in vrs.iter().zip(vals) {
             let v = lookup::<M>(r, t)?;
             may_set(v, inst.core.state)?;
-            checked.push((r, from_c(v, x)?));
+            from_c(v, x)?;
         }
-        for (applied, &(r, x)) in checked.iter().enumerate() {
-            set(&mut inst.core.model, r, x).map_err(|e| {
+        for (applied, (&r, &x)) in vrs.iter().zip(vals).enumerate() {
+            let v = lookup::<M>(r, t)?;
+            set(&mut inst.core.model, r, from_c(v, x)?).map_err(|e| {
                 let mut refusal = Refusal::from(e);
                 if applied > 0 {
                     refusal.message += &format!(" ({applied} of {nvr} values were applied before this one)");
@@ -198,4 +210,40 @@ pub unsafe fn get_string<M: Model>(c: fmi2Component, vr: *const fmi2ValueReferen
 /// As [`get_real`].
 pub unsafe fn set_string<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2String) -> fmi2Status {
     no_strings::<M>(c, "fmi2SetString", Call::Set, vr, nvr, value.is_null())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::find_variable;
+    use crate::{Causality, Start, Variability, Variable};
+
+    fn var(vr: u32) -> Variable {
+        Variable {
+            name: format!("x{vr}"),
+            value_reference: vr,
+            causality: Causality::Input,
+            variability: Variability::Continuous,
+            initial: None,
+            start: Start::Real(Some(0.0)),
+            unit: None,
+            min: None,
+            max: None,
+            description: String::new(),
+            feedthrough: false,
+        }
+    }
+
+    /// A sparse table takes the binary-search path; every vr in it is found, no other is.
+    #[test]
+    fn lookup_finds_exactly_the_table_in_dense_and_sparse_tables() {
+        let dense: &'static [Variable] = Box::leak((0..10).map(var).collect::<Vec<_>>().into_boxed_slice());
+        let sparse: &'static [Variable] = Box::leak([0, 3, 4, 9, 100, 4_000_000_000].map(var).to_vec().into_boxed_slice());
+        for table in [dense, sparse] {
+            let vrs: Vec<u32> = table.iter().map(|v| v.value_reference).collect();
+            for probe in (0..200).chain([3_999_999_999, 4_000_000_000, u32::MAX]) {
+                let found = find_variable(table, probe).map(|v| v.value_reference);
+                assert_eq!(found, vrs.contains(&probe).then_some(probe), "vr {probe}");
+            }
+        }
+    }
 }
