@@ -307,106 +307,114 @@
     <ScalarVariable name="theta_hat_start[8]" valueReference="80" description="Initial estimate of theta = [m+X_udot, m z_G, I, |d_t1|, |d_r1|, |d_r2|, W-B, z_G W]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" start="52.115625"/>
     </ScalarVariable>
-    <ScalarVariable name="F_th[1]" valueReference="81" description="Commanded thruster forces (thrusters 1-4 horizontal, 5-8 vertical)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="F_max" valueReference="81" description="Thruster limit |F_i| &lt;= F_max used by allocators 1-3 (the pseudoinverse, allocator 0, ignores it); the plant&apos;s default is the same 100 N" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" start="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_th[1]" valueReference="82" description="Commanded thruster forces (thrusters 1-4 horizontal, 5-8 vertical)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="F_th[2]" valueReference="82" description="Commanded thruster forces (thrusters 1-4 horizontal, 5-8 vertical)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="F_th[2]" valueReference="83" description="Commanded thruster forces (thrusters 1-4 horizontal, 5-8 vertical)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="F_th[3]" valueReference="83" description="Commanded thruster forces (thrusters 1-4 horizontal, 5-8 vertical)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="F_th[3]" valueReference="84" description="Commanded thruster forces (thrusters 1-4 horizontal, 5-8 vertical)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="F_th[4]" valueReference="84" description="Commanded thruster forces (thrusters 1-4 horizontal, 5-8 vertical)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="F_th[4]" valueReference="85" description="Commanded thruster forces (thrusters 1-4 horizontal, 5-8 vertical)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="F_th[5]" valueReference="85" description="Commanded thruster forces (thrusters 1-4 horizontal, 5-8 vertical)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="F_th[5]" valueReference="86" description="Commanded thruster forces (thrusters 1-4 horizontal, 5-8 vertical)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="F_th[6]" valueReference="86" description="Commanded thruster forces (thrusters 1-4 horizontal, 5-8 vertical)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="F_th[6]" valueReference="87" description="Commanded thruster forces (thrusters 1-4 horizontal, 5-8 vertical)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="F_th[7]" valueReference="87" description="Commanded thruster forces (thrusters 1-4 horizontal, 5-8 vertical)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="F_th[7]" valueReference="88" description="Commanded thruster forces (thrusters 1-4 horizontal, 5-8 vertical)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="F_th[8]" valueReference="88" description="Commanded thruster forces (thrusters 1-4 horizontal, 5-8 vertical)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="F_th[8]" valueReference="89" description="Commanded thruster forces (thrusters 1-4 horizontal, 5-8 vertical)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="tau[1]" valueReference="89" description="Generalized force demanded by the control law (21)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tau[1]" valueReference="90" description="Generalized force demanded by the control law (21)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="tau[2]" valueReference="90" description="Generalized force demanded by the control law (21)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tau[2]" valueReference="91" description="Generalized force demanded by the control law (21)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="tau[3]" valueReference="91" description="Generalized force demanded by the control law (21)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tau[3]" valueReference="92" description="Generalized force demanded by the control law (21)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="tau[4]" valueReference="92" description="Generalized force demanded by the control law (21)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tau[4]" valueReference="93" description="Generalized force demanded by the control law (21)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau[5]" valueReference="93" description="Generalized force demanded by the control law (21)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tau[5]" valueReference="94" description="Generalized force demanded by the control law (21)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau[6]" valueReference="94" description="Generalized force demanded by the control law (21)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tau[6]" valueReference="95" description="Generalized force demanded by the control law (21)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_alloc[1]" valueReference="95" description="Generalized force the allocation delivers, E diag(health) F_th" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tau_alloc[1]" valueReference="96" description="Generalized force the allocation delivers, E diag(health) F_th" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_alloc[2]" valueReference="96" description="Generalized force the allocation delivers, E diag(health) F_th" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tau_alloc[2]" valueReference="97" description="Generalized force the allocation delivers, E diag(health) F_th" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_alloc[3]" valueReference="97" description="Generalized force the allocation delivers, E diag(health) F_th" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tau_alloc[3]" valueReference="98" description="Generalized force the allocation delivers, E diag(health) F_th" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_alloc[4]" valueReference="98" description="Generalized force the allocation delivers, E diag(health) F_th" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tau_alloc[4]" valueReference="99" description="Generalized force the allocation delivers, E diag(health) F_th" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_alloc[5]" valueReference="99" description="Generalized force the allocation delivers, E diag(health) F_th" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tau_alloc[5]" valueReference="100" description="Generalized force the allocation delivers, E diag(health) F_th" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_alloc[6]" valueReference="100" description="Generalized force the allocation delivers, E diag(health) F_th" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tau_alloc[6]" valueReference="101" description="Generalized force the allocation delivers, E diag(health) F_th" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="region_f" valueReference="101" description="Region function f (&lt;= 0 inside the region)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="region_f" valueReference="102" description="Region function f (&lt;= 0 inside the region)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="theta_hat[1]" valueReference="102" description="Current parameter estimate theta_hat" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="theta_hat[1]" valueReference="103" description="Current parameter estimate theta_hat" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg"/>
     </ScalarVariable>
-    <ScalarVariable name="theta_hat[2]" valueReference="103" description="Current parameter estimate theta_hat" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="theta_hat[2]" valueReference="104" description="Current parameter estimate theta_hat" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg.m"/>
     </ScalarVariable>
-    <ScalarVariable name="theta_hat[3]" valueReference="104" description="Current parameter estimate theta_hat" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="theta_hat[3]" valueReference="105" description="Current parameter estimate theta_hat" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg.m2"/>
     </ScalarVariable>
-    <ScalarVariable name="theta_hat[4]" valueReference="105" description="Current parameter estimate theta_hat" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="theta_hat[4]" valueReference="106" description="Current parameter estimate theta_hat" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg/m"/>
     </ScalarVariable>
-    <ScalarVariable name="theta_hat[5]" valueReference="106" description="Current parameter estimate theta_hat" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="theta_hat[5]" valueReference="107" description="Current parameter estimate theta_hat" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg.m2"/>
     </ScalarVariable>
-    <ScalarVariable name="theta_hat[6]" valueReference="107" description="Current parameter estimate theta_hat" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="theta_hat[6]" valueReference="108" description="Current parameter estimate theta_hat" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg.m2/s"/>
     </ScalarVariable>
-    <ScalarVariable name="theta_hat[7]" valueReference="108" description="Current parameter estimate theta_hat" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="theta_hat[7]" valueReference="109" description="Current parameter estimate theta_hat" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="theta_hat[8]" valueReference="109" description="Current parameter estimate theta_hat" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="theta_hat[8]" valueReference="110" description="Current parameter estimate theta_hat" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="reference" valueReference="110" description="Source of the reference: 0 = the eta_d inputs, 1 = the scenario path built in" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="allocation_wrench_error" valueReference="111" description="Euclidean norm of tau_alloc - tau (N and N.m mixed): 0 when the allocation is exact" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="reference" valueReference="112" description="Source of the reference: 0 = the eta_d inputs, 1 = the scenario path built in" causality="parameter" variability="fixed" initial="exact">
       <Integer start="0" min="0" max="1"/>
     </ScalarVariable>
-    <ScalarVariable name="allocation_status" valueReference="111" description="0 ok, 2 healthy thrusters do not span 6 DOF (least-squares minimum-norm), 3 no healthy thruster" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="allocator" valueReference="113" description="Thrust allocation: 0 = weighted pseudoinverse (paper eq. 20), 1 = saturation-weighted (Remark 4), 2 = l-infinity minimax (Remark 2), 3 = box-constrained least squares |F_i| &lt;= F_max (docs/allocation.md)" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0" min="0" max="3"/>
+    </ScalarVariable>
+    <ScalarVariable name="allocation_status" valueReference="114" description="0 ok, 1 a thruster command at or beyond F_max (allocators 1-3), 2 healthy thrusters do not span 6 DOF (least squares), 3 no healthy thruster" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="inside_region" valueReference="112" description="True when region_f &lt;= 0" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="inside_region" valueReference="115" description="True when region_f &lt;= 0" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="82" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
       <Unknown index="83" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
       <Unknown index="84" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
       <Unknown index="85" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
@@ -435,11 +443,12 @@
       <Unknown index="108" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
       <Unknown index="109" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
       <Unknown index="110" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
+      <Unknown index="111" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
       <Unknown index="112" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
-      <Unknown index="113" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
+      <Unknown index="115" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
+      <Unknown index="116" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="82"/>
       <Unknown index="83"/>
       <Unknown index="84"/>
       <Unknown index="85"/>
@@ -468,8 +477,10 @@
       <Unknown index="108"/>
       <Unknown index="109"/>
       <Unknown index="110"/>
+      <Unknown index="111"/>
       <Unknown index="112"/>
-      <Unknown index="113"/>
+      <Unknown index="115"/>
+      <Unknown index="116"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,12 +1,25 @@
-//! Fault-tolerant thrust allocation, eq. (20): the weighted pseudoinverse of E.
+//! Thrust allocation: τ → F_th for E_h = E diag(h), behind one trait.
 //!
-//! Health hᵢ ∈ [0, 1] is each thruster's efficiency: the thruster delivers hᵢ Fᵢ, so the allocation
-//! inverts E_h = E diag(h). A failed thruster (hᵢ = 0) has a zero column and, with W⁻¹ = 0 on it,
-//! gets exactly 0 N. While the healthy columns span 6 DOF the pseudoinverse is the paper's
-//! W⁻¹E_hᵀ(E_h W⁻¹E_hᵀ)⁻¹, the minimum-norm exact solution; when they do not, the SVD
-//! pseudoinverse gives the least-squares minimum-norm solution and the status says so.
-//! E_h changes only when the health does, so its pseudoinverse is cached: an allocation is one
-//! 8×6 matrix-vector product.
+//! The paper's weighted pseudoinverse (eq. 20) is the default; the saturation-weighted (Remark 4),
+//! ℓ∞ minimax (Remark 2) and box-constrained allocators take the thruster limit F_max into
+//! account. Every allocator gives failed thrusters (hᵢ = 0) exactly 0 N and reports a loss of
+//! rank. `allocate` takes `&self` so it can be timed and called repeatedly without side effects;
+//! what an allocator remembers between steps (previous forces for the saturation weights, the
+//! warm start of the active set) changes only through `commit`, once per communication step.
+//! docs/allocation.md compares them.
+
+mod box_qp;
+mod groups;
+mod minimax;
+mod pseudoinverse;
+mod saturation;
+mod scaled;
+
+pub use box_qp::BoxAllocator;
+pub use minimax::MinimaxAllocator;
+pub use pseudoinverse::PseudoinverseAllocator;
+pub use saturation::SaturationWeightedAllocator;
+pub use scaled::ScaledPseudoinverse;
 
 use nalgebra::SMatrix;
 use vehicle::{ConfigMatrix, Thrust, Vec6, N_THRUSTERS};
@@ -14,17 +27,53 @@ use vehicle::{ConfigMatrix, Thrust, Vec6, N_THRUSTERS};
 /// Pseudoinverse of E_h, 8×6.
 pub type AllocationMatrix = SMatrix<f64, N_THRUSTERS, 6>;
 
+/// Relative tolerance on singular values below which a direction counts as lost.
+pub(crate) const RANK_TOLERANCE: f64 = 1e-9;
+
+/// Default thruster limit, N: the plant's default `F_max` (docs/plant.md), so the controller and
+/// the plant agree on the limit unless both are changed.
+pub const F_MAX_DEFAULT: f64 = 100.0;
+
 /// `allocation_status` of the FMU.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[repr(i32)]
 pub enum AllocationStatus {
     Ok = 0,
-    /// Reserved for the saturation-aware allocators: a thruster limit is active.
+    /// A thruster command is at (box-constrained) or beyond (the others) F_max.
     Saturated = 1,
-    /// The healthy thrusters do not span 6 DOF: least-squares minimum-norm solution.
+    /// The healthy thrusters do not span 6 DOF: least-squares solution.
     RankDeficient = 2,
     /// No thruster has any health left: all forces are 0.
     NoHealthyThruster = 3,
+}
+
+impl AllocationStatus {
+    pub fn from_i32(v: i32) -> Option<Self> {
+        match v {
+            0 => Some(Self::Ok),
+            1 => Some(Self::Saturated),
+            2 => Some(Self::RankDeficient),
+            3 => Some(Self::NoHealthyThruster),
+            _ => None,
+        }
+    }
+}
+
+/// Status from the rank alone; a rank loss outranks saturation so it is never hidden.
+pub(crate) fn rank_status(rank: usize) -> AllocationStatus {
+    match rank {
+        0 => AllocationStatus::NoHealthyThruster,
+        r if r < 6 => AllocationStatus::RankDeficient,
+        _ => AllocationStatus::Ok,
+    }
+}
+
+/// Rank status, or Saturated when the rank is full and a limit is reached.
+pub(crate) fn limit_status(rank: usize, forces: &Thrust, f_max: f64) -> AllocationStatus {
+    match rank_status(rank) {
+        AllocationStatus::Ok if forces.iter().any(|f| f.abs() >= f_max * (1.0 - 1e-9)) => AllocationStatus::Saturated,
+        s => s,
+    }
 }
 
 /// The result of one allocation.
@@ -34,164 +83,154 @@ pub struct Allocation {
     pub forces: Thrust,
     /// E_h F: the generalized force the thrusters deliver.
     pub tau_delivered: Vec6,
+    /// ‖E_h F − τ‖₂ (N and N·m mixed, as the components of τ are).
+    pub wrench_error: f64,
     pub status: AllocationStatus,
 }
 
-/// Relative tolerance on singular values below which a direction counts as lost.
-const RANK_TOLERANCE: f64 = 1e-9;
-
-/// Weighted pseudoinverse allocation with a cache keyed by the health vector.
-#[derive(Clone, Debug)]
-pub struct PseudoinverseAllocator {
-    e: ConfigMatrix,
-    health: Thrust,
-    e_h: ConfigMatrix,
-    pinv: AllocationMatrix,
-    rank: usize,
+impl Allocation {
+    pub(crate) fn new(forces: Thrust, e_h: &ConfigMatrix, tau: &Vec6, status: AllocationStatus) -> Self {
+        let tau_delivered = e_h * forces;
+        Self { forces, tau_delivered, wrench_error: (tau_delivered - tau).norm(), status }
+    }
 }
 
-impl PseudoinverseAllocator {
-    pub fn new(e: ConfigMatrix) -> Self {
-        let mut a = Self { e, health: Thrust::repeat(1.0), e_h: e, pinv: AllocationMatrix::zeros(), rank: 0 };
-        a.rebuild();
-        a
-    }
-
+/// One allocation method. Health entries are in [0, 1]; the FMU validates them.
+pub trait Allocator {
+    /// Set the thruster efficiencies; caches are rebuilt only when they change.
+    fn set_health(&mut self, health: &Thrust);
     /// Rank of E_h for the current health.
-    pub fn rank(&self) -> usize {
-        self.rank
+    fn rank(&self) -> usize;
+    /// Forces for the demand τ, from the state as of the last `commit`.
+    fn allocate(&self, tau: &Vec6) -> Allocation;
+    /// End of a communication step: remember what was commanded.
+    fn commit(&mut self, _allocation: &Allocation) {}
+    /// Whether `commit` matters (the controller skips it otherwise).
+    fn is_stateful(&self) -> bool {
+        false
     }
-
-    /// The pseudoinverse for the current health.
-    pub fn matrix(&self) -> &AllocationMatrix {
-        &self.pinv
+    /// What `commit` stored, for FMU state serialization.
+    fn memory(&self) -> Vec<f64> {
+        Vec::new()
     }
-
-    /// Set the health (each entry in [0, 1]); recomputes the pseudoinverse only if it changed.
-    pub fn set_health(&mut self, health: &Thrust) {
-        if *health != self.health {
-            self.health = *health;
-            self.rebuild();
-        }
-    }
-
-    pub fn status(&self) -> AllocationStatus {
-        if self.rank == 0 {
-            AllocationStatus::NoHealthyThruster
-        } else if self.rank < 6 {
-            AllocationStatus::RankDeficient
+    fn restore(&mut self, memory: &[f64]) -> Result<(), String> {
+        if memory.is_empty() {
+            Ok(())
         } else {
-            AllocationStatus::Ok
-        }
-    }
-
-    pub fn allocate(&self, tau: &Vec6) -> Allocation {
-        let forces = self.pinv * tau;
-        Allocation { forces, tau_delivered: self.e_h * forces, status: self.status() }
-    }
-
-    fn rebuild(&mut self) {
-        self.e_h = self.e;
-        for (i, h) in self.health.iter().enumerate() {
-            self.e_h.column_mut(i).scale_mut(*h);
-        }
-        let svd = self.e_h.svd(false, false);
-        let sigma_max = svd.singular_values.max();
-        self.rank = if sigma_max > 0.0 {
-            svd.singular_values.iter().filter(|&&s| s > RANK_TOLERANCE * sigma_max).count()
-        } else {
-            0
-        };
-        self.pinv = match self.rank {
-            0 => AllocationMatrix::zeros(),
-            // (20) with W⁻¹ = 1 on healthy thrusters (zero columns contribute nothing to E_h E_hᵀ).
-            6 => {
-                let gram = self.e_h * self.e_h.transpose();
-                let inv = gram.cholesky().expect("rank 6 makes E_h E_hᵀ positive definite").inverse();
-                self.e_h.transpose() * inv
-            }
-            _ => self
-                .e_h
-                .pseudo_inverse(RANK_TOLERANCE * sigma_max)
-                .expect("the tolerance is non-negative"),
-        };
-        // A failed thruster's row is zero in exact arithmetic; make it exactly zero in floating point.
-        for (i, h) in self.health.iter().enumerate() {
-            if *h == 0.0 {
-                self.pinv.row_mut(i).fill(0.0);
-            }
+            Err(format!("this allocator keeps no memory, got {} values", memory.len()))
         }
     }
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use vehicle::thrusters::configuration_matrix;
-    use vehicle::OdinParams;
+/// The FMU's `allocator` parameter.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum AllocatorKind {
+    Pseudoinverse = 0,
+    SaturationWeighted = 1,
+    Minimax = 2,
+    Box = 3,
+}
 
-    fn allocator() -> PseudoinverseAllocator {
-        PseudoinverseAllocator::new(configuration_matrix(&OdinParams::paper()))
+impl AllocatorKind {
+    pub fn from_i32(v: i32) -> Result<Self, String> {
+        match v {
+            0 => Ok(Self::Pseudoinverse),
+            1 => Ok(Self::SaturationWeighted),
+            2 => Ok(Self::Minimax),
+            3 => Ok(Self::Box),
+            _ => Err(format!(
+                "allocator must be 0 (pseudoinverse), 1 (saturation-weighted), 2 (l-infinity minimax) or 3 (box-constrained), got {v}"
+            )),
+        }
+    }
+}
+
+/// Check a thruster limit before building an allocator with it.
+pub fn validate_f_max(f_max: f64) -> Result<(), String> {
+    if f_max.is_finite() && f_max > 0.0 {
+        Ok(())
+    } else {
+        Err(format!("F_max must be finite and > 0, got {f_max}"))
+    }
+}
+
+/// Any of the FMU's allocators, by value (clonable, no allocation per call).
+#[derive(Clone, Debug)]
+pub enum AnyAllocator {
+    Pseudoinverse(PseudoinverseAllocator),
+    SaturationWeighted(SaturationWeightedAllocator),
+    Minimax(MinimaxAllocator),
+    Box(BoxAllocator),
+}
+
+impl AnyAllocator {
+    pub fn new(kind: AllocatorKind, e: ConfigMatrix, f_max: f64) -> Result<Self, String> {
+        validate_f_max(f_max)?;
+        Ok(match kind {
+            AllocatorKind::Pseudoinverse => Self::Pseudoinverse(PseudoinverseAllocator::new(e)),
+            AllocatorKind::SaturationWeighted => Self::SaturationWeighted(SaturationWeightedAllocator::new(e, f_max)?),
+            AllocatorKind::Minimax => Self::Minimax(MinimaxAllocator::new(e, f_max)?),
+            AllocatorKind::Box => Self::Box(BoxAllocator::new(e, f_max, false)?),
+        })
     }
 
-    fn taus() -> Vec<Vec6> {
-        (0..50)
-            .map(|k| {
-                let k = k as f64;
-                Vec6::new((1.1 * k).sin() * 30.0, (0.7 * k).cos() * 20.0, 10.0 * (0.3 * k).sin(), 3.0 * k.cos(), -2.0 * (2.0 * k).sin(), 4.0 * (0.9 * k).cos())
-            })
-            .collect()
-    }
-
-    #[test]
-    fn exact_when_rank_six_and_matches_svd_pseudoinverse() {
-        let mut a = allocator();
-        let e = configuration_matrix(&OdinParams::paper());
-        for health in [Thrust::repeat(1.0), Thrust::from([0.0, 1.0, 1.0, 1.0, 0.0, 1.0, 1.0, 1.0]), Thrust::from([1.0, 0.5, 1.0, 0.8, 1.0, 1.0, 0.3, 1.0])] {
-            a.set_health(&health);
-            assert_eq!(a.status(), AllocationStatus::Ok);
-            // Independent path: SVD pseudoinverse of E diag(h).
-            let e_h = e * SMatrix::<f64, 8, 8>::from_diagonal(&health);
-            let svd_pinv = e_h.pseudo_inverse(1e-12).unwrap();
-            for tau in taus() {
-                let out = a.allocate(&tau);
-                assert!((out.tau_delivered - tau).norm() < 1e-10 * tau.norm());
-                assert!((e_h * out.forces - tau).norm() < 1e-10 * tau.norm());
-                assert!((out.forces - svd_pinv * tau).norm() < 1e-10 * tau.norm());
-            }
+    pub fn kind(&self) -> AllocatorKind {
+        match self {
+            Self::Pseudoinverse(_) => AllocatorKind::Pseudoinverse,
+            Self::SaturationWeighted(_) => AllocatorKind::SaturationWeighted,
+            Self::Minimax(_) => AllocatorKind::Minimax,
+            Self::Box(_) => AllocatorKind::Box,
         }
     }
 
-    #[test]
-    fn failed_thrusters_get_exactly_zero() {
-        let mut a = allocator();
-        a.set_health(&Thrust::from([0.0, 1.0, 1.0, 1.0, 0.0, 1.0, 1.0, 1.0]));
-        for tau in taus() {
-            let f = a.allocate(&tau).forces;
-            assert_eq!(f[0], 0.0);
-            assert_eq!(f[4], 0.0);
-            assert!(f[1] != 0.0);
+    /// Same as the trait method, callable without importing [`Allocator`].
+    pub fn allocate(&self, tau: &Vec6) -> Allocation {
+        self.inner().allocate(tau)
+    }
+
+    pub fn rank(&self) -> usize {
+        self.inner().rank()
+    }
+
+    fn inner(&self) -> &dyn Allocator {
+        match self {
+            Self::Pseudoinverse(a) => a,
+            Self::SaturationWeighted(a) => a,
+            Self::Minimax(a) => a,
+            Self::Box(a) => a,
         }
     }
 
-    #[test]
-    fn rank_loss_is_reported_with_least_squares_solution() {
-        let mut a = allocator();
-        a.set_health(&Thrust::from([0.0, 0.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0]));
-        assert_eq!(a.status(), AllocationStatus::RankDeficient);
-        assert!(a.rank() < 6);
-        let tau = Vec6::new(10.0, 5.0, 3.0, 1.0, 1.0, 2.0);
-        let out = a.allocate(&tau);
-        assert_eq!(out.status, AllocationStatus::RankDeficient);
-        assert_eq!((out.forces[0], out.forces[1]), (0.0, 0.0));
-        // Least squares: the residual is orthogonal to every column of E_h (normal equations).
-        let e = configuration_matrix(&OdinParams::paper());
-        let residual = out.tau_delivered - tau;
-        for i in 2..8 {
-            assert!(e.column(i).dot(&residual).abs() < 1e-9);
+    fn inner_mut(&mut self) -> &mut dyn Allocator {
+        match self {
+            Self::Pseudoinverse(a) => a,
+            Self::SaturationWeighted(a) => a,
+            Self::Minimax(a) => a,
+            Self::Box(a) => a,
         }
-        a.set_health(&Thrust::zeros());
-        assert_eq!(a.allocate(&tau).status, AllocationStatus::NoHealthyThruster);
-        assert_eq!(a.allocate(&tau).forces, Thrust::zeros());
+    }
+}
+
+impl Allocator for AnyAllocator {
+    fn set_health(&mut self, health: &Thrust) {
+        self.inner_mut().set_health(health)
+    }
+    fn rank(&self) -> usize {
+        self.inner().rank()
+    }
+    fn allocate(&self, tau: &Vec6) -> Allocation {
+        self.inner().allocate(tau)
+    }
+    fn commit(&mut self, allocation: &Allocation) {
+        self.inner_mut().commit(allocation)
+    }
+    fn is_stateful(&self) -> bool {
+        self.inner().is_stateful()
+    }
+    fn memory(&self) -> Vec<f64> {
+        self.inner().memory()
+    }
+    fn restore(&mut self, memory: &[f64]) -> Result<(), String> {
+        self.inner_mut().restore(memory)
     }
 }

@@ -1,7 +1,7 @@
 //! The controller as a stateful object: the law, the allocator and the estimate θ̂ integrated
 //! over time. The FMU model, the benchmarks and the Rust checks all drive this one type.
 
-use crate::allocation::{Allocation, PseudoinverseAllocator};
+use crate::allocation::{Allocation, Allocator, AllocatorKind, AnyAllocator, PseudoinverseAllocator};
 use crate::law::{evaluate, Gains, LawOutput};
 use crate::reference::{Reference, ScenarioPath};
 use vehicle::{ConfigMatrix, Theta, Thrust, Vec6};
@@ -47,16 +47,30 @@ pub struct Controller {
     pub gains: Gains,
     pub theta_hat: Theta,
     pub source: ReferenceSource,
-    allocator: PseudoinverseAllocator,
+    allocator: AnyAllocator,
 }
 
 impl Controller {
     pub fn new(gains: Gains, theta_hat: Theta, source: ReferenceSource, config: ConfigMatrix) -> Self {
-        Self { gains, theta_hat, source, allocator: PseudoinverseAllocator::new(config) }
+        Self { gains, theta_hat, source, allocator: AnyAllocator::Pseudoinverse(PseudoinverseAllocator::new(config)) }
     }
 
-    pub fn allocator(&self) -> &PseudoinverseAllocator {
+    /// Replace the paper's pseudoinverse by another allocator with thruster limit `f_max` (N).
+    pub fn with_allocator(mut self, kind: AllocatorKind, f_max: f64) -> Result<Self, String> {
+        let config = match &self.allocator {
+            AnyAllocator::Pseudoinverse(p) => *p.config(),
+            _ => return Err("with_allocator is called once, on a new controller".into()),
+        };
+        self.allocator = AnyAllocator::new(kind, config, f_max)?;
+        Ok(self)
+    }
+
+    pub fn allocator(&self) -> &AnyAllocator {
         &self.allocator
+    }
+
+    pub fn allocator_mut(&mut self) -> &mut AnyAllocator {
+        &mut self.allocator
     }
 
     /// The reference in force at time t.
@@ -81,9 +95,17 @@ impl Controller {
 
     /// Integrate θ̂ from t to t + h with the inputs held (zero-order hold, as in co-simulation).
     /// θ̂̇ of (22) does not depend on θ̂, so RK4 here is Simpson's rule in time: exact for a fixed
-    /// reference, fourth order for the moving path.
+    /// reference, fourth order for the moving path. An allocator with memory first remembers the
+    /// forces commanded over this step (those at t).
     pub fn advance(&mut self, t: f64, h: f64, inputs: &Inputs) {
-        let n = (h / MAX_SUBSTEP).ceil().max(1.0) as usize;
+        if self.allocator.is_stateful() {
+            let commanded = self.outputs(t, inputs).allocation;
+            self.allocator.commit(&commanded);
+        }
+        // Relative slack so that a step an ulp over 0.01 s (libcosim's nanosecond clock) is one
+        // sub-step, not two.
+        let ratio = h / MAX_SUBSTEP;
+        let n = (ratio - 1e-9 * ratio.max(1.0)).ceil().max(1.0) as usize;
         let dt = h / n as f64;
         for k in 0..n {
             let t0 = t + k as f64 * dt;

@@ -9,7 +9,7 @@ pub use scenario::reference;
 pub mod region;
 pub mod regressor;
 
-pub use allocation::{Allocation, AllocationStatus, PseudoinverseAllocator};
+pub use allocation::{Allocation, AllocationStatus, Allocator, AllocatorKind, AnyAllocator, PseudoinverseAllocator};
 pub use controller::Controller;
 pub use law::{evaluate, Gains, LawOutput};
 pub use reference::{Reference, ScenarioPath};

@@ -3,7 +3,7 @@
 //! sees the new inputs) and integrates θ̂ over each communication step.
 
 use super::variables::{vr, INFO, VARIABLES};
-use crate::allocation::AllocationStatus;
+use crate::allocation::{validate_f_max, AllocationStatus, Allocator, AllocatorKind};
 use crate::controller::{Controller, Inputs, ReferenceSource};
 use crate::law::Gains;
 use crate::reference::{Reference, ScenarioPath};
@@ -14,6 +14,7 @@ use vehicle::{Odin, Theta, Thrust, Vec6, N_THETA, N_THRUSTERS};
 pub struct ControllerModel {
     reals: Vec<f64>,
     reference: i32,
+    allocator: i32,
     allocation_status: i32,
     inside_region: bool,
     time: f64,
@@ -70,7 +71,10 @@ impl ControllerModel {
             other => return Err(ModelError::error(format!("reference must be 0 (inputs) or 1 (scenario path), got {other}"))),
         };
         let theta_hat = Theta::from(block::<N_THETA>(&self.reals, vr::THETA_HAT_START));
-        Ok(Controller::new(gains, theta_hat, source, Odin::default().config))
+        let kind = AllocatorKind::from_i32(self.allocator).map_err(ModelError::error)?;
+        Controller::new(gains, theta_hat, source, Odin::default().config)
+            .with_allocator(kind, self.reals[vr::F_MAX as usize])
+            .map_err(ModelError::error)
     }
 
     /// The controller, built from the current parameters if initialization has not ended.
@@ -100,6 +104,7 @@ impl ControllerModel {
             *slot = *v;
         }
         self.reals[vr::REGION_F as usize] = out.law.region.f;
+        self.reals[vr::ALLOCATION_WRENCH_ERROR as usize] = out.allocation.wrench_error;
         self.reals[vr::THETA_HAT as usize..vr::THETA_HAT as usize + N_THETA].copy_from_slice(theta_hat.as_slice());
         self.inside_region = out.law.region.inside();
         let status = out.allocation.status;
@@ -122,7 +127,11 @@ impl ControllerModel {
                 format!("allocation: the healthy thrusters span only {rank} of 6 DOF (failed: [{}]); using the least-squares minimum-norm solution", failed.join(", ")),
             ),
             AllocationStatus::NoHealthyThruster => (Status::Warning, "logStatusWarning", "allocation: no healthy thruster left; all forces are 0".to_string()),
-            AllocationStatus::Saturated => (Status::Warning, "logStatusWarning", "allocation: thruster limit active".to_string()),
+            AllocationStatus::Saturated => (
+                Status::Warning,
+                "logStatusWarning",
+                format!("allocation: a thruster command is at or beyond F_max = {} N", self.reals[vr::F_MAX as usize]),
+            ),
         };
         self.messages.push(Message { status: msg_status, category, text });
         self.reported_status = status;
@@ -132,6 +141,9 @@ impl ControllerModel {
         let in_block = |start: u32, n: u32| (start..start + n).contains(&vr);
         if in_block(vr::REGION_SCALE, 6) && value <= 0.0 {
             return Err(ModelError::error(format!("region_scale[{}] must be > 0 (B is nonsingular), got {value}", vr - vr::REGION_SCALE + 1)));
+        }
+        if vr == vr::F_MAX {
+            validate_f_max(value).map_err(ModelError::error)?;
         }
         if in_block(vr::THRUSTER_HEALTH, 8) && !(0.0..=1.0).contains(&value) {
             return Err(ModelError::error(format!("thruster_health[{}] must be in [0, 1], got {value}", vr - vr::THRUSTER_HEALTH + 1)));
@@ -159,6 +171,7 @@ impl Model for ControllerModel {
         Self {
             reals,
             reference: 0,
+            allocator: 0,
             allocation_status: 0,
             inside_region: false,
             time: 0.0,
@@ -190,6 +203,7 @@ impl Model for ControllerModel {
     fn get_integer(&mut self, vr: u32) -> ModelResult<i32> {
         match vr {
             vr::REFERENCE => Ok(self.reference),
+            vr::ALLOCATOR => Ok(self.allocator),
             vr::ALLOCATION_STATUS => {
                 self.refresh_outputs()?;
                 Ok(self.allocation_status)
@@ -207,6 +221,13 @@ impl Model for ControllerModel {
                 Ok(())
             }
             vr::REFERENCE => Err(ModelError::error(format!("reference must be 0 (inputs) or 1 (scenario path), got {value}"))),
+            vr::ALLOCATOR => {
+                AllocatorKind::from_i32(value).map_err(ModelError::error)?;
+                self.allocator = value;
+                self.controller = None;
+                self.outputs_stale = true;
+                Ok(())
+            }
             _ => Err(ModelError::error(format!("Integer variable {vr} cannot be set"))),
         }
     }
@@ -259,11 +280,20 @@ impl Model for ControllerModel {
             out.extend_from_slice(&v.to_le_bytes());
         }
         out.extend_from_slice(&(self.reported_status as i32).to_le_bytes());
+        out.extend_from_slice(&self.allocator.to_le_bytes());
+        let memory = self.controller.as_ref().map(|c| c.allocator().memory()).unwrap_or_default();
+        out.extend_from_slice(&(memory.len() as u32).to_le_bytes());
+        for v in &memory {
+            out.extend_from_slice(&v.to_le_bytes());
+        }
         Ok(out)
     }
 
     fn deserialize(bytes: &[u8]) -> ModelResult<Self> {
-        let expected = 8 * vr::N_REAL + 8 + 4 + 1 + 8 * N_THETA + 4;
+        // Fixed part, then the allocator's memory: a u32 count and that many f64.
+        let fixed = 8 * vr::N_REAL + 8 + 4 + 1 + 8 * N_THETA + 4 + 4 + 4;
+        let count = if bytes.len() >= fixed { u32::from_le_bytes(bytes[fixed - 4..fixed].try_into().expect("4 bytes")) as usize } else { 0 };
+        let expected = fixed + 8 * count;
         if bytes.len() != expected {
             return Err(ModelError::error(format!("serialized controller state has {} bytes, expected {expected}", bytes.len())));
         }
@@ -282,15 +312,15 @@ impl Model for ControllerModel {
         at += 1;
         let theta_hat = Theta::from_fn(|i, _| f64_at(at + 8 * i));
         at += 8 * N_THETA;
-        m.reported_status = match i32_at(at) {
-            0 => AllocationStatus::Ok,
-            1 => AllocationStatus::Saturated,
-            2 => AllocationStatus::RankDeficient,
-            _ => AllocationStatus::NoHealthyThruster,
-        };
+        m.reported_status = AllocationStatus::from_i32(i32_at(at)).unwrap_or(AllocationStatus::NoHealthyThruster);
+        at += 4;
+        m.allocator = i32_at(at);
+        at += 8;
+        let memory: Vec<f64> = (0..count).map(|k| f64_at(at + 8 * k)).collect();
         if initialized {
             let mut c = m.build_controller()?;
             c.theta_hat = theta_hat;
+            c.allocator_mut().restore(&memory).map_err(ModelError::error)?;
             m.controller = Some(c);
         }
         Ok(m)

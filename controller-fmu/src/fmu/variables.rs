@@ -1,6 +1,7 @@
 //! The controller FMU's variables: this table is the single source of truth for value
 //! references, causality, units and start values, from which `modelDescription.xml` is generated.
 
+use crate::allocation::F_MAX_DEFAULT;
 use crate::law::{default_theta_hat_start, Gains};
 use fmi_shell::{Causality, Initial, ModelInfo, Start, Unit, Variability, Variable};
 use std::sync::LazyLock;
@@ -22,19 +23,24 @@ pub mod vr {
     pub const K_V: u32 = 59;
     pub const L_D: u32 = 65;
     pub const THETA_HAT_START: u32 = 73;
-    pub const F_TH: u32 = 81;
-    pub const TAU: u32 = 89;
-    pub const TAU_ALLOC: u32 = 95;
-    pub const REGION_F: u32 = 101;
-    pub const THETA_HAT: u32 = 102;
+    /// Thruster limit of the saturation-aware allocators (the pseudoinverse ignores it).
+    pub const F_MAX: u32 = 81;
+    pub const F_TH: u32 = 82;
+    pub const TAU: u32 = 90;
+    pub const TAU_ALLOC: u32 = 96;
+    pub const REGION_F: u32 = 102;
+    pub const THETA_HAT: u32 = 103;
+    pub const ALLOCATION_WRENCH_ERROR: u32 = 111;
     /// Number of Real variables (value references 0..N_REAL).
-    pub const N_REAL: usize = 110;
+    pub const N_REAL: usize = 112;
     /// Integer parameter: 0 = the eta_d inputs, 1 = the scenario path built in.
-    pub const REFERENCE: u32 = 110;
-    /// Integer output: 0 ok, 2 rank-deficient, 3 no healthy thruster.
-    pub const ALLOCATION_STATUS: u32 = 111;
+    pub const REFERENCE: u32 = 112;
+    /// Integer parameter: 0 pseudoinverse, 1 saturation-weighted, 2 l-infinity, 3 box-constrained.
+    pub const ALLOCATOR: u32 = 113;
+    /// Integer output: 0 ok, 1 saturated, 2 rank-deficient, 3 no healthy thruster.
+    pub const ALLOCATION_STATUS: u32 = 114;
     /// Boolean output: f ≤ 0.
-    pub const INSIDE_REGION: u32 = 112;
+    pub const INSIDE_REGION: u32 = 115;
 }
 
 pub const GUID: &str = "{5f1c2a9e-7d43-4b8e-9a61-0d2e4c6b8a10}";
@@ -144,7 +150,7 @@ impl Table {
 fn build() -> Vec<Variable> {
     let g = Gains::default();
     let theta_hat_0 = default_theta_hat_start();
-    let mut t = Table(Vec::with_capacity(113));
+    let mut t = Table(Vec::with_capacity(116));
     t.inputs("eta", &[0.0; 6], &POSE_UNITS, "Measured pose [x, y, z, phi, theta, psi] in NED, ZYX Euler angles");
     t.inputs("nu", &[0.0; 6], &VELOCITY_UNITS, "Measured body velocity [u, v, w, p, q, r]");
     t.inputs("eta_d", &[0.0; 6], &POSE_UNITS, "Reference point of the region (used when reference = 0)");
@@ -160,11 +166,13 @@ fn build() -> Vec<Variable> {
     t.parameters("K_v", g.k_v.as_slice(), &K_V_UNITS, "Diagonal of the velocity gain K_v");
     t.parameters("L_d", g.l_d.as_slice(), &[], "Diagonal of the adaptation gain L_d (units of theta^2 per unit of Y^T r)");
     t.parameters("theta_hat_start", theta_hat_0.as_slice(), &THETA_UNITS, "Initial estimate of theta = [m+X_udot, m z_G, I, |d_t1|, |d_r1|, |d_r2|, W-B, z_G W]");
+    t.parameters("F_max", &[F_MAX_DEFAULT], &["N"], "Thruster limit |F_i| <= F_max used by allocators 1-3 (the pseudoinverse, allocator 0, ignores it); the plant's default is the same 100 N");
     t.outputs("F_th", 8, &["N"; 8], "Commanded thruster forces (thrusters 1-4 horizontal, 5-8 vertical)");
     t.outputs("tau", 6, &FORCE_UNITS, "Generalized force demanded by the control law (21)");
     t.outputs("tau_alloc", 6, &FORCE_UNITS, "Generalized force the allocation delivers, E diag(health) F_th");
     t.outputs("region_f", 1, &[], "Region function f (<= 0 inside the region)");
     t.outputs("theta_hat", 8, &THETA_UNITS, "Current parameter estimate theta_hat");
+    t.outputs("allocation_wrench_error", 1, &["N"], "Euclidean norm of tau_alloc - tau (N and N.m mixed): 0 when the allocation is exact");
     debug_assert_eq!(t.0.len(), vr::N_REAL);
     t.0.push(Variable {
         name: "reference".into(),
@@ -180,6 +188,21 @@ fn build() -> Vec<Variable> {
         feedthrough: false,
     });
     t.0.push(Variable {
+        name: "allocator".into(),
+        value_reference: vr::ALLOCATOR,
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        initial: Some(Initial::Exact),
+        start: Start::Integer(Some(0)),
+        unit: None,
+        min: Some(0.0),
+        max: Some(3.0),
+        description: "Thrust allocation: 0 = weighted pseudoinverse (paper eq. 20), 1 = saturation-weighted (Remark 4), \
+                      2 = l-infinity minimax (Remark 2), 3 = box-constrained least squares |F_i| <= F_max (docs/allocation.md)"
+            .into(),
+        feedthrough: false,
+    });
+    t.0.push(Variable {
         name: "allocation_status".into(),
         value_reference: vr::ALLOCATION_STATUS,
         causality: Causality::Output,
@@ -189,7 +212,7 @@ fn build() -> Vec<Variable> {
         unit: None,
         min: None,
         max: None,
-        description: "0 ok, 2 healthy thrusters do not span 6 DOF (least-squares minimum-norm), 3 no healthy thruster".into(),
+        description: "0 ok, 1 a thruster command at or beyond F_max (allocators 1-3), 2 healthy thrusters do not span 6 DOF (least squares), 3 no healthy thruster".into(),
         feedthrough: true,
     });
     t.0.push(Variable {
@@ -236,6 +259,9 @@ mod tests {
             ("K_v[1]", vr::K_V),
             ("L_d[1]", vr::L_D),
             ("theta_hat_start[1]", vr::THETA_HAT_START),
+            ("F_max", vr::F_MAX),
+            ("allocation_wrench_error", vr::ALLOCATION_WRENCH_ERROR),
+            ("allocator", vr::ALLOCATOR),
             ("F_th[1]", vr::F_TH),
             ("tau[1]", vr::TAU),
             ("tau_alloc[1]", vr::TAU_ALLOC),
