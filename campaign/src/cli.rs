@@ -1,0 +1,66 @@
+//! `odin-sim campaign FILE --out DIR [--resume] [--threads N]` (and `--plan` for the Dask runner).
+
+use crate::{file, plan, runner};
+use anyhow::Result;
+use clap::Args;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+#[derive(Args, Clone, Debug)]
+pub struct CampaignArgs {
+    /// Campaign file (TOML; docs/campaigns.md).
+    pub file: PathBuf,
+    /// Output folder: results.csv (one row per run) and plan.json.
+    #[arg(long, default_value = "out/campaign")]
+    pub out: PathBuf,
+    /// Continue a campaign in --out: skip the runs already in results.csv.
+    #[arg(long)]
+    pub resume: bool,
+    /// Worker threads (default: one per core).
+    #[arg(long)]
+    pub threads: Option<usize>,
+    /// Print the expanded plan as JSON and run nothing.
+    #[arg(long)]
+    pub plan: bool,
+    /// Only check the file and print the number of runs.
+    #[arg(long)]
+    pub check: bool,
+    /// No progress bar.
+    #[arg(long)]
+    pub quiet: bool,
+    /// The controller FMU.
+    #[arg(long, default_value = "target/fmu/OdinRegionController.fmu", env = "ODIN_CONTROLLER_FMU")]
+    pub fmu: PathBuf,
+}
+
+pub fn run(a: &CampaignArgs) -> Result<ExitCode> {
+    let campaign = file::load(&a.file)?;
+    let plan = plan::expand(&campaign);
+    if a.plan {
+        println!("{}", serde_json::to_string(&plan)?);
+        return Ok(ExitCode::SUCCESS);
+    }
+    if a.check {
+        println!("{}: {} runs", a.file.display(), plan.runs.len());
+        return Ok(ExitCode::SUCCESS);
+    }
+    if a.threads == Some(0) {
+        anyhow::bail!("--threads must be at least 1");
+    }
+    if !a.fmu.exists() {
+        anyhow::bail!("{} not found: build it with `cargo xtask fmu`", a.fmu.display());
+    }
+    let o = runner::Options { fmu: &a.fmu, out: &a.out, resume: a.resume, threads: a.threads, progress: !a.quiet };
+    let r = runner::execute(&plan, &o)?;
+    let rate = r.ran as f64 / r.wall_s;
+    println!(
+        "{} runs: {} ran ({} failed), {} already done; {:.1} s, {rate:.2} runs/s; wrote {}",
+        r.total,
+        r.ran,
+        r.failed,
+        r.skipped,
+        r.wall_s,
+        a.out.join(crate::results::RESULTS).display()
+    );
+    Ok(if r.failed > 0 { ExitCode::from(2) } else { ExitCode::SUCCESS })
+}

@@ -1,0 +1,352 @@
+//! The campaign file (TOML). Unknown keys are refused by serde (`deny_unknown_fields`, whose
+//! message names the line and the key); values are checked here with their spans, so that every
+//! error names the line and the key before any run starts.
+
+use crate::metrics::METRICS;
+use serde::Deserialize;
+use std::path::Path;
+use toml::Spanned;
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CampaignFile {
+    /// Seed of the random draw (`sample`); the same seed draws the same runs.
+    #[serde(default)]
+    pub seed: u64,
+    /// Simulated time of each run (s).
+    pub duration: Spanned<f64>,
+    /// Communication step (s).
+    #[serde(default = "default_step")]
+    pub step: Spanned<f64>,
+    /// Draw this many of the combinations at random instead of running them all.
+    #[serde(default)]
+    pub sample: Option<Spanned<usize>>,
+    pub faults: FaultAxes,
+    #[serde(default)]
+    pub parameters: ParameterAxes,
+    /// Metrics to record (default: all of `metrics::METRICS`).
+    #[serde(default)]
+    pub metrics: Option<Vec<Spanned<String>>>,
+}
+
+fn default_step() -> Spanned<f64> {
+    Spanned::new(0..0, scenario::cases::STEP)
+}
+
+/// The fault sets and when their thrusters fail (every thruster of a set at the same time).
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FaultAxes {
+    /// "none", "singles" (the 8), "doubles" (the 28), "triples" (the 56), or one set such as
+    /// "1+5" or "1+2+5".
+    pub sets: Vec<Spanned<String>>,
+    /// Fault times (s); a set with faults is run at each of them.
+    #[serde(default)]
+    pub times: Vec<Spanned<f64>>,
+}
+
+/// Every key is a list of values; the campaign runs their cross product.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ParameterAxes {
+    /// θ̂(0) as a fraction of the true θ.
+    #[serde(default = "default_theta")]
+    pub theta_hat_fraction: Vec<Spanned<f64>>,
+    /// κ_r of the region (0.001 is the project's "conventional tracking").
+    #[serde(default = "default_kappa")]
+    pub kappa_r: Vec<Spanned<f64>>,
+    /// Horizontal current speed (m/s).
+    #[serde(default = "default_zero")]
+    pub current_speed: Vec<Spanned<f64>>,
+    /// Direction the current flows to, degrees clockwise from north (NED: 90 = east).
+    #[serde(default = "default_zero")]
+    pub current_direction_deg: Vec<Spanned<f64>>,
+    /// Saturation of every thruster of the plant (N). The controller FMU has no F_max parameter
+    /// yet, so it does not know it.
+    #[serde(default = "default_f_max")]
+    pub f_max: Vec<Spanned<f64>>,
+}
+
+impl Default for ParameterAxes {
+    fn default() -> Self {
+        Self {
+            theta_hat_fraction: default_theta(),
+            kappa_r: default_kappa(),
+            current_speed: default_zero(),
+            current_direction_deg: default_zero(),
+            f_max: default_f_max(),
+        }
+    }
+}
+
+fn one(v: f64) -> Vec<Spanned<f64>> {
+    vec![Spanned::new(0..0, v)]
+}
+fn default_theta() -> Vec<Spanned<f64>> {
+    one(0.85)
+}
+fn default_kappa() -> Vec<Spanned<f64>> {
+    one(scenario::cases::KAPPA_REGION)
+}
+fn default_zero() -> Vec<Spanned<f64>> {
+    one(0.0)
+}
+fn default_f_max() -> Vec<Spanned<f64>> {
+    one(plant_rapier::config::DEFAULT_F_MAX)
+}
+
+/// A fault set as thruster numbers (1-based, ascending).
+pub type FaultSet = Vec<usize>;
+
+/// The validated campaign: plain values, every one checked.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Campaign {
+    pub seed: u64,
+    pub duration: f64,
+    pub step: f64,
+    pub sample: Option<usize>,
+    pub fault_sets: Vec<FaultSet>,
+    pub fault_times: Vec<f64>,
+    pub theta_hat_fraction: Vec<f64>,
+    pub kappa_r: Vec<f64>,
+    pub current_speed: Vec<f64>,
+    pub current_direction_deg: Vec<f64>,
+    pub f_max: Vec<f64>,
+    pub metrics: Vec<String>,
+}
+
+/// A rejected campaign file: where and what.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FileError {
+    pub path: String,
+    pub line: Option<usize>,
+    pub key: String,
+    pub message: String,
+}
+
+impl std::fmt::Display for FileError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self.line {
+            Some(l) => write!(f, "{}:{l}: key `{}`: {}", self.path, self.key, self.message),
+            None => write!(f, "{}: key `{}`: {}", self.path, self.key, self.message),
+        }
+    }
+}
+
+impl std::error::Error for FileError {}
+
+/// Reads and checks a campaign file.
+pub fn load(path: &Path) -> anyhow::Result<Campaign> {
+    let text = std::fs::read_to_string(path).map_err(|e| anyhow::anyhow!("cannot read {}: {e}", path.display()))?;
+    Ok(parse(&text, &path.display().to_string())?)
+}
+
+/// Parses and checks campaign text; `name` is used in messages.
+pub fn parse(text: &str, name: &str) -> Result<Campaign, FileError> {
+    let raw: CampaignFile = toml::from_str(text).map_err(|e| {
+        let line = e.span().map(|s| line_of(text, s.start));
+        // toml's message already quotes the line; keep its last line (the reason, with the key).
+        let message = e.message().trim().to_string();
+        FileError { path: name.into(), line, key: key_in(&message).unwrap_or_else(|| "?".into()), message }
+    })?;
+    Checker { text, name }.check(raw)
+}
+
+fn line_of(text: &str, offset: usize) -> usize {
+    text[..offset.min(text.len())].matches('\n').count() + 1
+}
+
+/// The key serde names in its message (`unknown field `x``, `missing field `y``).
+fn key_in(message: &str) -> Option<String> {
+    let start = message.find('`')? + 1;
+    let len = message[start..].find('`')?;
+    Some(message[start..start + len].to_string())
+}
+
+struct Checker<'a> {
+    text: &'a str,
+    name: &'a str,
+}
+
+impl Checker<'_> {
+    fn err<T>(&self, key: &str, span: std::ops::Range<usize>, message: String) -> Result<T, FileError> {
+        let line = (span.end > 0).then(|| line_of(self.text, span.start));
+        Err(FileError { path: self.name.into(), line, key: key.into(), message })
+    }
+
+    fn reals(&self, key: &str, v: &[Spanned<f64>], ok: impl Fn(f64) -> bool, rule: &str) -> Result<Vec<f64>, FileError> {
+        if v.is_empty() {
+            return self.err(key, 0..0, "needs at least one value".into());
+        }
+        v.iter()
+            .map(|x| {
+                let value = *x.get_ref();
+                if value.is_finite() && ok(value) {
+                    Ok(value)
+                } else {
+                    self.err(key, x.span(), format!("{value} is not {rule}"))
+                }
+            })
+            .collect()
+    }
+
+    fn check(&self, raw: CampaignFile) -> Result<Campaign, FileError> {
+        let positive = |x: f64| x > 0.0;
+        let duration = self.reals("duration", std::slice::from_ref(&raw.duration), positive, "a positive time")?[0];
+        let step = self.reals("step", std::slice::from_ref(&raw.step), positive, "a positive step")?[0];
+        if duration < step {
+            return self.err("duration", raw.duration.span(), format!("{duration} s is shorter than one step ({step} s)"));
+        }
+        let mut fault_sets = Vec::new();
+        for s in &raw.faults.sets {
+            match expand_sets(s.get_ref()) {
+                Ok(sets) => fault_sets.extend(sets),
+                Err(m) => return self.err("faults.sets", s.span(), m),
+            }
+        }
+        if fault_sets.is_empty() {
+            return self.err("faults.sets", 0..0, "needs at least one fault set (\"none\" runs without faults)".into());
+        }
+        let fault_times = if raw.faults.times.is_empty() {
+            if fault_sets.iter().any(|s| !s.is_empty()) {
+                return self.err("faults.times", 0..0, "needs at least one fault time when a set has faults".into());
+            }
+            vec![]
+        } else {
+            let t = self.reals("faults.times", &raw.faults.times, |t| t >= 0.0, "a time >= 0 s")?;
+            if let Some(x) = raw.faults.times.iter().find(|x| *x.get_ref() > duration) {
+                return self.err("faults.times", x.span(), format!("{} s is after the end of the run ({duration} s)", x.get_ref()));
+            }
+            t
+        };
+        let p = &raw.parameters;
+        let theta_hat_fraction = self.reals("parameters.theta_hat_fraction", &p.theta_hat_fraction, positive, "a positive fraction")?;
+        let kappa_r = self.reals("parameters.kappa_r", &p.kappa_r, positive, "a positive kappa_r")?;
+        let current_speed = self.reals("parameters.current_speed", &p.current_speed, |v| v >= 0.0, "a speed >= 0")?;
+        let current_direction_deg = self.reals("parameters.current_direction_deg", &p.current_direction_deg, |_| true, "finite")?;
+        let f_max = self.reals("parameters.f_max", &p.f_max, positive, "a positive force")?;
+        let metrics = match &raw.metrics {
+            None => METRICS.iter().map(|m| m.to_string()).collect(),
+            Some(list) => {
+                let mut names = Vec::new();
+                for m in list {
+                    if !METRICS.contains(&m.get_ref().as_str()) {
+                        return self.err("metrics", m.span(), format!("unknown metric '{}' (known: {})", m.get_ref(), METRICS.join(", ")));
+                    }
+                    if !names.contains(m.get_ref()) {
+                        names.push(m.get_ref().clone());
+                    }
+                }
+                names
+            }
+        };
+        let sample = match &raw.sample {
+            Some(s) if *s.get_ref() == 0 => return self.err("sample", s.span(), "must be at least 1 (leave it out to run every combination)".into()),
+            s => s.as_ref().map(|s| *s.get_ref()),
+        };
+        Ok(Campaign {
+            seed: raw.seed,
+            duration,
+            step,
+            sample,
+            fault_sets,
+            fault_times,
+            theta_hat_fraction,
+            kappa_r,
+            current_speed,
+            current_direction_deg,
+            f_max,
+            metrics,
+        })
+    }
+}
+
+/// "none", "singles", "doubles", "triples", or explicit thrusters joined by '+'.
+pub fn expand_sets(s: &str) -> Result<Vec<FaultSet>, String> {
+    let n = vehicle::N_THRUSTERS;
+    let all = |k: usize| -> Vec<FaultSet> {
+        let mut out = Vec::new();
+        let mut cur = Vec::new();
+        fn rec(start: usize, n: usize, k: usize, cur: &mut Vec<usize>, out: &mut Vec<FaultSet>) {
+            if cur.len() == k {
+                out.push(cur.clone());
+                return;
+            }
+            for i in start..=n {
+                cur.push(i);
+                rec(i + 1, n, k, cur, out);
+                cur.pop();
+            }
+        }
+        rec(1, n, k, &mut cur, &mut out);
+        out
+    };
+    match s.trim() {
+        "none" => Ok(vec![vec![]]),
+        "singles" => Ok(all(1)),
+        "doubles" => Ok(all(2)),
+        "triples" => Ok(all(3)),
+        explicit => {
+            let mut set = Vec::new();
+            for part in explicit.split('+') {
+                let t: usize = part.trim().parse().map_err(|_| {
+                    format!("'{s}' is not a fault set (none, singles, doubles, triples, or thrusters such as \"1+5\")")
+                })?;
+                if !(1..=n).contains(&t) {
+                    return Err(format!("thruster {t} in '{s}' is not a thruster: ODIN has thrusters 1..={n}"));
+                }
+                if set.contains(&t) {
+                    return Err(format!("thruster {t} appears twice in '{s}'"));
+                }
+                set.push(t);
+            }
+            set.sort_unstable();
+            Ok(vec![set])
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const GOOD: &str = "duration = 30\n[faults]\nsets = [\"none\", \"singles\", \"doubles\", \"1+2+5\"]\ntimes = [10]\n";
+
+    #[test]
+    fn counts_of_the_named_sets() {
+        let c = parse(GOOD, "t.toml").unwrap();
+        // 1 + 8 + C(8,2) = 28 + 1 explicit triple.
+        assert_eq!(c.fault_sets.len(), 1 + 8 + 28 + 1);
+        assert_eq!(expand_sets("triples").unwrap().len(), 56);
+        assert_eq!(c.fault_sets.last().unwrap(), &vec![1, 2, 5]);
+        assert_eq!(c.step, 0.01);
+    }
+
+    #[test]
+    fn unknown_key_is_named_with_its_line() {
+        let e = parse("duration = 30\n[faults]\nsets = [\"none\"]\n[parameters]\nkapa_r = [0.1]\n", "t.toml").unwrap_err();
+        assert_eq!((e.line, e.key.as_str()), (Some(5), "kapa_r"), "{e}");
+    }
+
+    #[test]
+    fn thruster_nine_is_named_with_its_line() {
+        let e = parse("duration = 30\n[faults]\nsets = [\"none\",\n  \"1+9\"]\ntimes = [1]\n", "t.toml").unwrap_err();
+        assert_eq!((e.line, e.key.as_str()), (Some(4), "faults.sets"), "{e}");
+        assert!(e.message.contains("thruster 9"), "{e}");
+    }
+
+    #[test]
+    fn negative_time_is_named_with_its_line() {
+        let e = parse("duration = 30\n\n[faults]\nsets = [\"1\"]\ntimes = [5, -2]\n", "t.toml").unwrap_err();
+        assert_eq!((e.line, e.key.as_str()), (Some(5), "faults.times"), "{e}");
+        assert!(e.to_string().starts_with("t.toml:5: key `faults.times`"), "{e}");
+    }
+
+    #[test]
+    fn unknown_metric_and_missing_times_are_refused() {
+        let e = parse("duration = 30\nmetrics = [\"fun\"]\n[faults]\nsets = [\"none\"]\n", "t").unwrap_err();
+        assert_eq!((e.line, e.key.as_str()), (Some(2), "metrics"));
+        let e = parse("duration = 30\n[faults]\nsets = [\"2\"]\n", "t").unwrap_err();
+        assert_eq!(e.key, "faults.times");
+    }
+}

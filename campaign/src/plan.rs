@@ -1,0 +1,227 @@
+//! A campaign expanded into runs. Each run's id is a hash of its parameters, so it does not depend
+//! on the order of the file or on the other runs: `--resume` and the Dask runner key results by it.
+
+use crate::file::{Campaign, FaultSet};
+use serde::Serialize;
+use sim::master::{Coupling, ReferenceMode, RunSpec};
+use std::collections::HashSet;
+
+/// One run, with everything either runner needs (the Python runner reads this as JSON).
+#[derive(Clone, Debug, Serialize, PartialEq)]
+pub struct Run {
+    pub id: String,
+    pub label: String,
+    pub fault_set: FaultSet,
+    /// None for the fault-free run.
+    pub fault_time: Option<f64>,
+    pub kappa_r: f64,
+    pub theta_hat_fraction: f64,
+    /// θ̂(0) = fraction × θ, computed once here so that both runners set the same doubles.
+    pub theta_hat_start: [f64; 8],
+    pub current_speed: f64,
+    pub current_direction_deg: f64,
+    pub current_ned: [f64; 3],
+    pub f_max: f64,
+    pub duration: f64,
+    pub step: f64,
+    /// The healthy thrusters left after the faults no longer span the 6 DOF.
+    pub lost_rank: bool,
+}
+
+/// The runs of a campaign and what to record of them.
+#[derive(Clone, Debug, Serialize)]
+pub struct Plan {
+    pub metrics: Vec<String>,
+    /// Hash of every run id and the metrics: a results folder belongs to one plan.
+    pub fingerprint: String,
+    pub runs: Vec<Run>,
+}
+
+/// FNV-1a 64: small, stable across platforms and versions (std's hasher is not).
+pub fn fnv1a(text: &str) -> u64 {
+    text.bytes().fold(0xcbf2_9ce4_8422_2325, |h, b| (h ^ b as u64).wrapping_mul(0x0000_0100_0000_01b3))
+}
+
+/// SplitMix64: the campaign's random draw, reproducible from the seed alone.
+struct SplitMix(u64);
+
+impl SplitMix {
+    fn next(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        z ^ (z >> 31)
+    }
+    fn below(&mut self, n: usize) -> usize {
+        (self.next() % n as u64) as usize
+    }
+}
+
+pub fn lost_rank(set: &FaultSet) -> bool {
+    let mut e = vehicle::thrusters::configuration_matrix(&vehicle::OdinParams::paper());
+    for &t in set {
+        e.column_mut(t - 1).fill(0.0);
+    }
+    e.rank(1e-9) < 6
+}
+
+impl Run {
+    /// Every parameter that changes the run, as text: the id is its hash.
+    fn canonical(&self) -> String {
+        let faults = match self.fault_time {
+            None => "none".to_string(),
+            Some(t) => self.fault_set.iter().map(|n| format!("{n}@{t}")).collect::<Vec<_>>().join("+"),
+        };
+        format!(
+            "faults={faults};kappa_r={};theta={};current={}@{};f_max={};T={};h={}",
+            self.kappa_r, self.theta_hat_fraction, self.current_speed, self.current_direction_deg, self.f_max, self.duration, self.step
+        )
+    }
+}
+
+pub fn expand(c: &Campaign) -> Plan {
+    let theta = vehicle::OdinParams::paper().theta();
+    let mut faults: Vec<(FaultSet, Option<f64>)> = Vec::new();
+    for set in &c.fault_sets {
+        if set.is_empty() {
+            faults.push((vec![], None));
+        } else {
+            faults.extend(c.fault_times.iter().map(|&t| (set.clone(), Some(t))));
+        }
+    }
+    let mut runs = Vec::new();
+    let mut seen = HashSet::new();
+    for (set, time) in &faults {
+        for &k in &c.kappa_r {
+            for &th in &c.theta_hat_fraction {
+                for &speed in &c.current_speed {
+                    for &dir in &c.current_direction_deg {
+                        for &f_max in &c.f_max {
+                            // Without current its direction means nothing: one run, not one per direction.
+                            let dir = if speed == 0.0 { 0.0 } else { dir };
+                            let a = dir.to_radians();
+                            let mut start = [0.0; 8];
+                            for (s, t) in start.iter_mut().zip(theta.iter()) {
+                                *s = t * th;
+                            }
+                            let mut run = Run {
+                                id: String::new(),
+                                label: String::new(),
+                                fault_set: set.clone(),
+                                fault_time: *time,
+                                kappa_r: k,
+                                theta_hat_fraction: th,
+                                theta_hat_start: start,
+                                current_speed: speed,
+                                current_direction_deg: dir,
+                                current_ned: [speed * a.cos(), speed * a.sin(), 0.0],
+                                f_max,
+                                duration: c.duration,
+                                step: c.step,
+                                lost_rank: lost_rank(set),
+                            };
+                            run.label = run.canonical();
+                            run.id = format!("{:016x}", fnv1a(&run.label));
+                            if seen.insert(run.id.clone()) {
+                                runs.push(run);
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+    if let Some(n) = c.sample {
+        // Partial Fisher–Yates: the first n of a seeded shuffle, then back in file order.
+        let mut rng = SplitMix(c.seed);
+        let mut idx: Vec<usize> = (0..runs.len()).collect();
+        let n = n.min(runs.len());
+        for i in 0..n {
+            let j = i + rng.below(idx.len() - i);
+            idx.swap(i, j);
+        }
+        let mut keep = idx[..n].to_vec();
+        keep.sort_unstable();
+        runs = keep.into_iter().map(|i| runs[i].clone()).collect();
+    }
+    let mut all = c.metrics.join(",");
+    for r in &runs {
+        all.push_str(&r.id);
+    }
+    Plan { metrics: c.metrics.clone(), fingerprint: format!("{:016x}", fnv1a(&all)), runs }
+}
+
+impl Run {
+    pub fn spec(&self) -> RunSpec {
+        let plant = plant_rapier::PlantConfig {
+            f_max: self.f_max,
+            current_ned: self.current_ned.into(),
+            ..plant_rapier::PlantConfig::default()
+        };
+        let faults = match self.fault_time {
+            None => vec![],
+            Some(time) => self.fault_set.iter().map(|&thruster| scenario::Fault { thruster, time }).collect(),
+        };
+        RunSpec {
+            case: self.id.clone(),
+            controller: "region".into(),
+            kappa_r: self.kappa_r,
+            faults,
+            duration: self.duration,
+            step: self.step,
+            plant,
+            coupling: Coupling::Sequential,
+            reference: ReferenceMode::Inputs,
+            l_d_scale: 1.0,
+            theta_hat_fraction: Some(self.theta_hat_fraction),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::file::parse;
+
+    fn plan(text: &str) -> Plan {
+        expand(&parse(text, "t").unwrap())
+    }
+
+    #[test]
+    fn cross_product_counts_and_zero_current_collapses() {
+        let p = plan("duration = 10\n[faults]\nsets = [\"none\", \"singles\"]\ntimes = [1, 2]\n[parameters]\nkappa_r = [0.1, 0.2]\ncurrent_speed = [0, 0.1]\ncurrent_direction_deg = [0, 90]\n");
+        // (1 + 8×2) fault cases × 2 κ × (1 + 2) currents.
+        assert_eq!(p.runs.len(), 17 * 2 * 3);
+        let east = p.runs.iter().find(|r| r.current_direction_deg == 90.0).unwrap();
+        assert!(east.current_ned[0].abs() < 1e-17 && east.current_ned[1] == 0.1);
+    }
+
+    #[test]
+    fn ids_do_not_depend_on_order_and_sampling_is_seeded() {
+        let a = plan("duration = 10\n[faults]\nsets = [\"doubles\", \"none\"]\ntimes = [1]\n");
+        let b = plan("duration = 10\n[faults]\nsets = [\"none\", \"doubles\"]\ntimes = [1]\n");
+        let mut ia: Vec<_> = a.runs.iter().map(|r| r.id.clone()).collect();
+        let mut ib: Vec<_> = b.runs.iter().map(|r| r.id.clone()).collect();
+        ia.sort();
+        ib.sort();
+        assert_eq!(ia, ib);
+        let s1 = plan("seed = 3\nsample = 5\nduration = 10\n[faults]\nsets = [\"doubles\"]\ntimes = [1]\n");
+        let s2 = plan("seed = 3\nsample = 5\nduration = 10\n[faults]\nsets = [\"doubles\"]\ntimes = [1]\n");
+        let s3 = plan("seed = 4\nsample = 5\nduration = 10\n[faults]\nsets = [\"doubles\"]\ntimes = [1]\n");
+        assert_eq!(s1.runs, s2.runs);
+        assert_eq!(s1.runs.len(), 5);
+        assert_ne!(s1.runs, s3.runs);
+    }
+
+    #[test]
+    fn rank_is_lost_exactly_when_a_group_keeps_fewer_than_three() {
+        // 4 horizontal thrusters act in 3 DOF (surge, sway, yaw), 4 vertical in 3 (heave, roll,
+        // pitch): a group survives one failure, not two.
+        for set in crate::file::expand_sets("doubles").unwrap() {
+            let same_group = (set[0] <= 4) == (set[1] <= 4);
+            assert_eq!(lost_rank(&set), same_group, "{set:?}");
+        }
+        assert!(!lost_rank(&vec![]));
+    }
+}

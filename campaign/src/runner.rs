@@ -1,0 +1,78 @@
+//! Runs a plan on a rayon pool: one FMU instance per run (the library is loaded once), each run's
+//! metrics written as a CSV row when it ends, its samples dropped then (memory does not grow with
+//! the number of runs).
+
+use crate::metrics::{compute, METRICS};
+use crate::plan::Plan;
+use crate::results;
+use anyhow::{Context, Result};
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use rayon::prelude::*;
+use sim::fmi2::Fmu;
+use std::path::Path;
+use std::sync::{Arc, Mutex};
+use std::time::Instant;
+
+pub struct Options<'a> {
+    pub fmu: &'a Path,
+    pub out: &'a Path,
+    pub resume: bool,
+    pub threads: Option<usize>,
+    pub progress: bool,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Outcome {
+    pub total: usize,
+    pub skipped: usize,
+    pub ran: usize,
+    pub failed: usize,
+    pub wall_s: f64,
+}
+
+pub fn execute(plan: &Plan, o: &Options) -> Result<Outcome> {
+    let started = Instant::now();
+    let (writer, done) = results::open(o.out, plan, o.resume)?;
+    let todo: Vec<_> = plan.runs.iter().filter(|r| !done.contains(&r.id)).collect();
+    let skipped = plan.runs.len() - todo.len();
+    let fmu = Arc::new(Fmu::load(o.fmu).with_context(|| format!("loading {}", o.fmu.display()))?);
+    let pick: Vec<usize> = plan.metrics.iter().map(|m| METRICS.iter().position(|k| k == m).expect("validated metric")).collect();
+    let writer = Mutex::new(writer);
+    let bar = ProgressBar::new(todo.len() as u64);
+    if !o.progress {
+        bar.set_draw_target(ProgressDrawTarget::hidden());
+    }
+    bar.set_style(
+        ProgressStyle::with_template("{elapsed_precise} [{bar:40}] {pos}/{len} runs, {per_sec}, ETA {eta_precise}")
+            .expect("valid template")
+            .progress_chars("=> "),
+    );
+    let mut pool = rayon::ThreadPoolBuilder::new();
+    if let Some(n) = o.threads {
+        pool = pool.num_threads(n);
+    }
+    let pool = pool.build().context("thread pool")?;
+    let failed = pool.install(|| {
+        todo.par_iter()
+            .map(|run| -> Result<bool> {
+                let t0 = Instant::now();
+                let result = sim::master::run(fmu.clone(), &run.spec(), |_, _| {});
+                let wall = t0.elapsed().as_secs_f64();
+                let (row, ok) = match result {
+                    Ok(r) => {
+                        let all = compute(&r.samples, run.step);
+                        let values: Vec<f64> = pick.iter().map(|&i| all[i]).collect();
+                        (results::row(run, Ok(&values), pick.len(), wall), true)
+                    }
+                    Err(e) => (results::row(run, Err(&format!("{e:#}")), pick.len(), wall), false),
+                };
+                results::append(&mut writer.lock().expect("writer lock"), &row)?;
+                bar.inc(1);
+                Ok(!ok)
+            })
+            .try_fold(|| 0usize, |n, f| f.map(|f| n + f as usize))
+            .try_reduce(|| 0, |a, b| Ok(a + b))
+    })?;
+    bar.finish_and_clear();
+    Ok(Outcome { total: plan.runs.len(), skipped, ran: todo.len(), failed, wall_s: started.elapsed().as_secs_f64() })
+}
