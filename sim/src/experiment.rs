@@ -101,6 +101,7 @@ impl ScenarioFile {
                     coupling,
                     reference,
                     l_d_scale: self.l_d_scale,
+                    theta_hat_fraction: None,
                 });
             }
         }

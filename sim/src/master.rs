@@ -46,6 +46,9 @@ pub struct RunSpec {
     pub reference: ReferenceMode,
     /// Multiplies the FMU's default adaptation gain L_d (the paper gives no L_d).
     pub l_d_scale: f64,
+    /// θ̂(0) as this fraction of the true θ (`None`: the FMU's default, 0.85 θ). L_d is left at
+    /// the FMU's value (scaled by `l_d_scale`), so that only the initial estimate changes.
+    pub theta_hat_fraction: Option<f64>,
 }
 
 pub struct RunResult {
@@ -69,6 +72,7 @@ struct Ports {
     kappa_r: u32,
     reference: u32,
     l_d: Vec<u32>,
+    theta_hat_start: Vec<u32>,
 }
 
 impl Ports {
@@ -91,6 +95,7 @@ impl Ports {
             kappa_r: md.scalar("kappa_r", real)?,
             reference: md.scalar("reference", VariableType::Integer)?,
             l_d: md.array("L_d", 8, real)?,
+            theta_hat_start: md.array("theta_hat_start", 8, real)?,
         })
     }
 }
@@ -175,6 +180,11 @@ pub fn run(fmu: Arc<Fmu>, spec: &RunSpec, mut progress: impl FnMut(usize, usize)
         ctrl.slave.get_real(&ctrl.ports.l_d, &mut l_d)?;
         let scaled: Vec<f64> = l_d.iter().map(|l| l * spec.l_d_scale).collect();
         ctrl.slave.set_real(&ctrl.ports.l_d, &scaled)?;
+    }
+    if let Some(fraction) = spec.theta_hat_fraction {
+        let theta = vehicle::OdinParams::paper().theta();
+        let start: Vec<f64> = theta.iter().map(|t| t * fraction).collect();
+        ctrl.slave.set_real(&ctrl.ports.theta_hat_start, &start)?;
     }
     let reference = (spec.reference == ReferenceMode::BuiltIn) as i32;
     ctrl.slave.set_integer(&[ctrl.ports.reference], &[reference])?;

@@ -24,6 +24,13 @@ enum Command {
     Run(RunArgs),
     /// Render images from existing CSVs.
     Render(render::cli::RenderArgs),
+    /// Fault campaigns: runs the odin-campaign binary beside this one (`cargo build -p campaign`;
+    /// a dependency on the campaign crate would be a cycle, campaign depends on sim).
+    #[command(disable_help_flag = true)]
+    Campaign {
+        #[arg(trailing_var_arg = true, allow_hyphen_values = true)]
+        args: Vec<std::ffi::OsString>,
+    },
 }
 
 #[derive(Args, Clone)]
@@ -119,11 +126,18 @@ fn run(args: &RunArgs) -> Result<ExitCode> {
     Ok(render::cli::run(&render_args.args))
 }
 
+fn campaign(args: &[std::ffi::OsString]) -> Result<ExitCode> {
+    let exe = std::env::current_exe()?.with_file_name("odin-campaign");
+    let status = std::process::Command::new(&exe).args(args).status().with_context(|| format!("cannot start {} (build it with `cargo build -p campaign`)", exe.display()))?;
+    Ok(ExitCode::from(status.code().map_or(1, |c| c.clamp(0, 255) as u8)))
+}
+
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match &cli.command {
         Some(Command::Render(r)) => Ok(render::cli::run(r)),
         Some(Command::Run(r)) => run(r),
+        Some(Command::Campaign { args }) => campaign(args),
         None => run(&cli.run),
     };
     match result {
