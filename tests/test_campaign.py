@@ -1,0 +1,142 @@
+"""Fault campaigns (campaign/ and python/odin_campaign): bad files refused before any run, the
+Rust and the Dask runner agree run for run, and an interrupted local campaign resumes with every
+run exactly once. Runs are short (20-30 s simulated) so that each test takes seconds on 2 cores."""
+import csv
+import math
+import os
+import pathlib
+import signal
+import subprocess
+import sys
+import time
+
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "python"))
+BIN = ROOT / "target" / "debug"
+FMU = ROOT / "target" / "fmu"
+ENV = dict(os.environ, PYTHONPATH=str(ROOT / "python"), ODIN_CAMPAIGN=str(BIN / "odin-campaign"))
+
+
+@pytest.fixture(scope="module")
+def built():
+    for f in ("OdinPlant.fmu", "OdinRegionController.fmu"):
+        if not (FMU / f).is_file():
+            pytest.fail(f"{FMU / f} is missing: run `cargo xtask fmu` first", pytrace=False)
+    r = subprocess.run(["cargo", "build", "-q", "-p", "campaign", "--bin", "odin-campaign"], cwd=ROOT,
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    return BIN / "odin-campaign"
+
+
+def rows(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def plan_ids(built, campaign):
+    import json
+    out = subprocess.run([str(built), str(campaign), "--plan"], capture_output=True, text=True, check=True).stdout
+    return [r["id"] for r in json.loads(out)["runs"]]
+
+
+BAD = {
+    "unknown_key": ("duration = 20\n[faults]\nsets = [\"none\"]\n\n[parameters]\nkapa_r = [0.2]\n", 6, "kapa_r"),
+    "thruster_9": ("duration = 20\n[faults]\nsets = [\"1+5\",\n        \"2+9\"]\ntimes = [5]\n", 4, "faults.sets"),
+    "negative_time": ("duration = 20\n[faults]\nsets = [\"3\"]\ntimes = [\n  5,\n  -1.5]\n", 6, "faults.times"),
+}
+
+
+@pytest.mark.parametrize("case", sorted(BAD))
+@pytest.mark.parametrize("runner", ["rust", "dask"])
+def test_bad_campaign_files_are_rejected_with_line_and_key_before_any_run(built, tmp_path, case, runner):
+    text, line, key = BAD[case]
+    f = tmp_path / "bad.toml"
+    f.write_text(text)
+    out = tmp_path / "out"
+    cmd = ([str(built), str(f), "--out", str(out)] if runner == "rust"
+           else [sys.executable, "-m", "odin_campaign", str(f), "--out", str(out)])
+    r = subprocess.run(cmd, capture_output=True, text=True, env=ENV, cwd=ROOT)
+    assert r.returncode != 0
+    assert f"bad.toml:{line}: key `{key}`" in r.stderr, r.stderr
+    assert not out.exists(), "nothing may be written before the file is valid"
+
+
+SMALL = """# 2 fault-free + 2 x 3 faulted runs of 20 s with a current: both runners
+duration = 20.0
+[faults]
+sets = ["none", "1", "1+5", "1+2"]
+times = [5.0]
+[parameters]
+theta_hat_fraction = [0.85, 0.7]
+current_speed = [0.05]
+current_direction_deg = [90.0]
+"""
+
+
+def test_rust_and_dask_runners_give_the_same_metrics(built, tmp_path):
+    from distributed import Client, LocalCluster
+    from odin_campaign import cli, plan
+    campaign = tmp_path / "small.toml"
+    campaign.write_text(SMALL)
+    subprocess.run([str(built), str(campaign), "--out", str(tmp_path / "rust"), "--quiet", "--fmu",
+                    str(FMU / "OdinRegionController.fmu")], check=True, cwd=ROOT)
+    p = plan.load(campaign)
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
+            Client(cluster) as client:
+        ran, skipped, failed, _ = cli.execute(p, tmp_path / "dask", client, FMU / "OdinPlant.fmu",
+                                              FMU / "OdinRegionController.fmu")
+    assert (ran, skipped, failed) == (8, 0, 0)
+    rust = {r["id"]: r for r in rows(tmp_path / "rust" / "results.csv")}
+    dask = {r["id"]: r for r in rows(tmp_path / "dask" / "results.csv")}
+    assert len(rust) == len(dask) == 8 and set(rust) == set(dask)
+    worst = 0.0
+    for rid, a in rust.items():
+        b = dask[rid]
+        assert a["status"] == b["status"] == "ok"
+        for m in p["metrics"]:
+            x, y = float(a[m]), float(b[m])
+            worst = max(worst, abs(x - y) / max(1.0, abs(x)))
+            assert math.isclose(x, y, rel_tol=1e-9, abs_tol=1e-9), (rid, m, x, y)
+        for col in ("faults", "fault_time", "kappa_r", "theta_hat_fraction", "lost_rank"):
+            assert a[col] == b[col]
+    # The faults change the runs: a comparison of identical rows would prove nothing.
+    assert len({r["total_input_Ns"] for r in rust.values()}) == 8
+    print(f"largest relative difference Rust vs Dask: {worst:.1e}")
+
+
+RESUME = """# 37 runs of 30 s: long enough to be killed in the middle with one thread
+duration = 30.0
+[faults]
+sets = ["none", "singles", "doubles"]
+times = [10.0]
+"""
+
+
+@pytest.mark.parametrize("sig", [signal.SIGKILL, signal.SIGINT])
+def test_killed_local_campaign_resumes_with_every_run_once(built, tmp_path, sig):
+    campaign = tmp_path / "resume.toml"
+    campaign.write_text(RESUME)
+    out = tmp_path / "out"
+    results = out / "results.csv"
+    cmd = [str(built), str(campaign), "--out", str(out), "--threads", "1", "--quiet"]
+    proc = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    deadline = time.time() + 60
+    while time.time() < deadline and (not results.exists() or len(rows(results)) < 4):
+        time.sleep(0.01)
+    proc.send_signal(sig)
+    proc.wait(timeout=30)
+    assert proc.returncode != 0, "the campaign ended before it was killed: make it longer"
+    before = rows(results)
+    ids = plan_ids(built, campaign)
+    assert 4 <= len(before) < len(ids)
+    # Without --resume the folder is not overwritten.
+    assert subprocess.run(cmd, cwd=ROOT, capture_output=True).returncode != 0
+    r = subprocess.run(cmd + ["--resume"], cwd=ROOT, capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert f"{len(before)} already done" in r.stdout
+    after = rows(results)
+    assert sorted(x["id"] for x in after) == sorted(ids), "every run exactly once"
+    assert after[:len(before)] == before, "finished rows are kept as they were"
+    assert all(x["status"] == "ok" for x in after)
