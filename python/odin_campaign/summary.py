@@ -1,0 +1,93 @@
+"""python -m odin_campaign.summary DIR: per fault pair, the worst region excursion (max region_f
+over the other axes) and the largest total input, as a table (DIR/summary.md) and heat maps
+(DIR/summary.png; the diagonal holds the single faults), and the runs that left the region or
+lost rank. Reads results.csv of either runner."""
+import csv
+import math
+import pathlib
+import sys
+
+import numpy as np
+
+NEEDED = ("max_region_f", "total_input_Ns", "fraction_outside")
+
+
+def pair_matrices(rows):
+    """8x8 matrices of the worst max_region_f and total_input_Ns per fault pair (i, j), symmetric,
+    singles on the diagonal; NaN where the campaign has no such run."""
+    f = np.full((8, 8), np.nan)
+    u = np.full((8, 8), np.nan)
+    for r in rows:
+        if r["status"] != "ok" or r["faults"] == "none":
+            continue
+        ts = [int(x) for x in r["faults"].split("+")]
+        if len(ts) > 2:
+            continue
+        i, j = ts[0] - 1, ts[-1] - 1
+        for m, key in ((f, "max_region_f"), (u, "total_input_Ns")):
+            v = float(r[key])
+            m[i, j] = m[j, i] = v if math.isnan(m[i, j]) else max(m[i, j], v)
+    return f, u
+
+
+def flagged(rows):
+    return [r for r in rows if r["lost_rank"] == "true" or (r["status"] == "ok" and float(r["fraction_outside"]) > 0)]
+
+
+def write(out):
+    out = pathlib.Path(out)
+    with open(out / "results.csv", newline="") as fh:
+        rows = list(csv.DictReader(fh))
+    missing = [k for k in NEEDED if rows and k not in rows[0]]
+    if missing:
+        raise ValueError(f"results.csv lacks {', '.join(missing)}: add them to the campaign's metrics")
+    f, u = pair_matrices(rows)
+    lines = ["| faults | worst max region_f | largest total input (N s) |", "|---|---:|---:|"]
+    for i in range(8):
+        for j in range(i, 8):
+            if not math.isnan(f[i, j]):
+                name = f"{i + 1}" if i == j else f"{i + 1}+{j + 1}"
+                lines.append(f"| {name} | {f[i, j]:.4g} | {u[i, j]:.2f} |")
+    bad = flagged(rows)
+    lines += ["", f"{len(bad)} of {len(rows)} runs left the region (fraction_outside > 0) or lost rank:", "",
+              "| id | faults | fault_time | kappa_r | theta_hat_fraction | current | fraction_outside | lost_rank |",
+              "|---|---|---|---|---|---|---|---|"]
+    lines += [f"| {r['id']} | {r['faults']} | {r['fault_time']} | {r['kappa_r']} | {r['theta_hat_fraction']} | "
+              f"{r['current_speed']}@{r['current_direction_deg']} | {r['fraction_outside']} | {r['lost_rank']} |"
+              for r in bad]
+    (out / "summary.md").write_text("\n".join(lines) + "\n")
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.6))
+    for ax, m, title in ((axes[0], f, "worst region excursion max f"), (axes[1], u, "largest total input (N s)")):
+        im = ax.imshow(np.ma.masked_invalid(m), cmap="viridis")
+        ax.set_xticks(range(8), [str(k) for k in range(1, 9)])
+        ax.set_yticks(range(8), [str(k) for k in range(1, 9)])
+        ax.set_xlabel("failed thruster")
+        ax.set_ylabel("failed thruster")
+        ax.set_title(title)
+        fig.colorbar(im, ax=ax, shrink=0.85)
+    fig.suptitle("per fault pair (diagonal: single faults)")
+    fig.tight_layout()
+    fig.savefig(out / "summary.png", dpi=110)
+    plt.close(fig)
+    return f, u, bad
+
+
+def main(argv=None):
+    argv = sys.argv[1:] if argv is None else argv
+    if len(argv) != 1:
+        print("usage: python -m odin_campaign.summary DIR (holding results.csv)", file=sys.stderr)
+        return 1
+    try:
+        write(argv[0])
+    except (OSError, ValueError) as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 1
+    print(f"wrote {pathlib.Path(argv[0]) / 'summary.md'} and summary.png")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,37 @@
+"""The campaign summary on a hand-written results.csv: the heat map cells are the worst values
+over the other axes, symmetric, singles on the diagonal; flagged runs are those outside the region
+or with lost rank."""
+import csv
+import math
+import pathlib
+import sys
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "python"))
+
+COLS = ["id", "faults", "fault_time", "kappa_r", "theta_hat_fraction", "current_speed", "current_direction_deg",
+        "f_max", "lost_rank", "total_input_Ns", "max_region_f", "fraction_outside", "status", "wall_time_s"]
+
+
+def test_summary_takes_the_worst_per_pair(tmp_path):
+    from odin_campaign import summary
+    rows = [
+        ["a", "none", "", "0.25", "0.85", "0", "0", "100", "false", "50", "-0.1", "0", "ok", "0.1"],
+        ["b", "1+5", "5", "0.25", "0.85", "0", "0", "100", "false", "70", "0.2", "0.1", "ok", "0.1"],
+        ["c", "1+5", "5", "0.1", "0.85", "0", "0", "100", "false", "60", "0.3", "0", "ok", "0.1"],
+        ["d", "2", "5", "0.25", "0.85", "0", "0", "100", "false", "55", "-0.2", "0", "ok", "0.1"],
+        ["e", "1+2", "5", "0.25", "0.85", "0", "0", "100", "true", "80", "-0.05", "0", "ok", "0.1"],
+        ["f", "3+4", "5", "0.25", "0.85", "0", "0", "100", "true", "", "", "", "error: x", "0.1"],
+    ]
+    with open(tmp_path / "results.csv", "w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(COLS)
+        w.writerows(rows)
+    f, u, bad = summary.write(tmp_path)
+    assert (f[0, 4], f[4, 0], u[0, 4], u[4, 0]) == (0.3, 0.3, 70.0, 70.0)
+    assert (f[1, 1], u[1, 1]) == (-0.2, 55.0)
+    assert (f[0, 1], u[0, 1]) == (-0.05, 80.0)
+    assert math.isnan(f[2, 3]) and math.isnan(f[6, 7])
+    assert sorted(r["id"] for r in bad) == ["b", "e", "f"]
+    assert (tmp_path / "summary.png").stat().st_size > 10_000
+    assert "| 1+5 | 0.3 | 70.00 |" in (tmp_path / "summary.md").read_text()
