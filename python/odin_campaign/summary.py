@@ -59,9 +59,13 @@ def write(out):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, axes = plt.subplots(1, 2, figsize=(11, 4.6))
-    for ax, m, title in ((axes[0], f, "worst region excursion max f"), (axes[1], u, "largest total input (N s)")):
-        im = ax.imshow(np.ma.masked_invalid(m), cmap="viridis")
+    from matplotlib.colors import LogNorm
+    fig, axes = plt.subplots(1, 2, figsize=(11, 5.2))
+    # Total input spans decades when a fault pair makes the loop diverge: log colour scale.
+    log = LogNorm() if np.nanmin(u, initial=np.inf) > 0 else None
+    for ax, m, title, norm in ((axes[0], f, "worst region excursion max f", None),
+                               (axes[1], u, "largest total input (N s), log scale", log)):
+        im = ax.imshow(np.ma.masked_invalid(m), cmap="viridis", norm=norm)
         ax.set_xticks(range(8), [str(k) for k in range(1, 9)])
         ax.set_yticks(range(8), [str(k) for k in range(1, 9)])
         ax.set_xlabel("failed thruster")
