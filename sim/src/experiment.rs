@@ -188,12 +188,15 @@ pub fn run_all(fmu_path: &Path, specs: &[RunSpec], progress: bool) -> Result<Vec
 /// Writes `<case>_<controller>.csv` and summary.json; returns the summaries.
 pub fn write_outputs(out: &Path, results: &[RunResult]) -> Result<Vec<RunSummary>> {
     std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
-    let mut summaries = Vec::new();
-    for r in results {
-        let name = format!("{}_{}.csv", r.spec.case, r.spec.controller);
-        write_csv(&out.join(&name), &r.samples)?;
-        summaries.push(summarize(r, &name));
-    }
+    // A 300 s run is a 23 MB CSV: formatting them one after another was a third of the wall time.
+    let summaries = results
+        .par_iter()
+        .map(|r| {
+            let name = format!("{}_{}.csv", r.spec.case, r.spec.controller);
+            write_csv(&out.join(&name), &r.samples)?;
+            Ok(summarize(r, &name))
+        })
+        .collect::<Result<Vec<_>>>()?;
     let json = serde_json::to_string_pretty(&summaries)?;
     std::fs::write(out.join("summary.json"), json + "\n")?;
     Ok(summaries)
