@@ -155,6 +155,8 @@ pub fn validate_f_max(f_max: f64) -> Result<(), String> {
 }
 
 /// Any of the FMU's allocators, by value (clonable, no allocation per call).
+// By value on purpose: a controller holds exactly one, and boxing would put a heap hop in the hot path.
+#[allow(clippy::large_enum_variant)]
 #[derive(Clone, Debug)]
 pub enum AnyAllocator {
     Pseudoinverse(PseudoinverseAllocator),

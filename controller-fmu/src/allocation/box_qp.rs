@@ -101,6 +101,8 @@ impl BoxAllocator {
     }
 
     /// Solve the free thrusters' equations H_FF x_F = c_F − H_FA x_A by Cholesky on the stack.
+    // Index loops read as the textbook factorization does.
+    #[allow(clippy::needless_range_loop)]
     fn solve_free(&self, c: &Thrust, x: &Thrust, state: &[Bound; N_THRUSTERS]) -> Thrust {
         let mut idx = [0usize; N_THRUSTERS];
         let mut m = 0;
