@@ -175,6 +175,8 @@ impl Run {
             reference: ReferenceMode::Inputs,
             l_d_scale: 1.0,
             theta_hat_fraction: Some(self.theta_hat_fraction),
+            allocator: 0,
+            controller_f_max: None,
         }
     }
 }

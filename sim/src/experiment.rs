@@ -34,6 +34,10 @@ pub struct ScenarioFile {
     pub current: [f64; 3],
     /// Multiplies the controller's default L_d = diag(θ̂(0))² (the paper gives no L_d).
     pub l_d_scale: f64,
+    /// The controller's thrust allocator (0 pseudoinverse, 1 saturation-weighted, 2 ℓ∞, 3 box).
+    pub allocator: i32,
+    /// The controller's thruster limit F_max (N) for allocators 1–3; unset keeps the FMU default.
+    pub controller_f_max: Option<f64>,
 }
 
 impl Default for ScenarioFile {
@@ -49,6 +53,8 @@ impl Default for ScenarioFile {
             thruster_time_constant: 0.0,
             current: [0.0; 3],
             l_d_scale: 1.0,
+            allocator: 0,
+            controller_f_max: None,
         }
     }
 }
@@ -102,6 +108,8 @@ impl ScenarioFile {
                     reference,
                     l_d_scale: self.l_d_scale,
                     theta_hat_fraction: None,
+                    allocator: self.allocator,
+                    controller_f_max: self.controller_f_max,
                 });
             }
         }

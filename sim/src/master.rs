@@ -49,6 +49,10 @@ pub struct RunSpec {
     /// θ̂(0) as this fraction of the true θ (`None`: the FMU's default, 0.85 θ). L_d is left at
     /// the FMU's value (scaled by `l_d_scale`), so that only the initial estimate changes.
     pub theta_hat_fraction: Option<f64>,
+    /// The controller FMU's `allocator` (0 = the paper's pseudoinverse; docs/allocation.md).
+    pub allocator: i32,
+    /// The controller FMU's `F_max` (the allocators' thruster limit); None keeps its default.
+    pub controller_f_max: Option<f64>,
 }
 
 pub struct RunResult {
@@ -175,6 +179,14 @@ pub fn run(fmu: Arc<Fmu>, spec: &RunSpec, mut progress: impl FnMut(usize, usize)
     ctrl.slave.setup_experiment(0.0, Some(spec.duration))?;
     ctrl.slave.enter_initialization_mode()?;
     ctrl.slave.set_real(&[ctrl.ports.kappa_r], &[spec.kappa_r])?;
+    if spec.allocator != 0 {
+        let vr = ctrl.slave.fmu().description.scalar("allocator", VariableType::Integer)?;
+        ctrl.slave.set_integer(&[vr], &[spec.allocator])?;
+    }
+    if let Some(f_max) = spec.controller_f_max {
+        let vr = ctrl.slave.fmu().description.scalar("F_max", VariableType::Real)?;
+        ctrl.slave.set_real(&[vr], &[f_max])?;
+    }
     if spec.l_d_scale != 1.0 {
         let mut l_d = [0.0; 8];
         ctrl.slave.get_real(&ctrl.ports.l_d, &mut l_d)?;

@@ -53,6 +53,12 @@ struct RunArgs {
     /// Multiply the controller's default adaptation gain L_d = diag(θ̂(0))².
     #[arg(long)]
     l_d_scale: Option<f64>,
+    /// Thrust allocator of the controller: 0 pseudoinverse (paper), 1 saturation-weighted, 2 l-infinity, 3 box-constrained.
+    #[arg(long)]
+    allocator: Option<i32>,
+    /// The controller's thruster limit F_max (N) used by allocators 1-3 (the plant's is the scenario's f_max).
+    #[arg(long)]
+    controller_f_max: Option<f64>,
     /// Output folder.
     #[arg(long, default_value = "out")]
     out: PathBuf,
@@ -97,6 +103,12 @@ fn run(args: &RunArgs) -> Result<ExitCode> {
     }
     if let Some(l) = args.l_d_scale {
         scenario.l_d_scale = l;
+    }
+    if let Some(a) = args.allocator {
+        scenario.allocator = a;
+    }
+    if let Some(f) = args.controller_f_max {
+        scenario.controller_f_max = Some(f);
     }
     if let Some(k) = args.kappa_r {
         scenario.kappa_region = k;
