@@ -257,8 +257,10 @@ impl Model for ControllerModel {
             return Err(ModelError::error(format!("theta_hat diverged in the step from t = {t} with h = {h}")));
         }
         self.time = t + h;
+        // The outputs at t + h are computed when first read: a master sets new inputs before it
+        // reads, so refreshing here would evaluate the law once more for nothing.
         self.outputs_stale = true;
-        self.refresh_outputs()
+        Ok(())
     }
 
     fn drain_messages(&mut self, sink: &mut dyn FnMut(Message)) {
