@@ -176,7 +176,7 @@ fn real() -> impl Strategy<Value = f64> {
         1 => Just(-0.0),
         1 => Just(f64::MAX),
         1 => Just(f64::MIN_POSITIVE),
-        1 => Just(1.5707963267948966), // pitch pi/2: the Euler Jacobian's singularity
+        1 => Just(std::f64::consts::FRAC_PI_2), // pitch pi/2: the Euler Jacobian's singularity
         1 => any::<f64>(),
     ]
 }
