@@ -95,6 +95,8 @@ fn api() -> &'static Api {
         std::fs::write(&so_path, so).unwrap();
         // SAFETY: the library is our own FMU; its initialisers do nothing unusual.
         let lib = unsafe { libloading::Library::new(&so_path) }.expect("dlopen the FMU binary");
+        // Once mapped, the file is no longer needed (Linux keeps the mapping).
+        let _ = std::fs::remove_dir_all(&dir);
         macro_rules! sym {
             ($name:literal) => {
                 // SAFETY: the signatures are those of fmi2FunctionTypes.h (checked by test_fmi_header.py).
