@@ -50,7 +50,7 @@ fn bench(c: &mut Criterion) {
         b.iter(|| {
             // Reset so every iteration integrates from the same θ̂ (the reset is one 64-byte copy).
             ctrl.theta_hat = theta0;
-            ctrl.advance(black_box(T), black_box(0.01), black_box(&inputs));
+            ctrl.advance(black_box(T), black_box(0.01), black_box(&inputs)).expect("a 0.01 s step");
             black_box(ctrl.theta_hat)
         })
     });
@@ -58,7 +58,7 @@ fn bench(c: &mut Criterion) {
         b.iter(|| {
             ctrl.theta_hat = theta0;
             let forces = black_box(ctrl.outputs(black_box(T), black_box(&inputs))).allocation.forces;
-            ctrl.advance(T, 0.01, &inputs);
+            ctrl.advance(T, 0.01, &inputs).expect("a 0.01 s step");
             black_box((forces, ctrl.theta_hat))
         })
     });

@@ -10,6 +10,10 @@ use vehicle::{ConfigMatrix, Theta, Thrust, Vec6};
 /// a 1 s step integrates the same as a hundred 0.01 s steps.
 pub const MAX_SUBSTEP: f64 = 0.01;
 
+/// The longest communication step [`Controller::advance`] accepts (s): 10⁶ sub-steps, about a
+/// second of computation. A longer one is refused rather than left to run for hours.
+pub const MAX_STEP: f64 = 1.0e4;
+
 /// Where η_d and its derivatives come from.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum ReferenceSource {
@@ -97,7 +101,10 @@ impl Controller {
     /// θ̂̇ of (22) does not depend on θ̂, so RK4 here is Simpson's rule in time: exact for a fixed
     /// reference, fourth order for the moving path. An allocator with memory first remembers the
     /// forces commanded over this step (those at t).
-    pub fn advance(&mut self, t: f64, h: f64, inputs: &Inputs) {
+    pub fn advance(&mut self, t: f64, h: f64, inputs: &Inputs) -> Result<(), String> {
+        if !(h.is_finite() && h > 0.0 && h <= MAX_STEP) {
+            return Err(format!("communication step h = {h} s is outside (0, {MAX_STEP}] s"));
+        }
         if self.allocator.is_stateful() {
             let commanded = self.outputs(t, inputs).allocation;
             self.allocator.commit(&commanded);
@@ -114,5 +121,29 @@ impl Controller {
             let k4 = self.theta_hat_dot(t0 + dt, inputs);
             self.theta_hat += (k1 + k23 * 4.0 + k4) * (dt / 6.0);
         }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod step_limit_tests {
+    use super::*;
+    use crate::law::default_theta_hat_start;
+    use std::time::Instant;
+    use vehicle::Odin;
+
+    #[test]
+    fn absurd_steps_are_refused_at_once_and_change_nothing() {
+        let mut c = Controller::new(Gains::default(), default_theta_hat_start(), ReferenceSource::Path(ScenarioPath::default()), Odin::default().config);
+        let inputs = Inputs { eta: Vec6::new(1.6, 0.1, -1.1, 0.0, 0.0, 0.0), ..Inputs::default() };
+        let before = c.theta_hat;
+        let started = Instant::now();
+        for h in [1e300, f64::INFINITY, f64::NAN, -0.01, 0.0, MAX_STEP * 1.5] {
+            assert!(c.advance(0.0, h, &inputs).is_err(), "h = {h}");
+        }
+        assert!(started.elapsed().as_secs_f64() < 0.1);
+        assert_eq!(c.theta_hat, before);
+        assert!(c.advance(0.0, 0.01, &inputs).is_ok());
+        assert_ne!(c.theta_hat, before);
     }
 }

@@ -142,7 +142,7 @@ fn bench(c: &mut Criterion) {
                     health: health.into(),
                 };
                 let forces = ctrl.outputs(t, black_box(&inputs)).allocation.forces;
-                ctrl.advance(t, H, &inputs);
+                ctrl.advance(t, H, &inputs).expect("a 0.01 s step");
                 t += H;
                 black_box(forces)
             })

@@ -251,7 +251,7 @@ impl Model for ControllerModel {
         let inputs = self.inputs();
         let controller = self.controller()?;
         let before = controller.theta_hat;
-        controller.advance(t, h, &inputs);
+        controller.advance(t, h, &inputs).map_err(ModelError::error)?;
         if controller.theta_hat.iter().any(|v| !v.is_finite()) {
             controller.theta_hat = before;
             return Err(ModelError::error(format!("theta_hat diverged in the step from t = {t} with h = {h}")));
