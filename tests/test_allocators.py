@@ -10,17 +10,10 @@ from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 from scipy.optimize import linprog, lsq_linear
 
+import odin_numpy
+
 F_MAX = 3.0
-S = np.sin(np.pi / 4)
-R, RZ = 0.381, 0.508
-E = np.array([
-    [S, -S, -S, S, 0, 0, 0, 0],
-    [S, S, -S, -S, 0, 0, 0, 0],
-    [0, 0, 0, 0, -1, -1, -1, -1],
-    [0, 0, 0, 0, R * S, R * S, -R * S, -R * S],
-    [0, 0, 0, 0, R * S, -R * S, -R * S, R * S],
-    [RZ, -RZ, RZ, -RZ, 0, 0, 0, 0],
-])
+E = odin_numpy.E  # ODIN's thruster matrix (A.4), written independently of the Rust code
 GROUPS = (([0, 1, 5], [0, 1, 2, 3]), ([2, 3, 4], [4, 5, 6, 7]))
 
 
