@@ -5,5 +5,8 @@
 # odin-sim (see `odin-sim --help`).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# The 3D scenes need a Vulkan driver (Mesa's lavapipe without a GPU); without one odin-sim still
+# writes the CSVs and plots and exits 3 with a one-line message.
+scripts/system-packages.sh || echo "continuing without them: 3D scenes need mesa-vulkan-drivers" >&2
 cargo xtask fmu
 cargo run --release --quiet -p sim --bin odin-sim -- "$@"
