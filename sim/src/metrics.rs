@@ -46,12 +46,14 @@ pub struct Tracking {
     pub max_abs_force_n: f64,
 }
 
+/// With no sample at or after `after` (a run shorter than the transient) the tracking figures are
+/// NaN (`null` in summary.json), not a misleading 0.
 pub fn tracking(samples: &[Sample], after: f64) -> Tracking {
     let late: Vec<&Sample> = samples.iter().filter(|s| s.t >= after).collect();
-    let n = late.len().max(1) as f64;
+    let n = if late.is_empty() { f64::NAN } else { late.len() as f64 };
     Tracking {
         rms_error: (late.iter().map(|s| s.error().powi(2)).sum::<f64>() / n).sqrt(),
-        max_error: late.iter().map(|s| s.error()).fold(0.0, f64::max),
+        max_error: late.iter().map(|s| s.error()).fold(if late.is_empty() { f64::NAN } else { 0.0 }, f64::max),
         fraction_outside: late.iter().filter(|s| !s.inside).count() as f64 / n,
         max_abs_force_n: samples.iter().flat_map(|s| s.f_th.iter()).map(|f| f.abs()).fold(0.0, f64::max),
     }
@@ -102,5 +104,7 @@ mod tests {
         assert!((tr.rms_error - (12.5f64).sqrt()).abs() < 1e-12);
         assert_eq!(tr.fraction_outside, 0.5);
         assert_eq!(tr.max_abs_force_n, 9.0);
+        let short = tracking(&samples[..1], 60.0);
+        assert!(short.rms_error.is_nan() && short.max_error.is_nan() && short.fraction_outside.is_nan());
     }
 }
