@@ -4,7 +4,6 @@ The expected values are the closed form x(t) = u/k + (x(t0) - u/k) exp(-k (t - t
 held, computed here with numpy; the FMU integrates the same equation with n_substeps exact
 sub-steps, so agreement is to rounding (1e-12).
 """
-import ctypes
 import math
 import shutil
 
@@ -12,12 +11,10 @@ import numpy as np
 import pytest
 from fmpy import extract, read_model_description, simulate_fmu
 from fmpy.fmi1 import FMICallException
-from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
-                       fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, fmi2LastSuccessfulTime,
-                       fmi2Terminated)
-from fmpy import calloc, free
-from fmpy.logging import addLoggerProxy
+from fmpy.fmi2 import FMU2Slave, fmi2LastSuccessfulTime, fmi2Terminated
 from fmpy.validation import validate_fmu
+
+from fmi_logging import collecting_callbacks
 
 TOL = 1e-12
 
@@ -48,15 +45,7 @@ class Slave:
 
     def __init__(self, md, unzipped, name, guid=None, logging_on=False, instantiate=True):
         self.messages = []
-
-        def log(_env, _name, status, category, message):
-            self.messages.append((status, category.decode(), message.decode()))
-
-        self.callbacks = fmi2CallbackFunctions()
-        self.callbacks.logger = fmi2CallbackLoggerTYPE(log)
-        self.callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-        self.callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-        addLoggerProxy(ctypes.byref(self.callbacks))
+        self.callbacks = collecting_callbacks(self.messages)
         self.fmu = FMU2Slave(guid=guid or md.guid, unzipDirectory=unzipped,
                              modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
         if instantiate:
