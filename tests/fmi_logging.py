@@ -6,10 +6,16 @@ from fmpy.fmi2 import (fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYP
                        fmi2CallbackLoggerTYPE)
 from fmpy.logging import addLoggerProxy
 
+# fmpy's native logger proxy keeps a global pointer to the last Python logger it wrapped; a later
+# FMU instance can still call it after the test that made it is gone. Keeping every callbacks
+# object alive for the whole session stops that call from landing in freed memory (it crashed
+# test_allocators.py whenever an FMI test with a collecting logger ran before it).
+_KEEP_ALIVE = []
+
 
 def collecting_callbacks(messages):
     """Callbacks whose logger appends (status, category, message) to `messages`; fmpy's proxy
-    formats the printf-style varargs. Keep the returned object alive as long as the instance."""
+    formats the printf-style varargs."""
 
     def log(_env, _name, status, category, message):
         messages.append((status, category.decode(), message.decode()))
@@ -19,4 +25,5 @@ def collecting_callbacks(messages):
     callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
     callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
     addLoggerProxy(ctypes.byref(callbacks))
+    _KEEP_ALIVE.append(callbacks)
     return callbacks
