@@ -35,3 +35,26 @@ def test_summary_takes_the_worst_per_pair(tmp_path):
     assert sorted(r["id"] for r in bad) == ["b", "e", "f"]
     assert (tmp_path / "summary.png").stat().st_size > 10_000
     assert "| 1+5 | 0.3 | 70.00 |" in (tmp_path / "summary.md").read_text()
+
+
+def test_after_fault_metrics_are_preferred(tmp_path):
+    """With the `_after_fault` columns present, the start-up transient (whole-run max_region_f and
+    fraction_outside, > 0 in every run) neither fills the heat map nor flags a run."""
+    from odin_campaign import summary
+    cols = COLS[:9] + ["allocator", "total_input_Ns", "max_region_f", "fraction_outside",
+                       "max_region_f_after_fault", "fraction_outside_after_fault", "status", "wall_time_s"]
+    rows = [
+        ["a", "none", "", "0.25", "0.85", "0", "0", "100", "false", "0", "50", "0.4", "0.01", "NaN", "NaN", "ok", "0.1"],
+        ["b", "1+5", "5", "0.25", "0.85", "0", "0", "100", "false", "0", "70", "0.4", "0.02", "-0.01", "0.0", "ok", "0.1"],
+        ["c", "1+5", "5", "0.25", "0.85", "0", "0", "5", "false", "2", "60", "0.4", "0.03", "0.02", "0.1", "ok", "0.1"],
+        ["d", "3", "5", "0.25", "0.85", "0", "0", "100", "false", "0", "55", "0.4", "0.01", "-0.03", "0.0", "ok", "0.1"],
+    ]
+    with open(tmp_path / "results.csv", "w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(cols)
+        w.writerows(rows)
+    f, u, bad = summary.write(tmp_path)
+    assert (f[0, 4], f[2, 2], u[0, 4]) == (0.02, -0.03, 70.0)
+    assert [r["id"] for r in bad] == ["c"]
+    text = (tmp_path / "summary.md").read_text()
+    assert "worst max_region_f_after_fault" in text and "| c | 1+5 | 5 | 0.25 | 2 | 5 |" in text

@@ -61,10 +61,14 @@ pub struct ParameterAxes {
     /// Direction the current flows to, degrees clockwise from north (NED: 90 = east).
     #[serde(default = "default_zero")]
     pub current_direction_deg: Vec<Spanned<f64>>,
-    /// Saturation of every thruster of the plant (N). The controller FMU has no F_max parameter
-    /// yet, so it does not know it.
+    /// Thruster limit (N): the plant saturates every thruster there and the controller's
+    /// saturation-aware allocators (1-3) are told the same limit (the pseudoinverse ignores it).
     #[serde(default = "default_f_max")]
     pub f_max: Vec<Spanned<f64>>,
+    /// The controller FMU's `allocator`: 0 pseudoinverse (the paper's eq. 20), 1 saturation-
+    /// weighted (eqs. 30-31), 2 l-infinity minimax (Remark 2), 3 box-constrained least squares.
+    #[serde(default = "default_allocator")]
+    pub allocator: Vec<Spanned<i64>>,
 }
 
 impl Default for ParameterAxes {
@@ -75,6 +79,7 @@ impl Default for ParameterAxes {
             current_speed: default_zero(),
             current_direction_deg: default_zero(),
             f_max: default_f_max(),
+            allocator: default_allocator(),
         }
     }
 }
@@ -94,6 +99,12 @@ fn default_zero() -> Vec<Spanned<f64>> {
 fn default_f_max() -> Vec<Spanned<f64>> {
     one(plant_rapier::config::DEFAULT_F_MAX)
 }
+fn default_allocator() -> Vec<Spanned<i64>> {
+    vec![Spanned::new(0..0, 0)]
+}
+
+/// The allocators the controller FMU knows (its `allocator` parameter's range).
+pub const ALLOCATORS: std::ops::RangeInclusive<i64> = 0..=3;
 
 /// A fault set as thruster numbers (1-based, ascending).
 pub type FaultSet = Vec<usize>;
@@ -112,6 +123,7 @@ pub struct Campaign {
     pub current_speed: Vec<f64>,
     pub current_direction_deg: Vec<f64>,
     pub f_max: Vec<f64>,
+    pub allocator: Vec<i32>,
     pub metrics: Vec<String>,
 }
 
@@ -225,6 +237,21 @@ impl Checker<'_> {
         let current_speed = self.reals("parameters.current_speed", &p.current_speed, |v| v >= 0.0, "a speed >= 0")?;
         let current_direction_deg = self.reals("parameters.current_direction_deg", &p.current_direction_deg, |_| true, "finite")?;
         let f_max = self.reals("parameters.f_max", &p.f_max, positive, "a positive force")?;
+        if p.allocator.is_empty() {
+            return self.err("parameters.allocator", 0..0, "needs at least one value".into());
+        }
+        let mut allocator = Vec::new();
+        for a in &p.allocator {
+            let v = *a.get_ref();
+            if !ALLOCATORS.contains(&v) {
+                return self.err(
+                    "parameters.allocator",
+                    a.span(),
+                    format!("{v} is not an allocator (0 pseudoinverse, 1 saturation-weighted, 2 l-infinity, 3 box-constrained)"),
+                );
+            }
+            allocator.push(v as i32);
+        }
         let metrics = match &raw.metrics {
             None => METRICS.iter().map(|m| m.to_string()).collect(),
             Some(list) => {
@@ -256,6 +283,7 @@ impl Checker<'_> {
             current_speed,
             current_direction_deg,
             f_max,
+            allocator,
             metrics,
         })
     }
@@ -340,6 +368,15 @@ mod tests {
         let e = parse("duration = 30\n\n[faults]\nsets = [\"1\"]\ntimes = [5, -2]\n", "t.toml").unwrap_err();
         assert_eq!((e.line, e.key.as_str()), (Some(5), "faults.times"), "{e}");
         assert!(e.to_string().starts_with("t.toml:5: key `faults.times`"), "{e}");
+    }
+
+    #[test]
+    fn allocator_outside_zero_to_three_is_named_with_its_line() {
+        let e = parse("duration = 30\n[faults]\nsets = [\"none\"]\n[parameters]\nallocator = [0,\n 4]\n", "t").unwrap_err();
+        assert_eq!((e.line, e.key.as_str()), (Some(6), "parameters.allocator"), "{e}");
+        let c = parse("duration = 30\n[faults]\nsets = [\"none\"]\n[parameters]\nallocator = [3, 1]\n", "t").unwrap();
+        assert_eq!(c.allocator, vec![3, 1]);
+        assert_eq!(parse(GOOD, "t").unwrap().allocator, vec![0]);
     }
 
     #[test]

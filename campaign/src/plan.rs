@@ -21,7 +21,10 @@ pub struct Run {
     pub current_speed: f64,
     pub current_direction_deg: f64,
     pub current_ned: [f64; 3],
+    /// Thruster limit: the plant's saturation and the controller's `F_max`.
     pub f_max: f64,
+    /// The controller's `allocator` (0..=3).
+    pub allocator: i32,
     pub duration: f64,
     pub step: f64,
     /// The healthy thrusters left after the faults no longer span the 6 DOF.
@@ -74,8 +77,15 @@ impl Run {
             Some(t) => self.fault_set.iter().map(|n| format!("{n}@{t}")).collect::<Vec<_>>().join("+"),
         };
         format!(
-            "faults={faults};kappa_r={};theta={};current={}@{};f_max={};T={};h={}",
-            self.kappa_r, self.theta_hat_fraction, self.current_speed, self.current_direction_deg, self.f_max, self.duration, self.step
+            "faults={faults};kappa_r={};theta={};current={}@{};f_max={};allocator={};T={};h={}",
+            self.kappa_r,
+            self.theta_hat_fraction,
+            self.current_speed,
+            self.current_direction_deg,
+            self.f_max,
+            self.allocator,
+            self.duration,
+            self.step
         )
     }
 }
@@ -97,7 +107,7 @@ pub fn expand(c: &Campaign) -> Plan {
             for &th in &c.theta_hat_fraction {
                 for &speed in &c.current_speed {
                     for &dir in &c.current_direction_deg {
-                        for &f_max in &c.f_max {
+                        for (&f_max, &allocator) in c.f_max.iter().flat_map(|f| c.allocator.iter().map(move |a| (f, a))) {
                             // Without current its direction means nothing: one run, not one per direction.
                             let dir = if speed == 0.0 { 0.0 } else { dir };
                             let a = dir.to_radians();
@@ -117,6 +127,7 @@ pub fn expand(c: &Campaign) -> Plan {
                                 current_direction_deg: dir,
                                 current_ned: [speed * a.cos(), speed * a.sin(), 0.0],
                                 f_max,
+                                allocator,
                                 duration: c.duration,
                                 step: c.step,
                                 lost_rank: lost_rank(set),
@@ -175,8 +186,9 @@ impl Run {
             reference: ReferenceMode::Inputs,
             l_d_scale: 1.0,
             theta_hat_fraction: Some(self.theta_hat_fraction),
-            allocator: 0,
-            controller_f_max: None,
+            allocator: self.allocator,
+            // The allocators are told the plant's true limit.
+            controller_f_max: Some(self.f_max),
         }
     }
 }
@@ -197,6 +209,17 @@ mod tests {
         assert_eq!(p.runs.len(), 17 * 2 * 3);
         let east = p.runs.iter().find(|r| r.current_direction_deg == 90.0).unwrap();
         assert!(east.current_ned[0].abs() < 1e-17 && east.current_ned[1] == 0.1);
+    }
+
+    #[test]
+    fn allocator_and_f_max_reach_the_run_spec() {
+        let p = plan("duration = 10\n[faults]\nsets = [\"none\"]\n[parameters]\nallocator = [0, 2]\nf_max = [5, 100]\n");
+        assert_eq!(p.runs.len(), 4);
+        let r = p.runs.iter().find(|r| r.allocator == 2 && r.f_max == 5.0).unwrap();
+        let spec = r.spec();
+        assert_eq!((spec.allocator, spec.controller_f_max, spec.plant.f_max), (2, Some(5.0), 5.0));
+        let ids: HashSet<_> = p.runs.iter().map(|r| r.id.clone()).collect();
+        assert_eq!(ids.len(), 4, "the allocator is part of the id");
     }
 
     #[test]

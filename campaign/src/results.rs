@@ -13,7 +13,7 @@ pub const PLAN: &str = "plan.json";
 
 /// The columns: what the run was, then the chosen metrics, then how it went.
 pub fn header(plan: &Plan) -> Vec<String> {
-    let mut h: Vec<String> = ["id", "faults", "fault_time", "kappa_r", "theta_hat_fraction", "current_speed", "current_direction_deg", "f_max", "lost_rank"]
+    let mut h: Vec<String> = ["id", "faults", "fault_time", "kappa_r", "theta_hat_fraction", "current_speed", "current_direction_deg", "f_max", "allocator", "lost_rank"]
         .iter()
         .map(|s| s.to_string())
         .collect();
@@ -35,6 +35,7 @@ pub fn row(run: &Run, metrics: Result<&[f64], &str>, n_metrics: usize, wall: f64
         run.current_speed.to_string(),
         run.current_direction_deg.to_string(),
         run.f_max.to_string(),
+        run.allocator.to_string(),
         run.lost_rank.to_string(),
     ];
     match metrics {

@@ -100,10 +100,12 @@ def simulate(run, plant_path, controller_path):
             cs.setReal([ctrl.vr["kappa_r"]], [run["kappa_r"]])
             cs.setReal(ctrl.refs(names("theta_hat_start", 8)), list(run["theta_hat_start"]))
             cs.setInteger([ctrl.vr["reference"]], [0])
+            cs.setInteger([ctrl.vr["allocator"]], [run["allocator"]])
+            cs.setReal([ctrl.vr["F_max"]], [run["f_max"]])
             set_controller(0.0, health_at(run, 0.0))
             cs.exitInitializationMode()
 
-            acc = Accumulator(step)
+            acc = Accumulator(step, run["fault_time"])
             for k in range(steps + 1):
                 t = k * step
                 health = health_at(run, t)
@@ -111,7 +113,7 @@ def simulate(run, plant_path, controller_path):
                 out = cs.getReal(c_out)
                 inside = bool(cs.getBoolean(c_inside)[0])
                 f_th = list(out[:8])
-                acc.add(eta, eta_d, f_th, out[8], inside)
+                acc.add(t, eta, eta_d, f_th, out[8], inside)
                 if k == steps:
                     break
                 ps.setReal(p_in, health + f_th)

@@ -3,19 +3,23 @@ same operations in the same order as the Rust code so that both give the same do
 import math
 
 METRICS = ("total_input_Ns", "total_input_horizontal_Ns", "total_input_vertical_Ns", "max_region_f",
-           "max_error_m", "rms_error_m", "final_error_m", "fraction_outside", "max_abs_force_N")
+           "max_error_m", "rms_error_m", "final_error_m", "fraction_outside", "max_abs_force_N",
+           "max_region_f_after_fault", "fraction_outside_after_fault")
 
 
 class Accumulator:
-    def __init__(self, step):
+    def __init__(self, step, fault_time=None):
         self.step = step
+        self.fault_time = fault_time
+        self.max_f_after = -math.inf
+        self.outside_after = self.n_after = 0
         self.h = self.v = 0.0
         self.max_f = -math.inf
         self.max_e = self.sum_e2 = self.force = 0.0
         self.last_e = math.nan
         self.outside = self.n = 0
 
-    def add(self, eta, eta_d, f_th, region_f, inside):
+    def add(self, t, eta, eta_d, f_th, region_f, inside):
         h = 0.0
         for i in (0, 1, 2, 3):
             h += f_th[i] * f_th[i]
@@ -37,6 +41,10 @@ class Accumulator:
         for f in f_th:
             self.force = max(self.force, abs(f))
         self.n += 1
+        if self.fault_time is not None and t >= self.fault_time:
+            self.max_f_after = max(self.max_f_after, region_f)
+            self.outside_after += not inside
+            self.n_after += 1
 
     def values(self):
         n = max(self.n, 1)
@@ -50,4 +58,7 @@ class Accumulator:
             "final_error_m": self.last_e,
             "fraction_outside": self.outside / n,
             "max_abs_force_N": self.force,
+            "max_region_f_after_fault": math.nan if self.fault_time is None else self.max_f_after,
+            "fraction_outside_after_fault":
+                math.nan if self.fault_time is None else self.outside_after / max(self.n_after, 1),
         }

@@ -1,7 +1,11 @@
-"""python -m odin_campaign.summary DIR: per fault pair, the worst region excursion (max region_f
-over the other axes) and the largest total input, as a table (DIR/summary.md) and heat maps
-(DIR/summary.png; the diagonal holds the single faults), and the runs that left the region or
-lost rank. Reads results.csv of either runner."""
+"""python -m odin_campaign.summary DIR: per fault pair, the worst region excursion after the fault
+(max region_f over the other axes) and the largest total input, as a table (DIR/summary.md) and
+heat maps (DIR/summary.png; the diagonal holds the single faults), and the runs that left the
+region after the fault or lost rank. Reads results.csv of either runner.
+
+Every run leaves the region in its first seconds (it starts at rest on a moving path), so the
+excursion and the "left the region" test use the `_after_fault` metrics; a campaign that did not
+record them falls back to the whole-run `max_region_f` / `fraction_outside`."""
 import csv
 import math
 import pathlib
@@ -9,12 +13,19 @@ import sys
 
 import numpy as np
 
-NEEDED = ("max_region_f", "total_input_Ns", "fraction_outside")
+EXCURSION = ("max_region_f_after_fault", "max_region_f")
+OUTSIDE = ("fraction_outside_after_fault", "fraction_outside")
+
+
+def _key(rows, choices):
+    """The first of `choices` that results.csv has (None if neither)."""
+    return next((k for k in choices if rows and k in rows[0]), None)
 
 
 def pair_matrices(rows):
     """8x8 matrices of the worst max_region_f and total_input_Ns per fault pair (i, j), symmetric,
     singles on the diagonal; NaN where the campaign has no such run."""
+    excursion = _key(rows, EXCURSION)
     f = np.full((8, 8), np.nan)
     u = np.full((8, 8), np.nan)
     for r in rows:
@@ -24,36 +35,41 @@ def pair_matrices(rows):
         if len(ts) > 2:
             continue
         i, j = ts[0] - 1, ts[-1] - 1
-        for m, key in ((f, "max_region_f"), (u, "total_input_Ns")):
+        for m, key in ((f, excursion), (u, "total_input_Ns")):
             v = float(r[key])
             m[i, j] = m[j, i] = v if math.isnan(m[i, j]) else max(m[i, j], v)
     return f, u
 
 
 def flagged(rows):
-    return [r for r in rows if r["lost_rank"] == "true" or (r["status"] == "ok" and float(r["fraction_outside"]) > 0)]
+    """Runs with lost rank, or that were outside the region after the fault (a fault-free run has
+    NaN there: it is not flagged for its start-up transient)."""
+    outside = _key(rows, OUTSIDE)
+    return [r for r in rows if r["lost_rank"] == "true" or (r["status"] == "ok" and float(r[outside]) > 0)]
 
 
 def write(out):
     out = pathlib.Path(out)
     with open(out / "results.csv", newline="") as fh:
         rows = list(csv.DictReader(fh))
-    missing = [k for k in NEEDED if rows and k not in rows[0]]
+    missing = [" or ".join(c) for c in (EXCURSION, ("total_input_Ns",), OUTSIDE) if rows and _key(rows, c) is None]
     if missing:
         raise ValueError(f"results.csv lacks {', '.join(missing)}: add them to the campaign's metrics")
+    outside = _key(rows, OUTSIDE)
     f, u = pair_matrices(rows)
-    lines = ["| faults | worst max region_f | largest total input (N s) |", "|---|---:|---:|"]
+    lines = [f"| faults | worst {_key(rows, EXCURSION)} | largest total input (N s) |", "|---|---:|---:|"]
     for i in range(8):
         for j in range(i, 8):
             if not math.isnan(f[i, j]):
                 name = f"{i + 1}" if i == j else f"{i + 1}+{j + 1}"
                 lines.append(f"| {name} | {f[i, j]:.4g} | {u[i, j]:.2f} |")
     bad = flagged(rows)
-    lines += ["", f"{len(bad)} of {len(rows)} runs left the region (fraction_outside > 0) or lost rank:", "",
-              "| id | faults | fault_time | kappa_r | theta_hat_fraction | current | fraction_outside | lost_rank |",
-              "|---|---|---|---|---|---|---|---|"]
-    lines += [f"| {r['id']} | {r['faults']} | {r['fault_time']} | {r['kappa_r']} | {r['theta_hat_fraction']} | "
-              f"{r['current_speed']}@{r['current_direction_deg']} | {r['fraction_outside']} | {r['lost_rank']} |"
+    lines += ["", f"{len(bad)} of {len(rows)} runs left the region ({outside} > 0) or lost rank:", "",
+              f"| id | faults | fault_time | kappa_r | allocator | f_max | theta_hat_fraction | current | {outside} | lost_rank |",
+              "|---|---|---|---|---|---|---|---|---|---|"]
+    lines += [f"| {r['id']} | {r['faults']} | {r['fault_time']} | {r['kappa_r']} | {r.get('allocator', '0')} | "
+              f"{r['f_max']} | {r['theta_hat_fraction']} | {r['current_speed']}@{r['current_direction_deg']} | "
+              f"{r[outside]} | {r['lost_rank']} |"
               for r in bad]
     (out / "summary.md").write_text("\n".join(lines) + "\n")
     import matplotlib
@@ -63,7 +79,7 @@ def write(out):
     fig, axes = plt.subplots(1, 2, figsize=(11, 5.2))
     # Total input spans decades when a fault pair makes the loop diverge: log colour scale.
     log = LogNorm() if np.nanmin(u, initial=np.inf) > 0 else None
-    for ax, m, title, norm in ((axes[0], f, "worst region excursion max f", None),
+    for ax, m, title, norm in ((axes[0], f, f"worst {_key(rows, EXCURSION)}", None),
                                (axes[1], u, "largest total input (N s), log scale", log)):
         im = ax.imshow(np.ma.masked_invalid(m), cmap="viridis", norm=norm)
         ax.set_xticks(range(8), [str(k) for k in range(1, 9)])
