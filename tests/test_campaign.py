@@ -63,15 +63,17 @@ def test_bad_campaign_files_are_rejected_with_line_and_key_before_any_run(built,
     assert not out.exists(), "nothing may be written before the file is valid"
 
 
-SMALL = """# 2 fault-free + 2 x 3 faulted runs of 20 s with a current: both runners
+SMALL = """# (1 fault-free + 3 faulted) x 2 allocators, 20 s with a current and a 40 N thruster limit
 duration = 20.0
 [faults]
 sets = ["none", "1", "1+5", "1+2"]
 times = [5.0]
 [parameters]
-theta_hat_fraction = [0.85, 0.7]
+theta_hat_fraction = [0.7]
 current_speed = [0.05]
 current_direction_deg = [90.0]
+f_max = [40.0]
+allocator = [0, 2]
 """
 
 
@@ -97,9 +99,13 @@ def test_rust_and_dask_runners_give_the_same_metrics(built, tmp_path):
         assert a["status"] == b["status"] == "ok"
         for m in p["metrics"]:
             x, y = float(a[m]), float(b[m])
+            if math.isnan(x) or math.isnan(y):
+                # The after-fault metrics of a fault-free run: NaN in both, or a mismatch.
+                assert math.isnan(x) and math.isnan(y) and a["faults"] == "none", (rid, m, x, y)
+                continue
             worst = max(worst, abs(x - y) / max(1.0, abs(x)))
             assert math.isclose(x, y, rel_tol=1e-9, abs_tol=1e-9), (rid, m, x, y)
-        for col in ("faults", "fault_time", "kappa_r", "theta_hat_fraction", "lost_rank"):
+        for col in ("faults", "fault_time", "kappa_r", "theta_hat_fraction", "f_max", "allocator", "lost_rank"):
             assert a[col] == b[col]
     # The faults change the runs: a comparison of identical rows would prove nothing.
     assert len({r["total_input_Ns"] for r in rust.values()}) == 8
