@@ -1,6 +1,6 @@
 """The campaign summary on a hand-written results.csv: the heat map cells are the worst values
-over the other axes, symmetric, singles on the diagonal; flagged runs are those outside the region
-or with lost rank."""
+over the other axes except kappa_r (one pair of maps per kappa_r), symmetric, singles on the
+diagonal; flagged runs are those outside the region or with lost rank."""
 import csv
 import math
 import pathlib
@@ -27,14 +27,18 @@ def test_summary_takes_the_worst_per_pair(tmp_path):
         w = csv.writer(fh)
         w.writerow(COLS)
         w.writerows(rows)
-    f, u, bad = summary.write(tmp_path)
-    assert (f[0, 4], f[4, 0], u[0, 4], u[4, 0]) == (0.3, 0.3, 70.0, 70.0)
+    matrices, bad = summary.write(tmp_path)
+    assert sorted(matrices) == ["0.1", "0.25"], "one pair of heat maps per kappa_r"
+    f, u = matrices["0.25"]
+    assert (f[0, 4], f[4, 0], u[0, 4], u[4, 0]) == (0.2, 0.2, 70.0, 70.0)
+    assert (matrices["0.1"][0][0, 4], matrices["0.1"][1][0, 4]) == (0.3, 60.0)
     assert (f[1, 1], u[1, 1]) == (-0.2, 55.0)
     assert (f[0, 1], u[0, 1]) == (-0.05, 80.0)
     assert math.isnan(f[2, 3]) and math.isnan(f[6, 7])
     assert sorted(r["id"] for r in bad) == ["b", "e", "f"]
     assert (tmp_path / "summary.png").stat().st_size > 10_000
-    assert "| 1+5 | 0.3 | 70.00 |" in (tmp_path / "summary.md").read_text()
+    text = (tmp_path / "summary.md").read_text()
+    assert "| 1+5 | 0.2 | 70.00 |" in text and "| 1+5 | 0.3 | 60.00 |" in text
 
 
 def test_after_fault_metrics_are_preferred(tmp_path):
@@ -53,7 +57,8 @@ def test_after_fault_metrics_are_preferred(tmp_path):
         w = csv.writer(fh)
         w.writerow(cols)
         w.writerows(rows)
-    f, u, bad = summary.write(tmp_path)
+    matrices, bad = summary.write(tmp_path)
+    f, u = matrices["0.25"]
     assert (f[0, 4], f[2, 2], u[0, 4]) == (0.02, -0.03, 70.0)
     assert [r["id"] for r in bad] == ["c"]
     text = (tmp_path / "summary.md").read_text()

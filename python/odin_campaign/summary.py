@@ -48,23 +48,39 @@ def flagged(rows):
     return [r for r in rows if r["lost_rank"] == "true" or (r["status"] == "ok" and float(r[outside]) > 0)]
 
 
+def by_kappa(rows):
+    """Rows grouped by kappa_r, in file order. Region control (kappa_r = 0.25) and conventional
+    tracking (kappa_r = 0.001, a 1 mm region it is outside of nearly all the time) measure f
+    against different regions, so their excursions are never mixed in one cell."""
+    groups = {}
+    for r in rows:
+        groups.setdefault(r["kappa_r"], []).append(r)
+    return groups
+
+
 def write(out):
+    """Writes summary.md and summary.png; returns ({kappa_r: (f, u)}, flagged runs)."""
     out = pathlib.Path(out)
     with open(out / "results.csv", newline="") as fh:
         rows = list(csv.DictReader(fh))
     missing = [" or ".join(c) for c in (EXCURSION, ("total_input_Ns",), OUTSIDE) if rows and _key(rows, c) is None]
     if missing:
         raise ValueError(f"results.csv lacks {', '.join(missing)}: add them to the campaign's metrics")
-    outside = _key(rows, OUTSIDE)
-    f, u = pair_matrices(rows)
-    lines = [f"| faults | worst {_key(rows, EXCURSION)} | largest total input (N s) |", "|---|---:|---:|"]
-    for i in range(8):
-        for j in range(i, 8):
-            if not math.isnan(f[i, j]):
-                name = f"{i + 1}" if i == j else f"{i + 1}+{j + 1}"
-                lines.append(f"| {name} | {f[i, j]:.4g} | {u[i, j]:.2f} |")
+    outside, excursion = _key(rows, OUTSIDE), _key(rows, EXCURSION)
+    groups = by_kappa(rows)
+    matrices = {k: pair_matrices(g) for k, g in groups.items()}
+    lines = []
+    for k, (f, u) in matrices.items():
+        lines += [f"## kappa_r = {k}", "", f"| faults | worst {excursion} | largest total input (N s) |",
+                  "|---|---:|---:|"]
+        for i in range(8):
+            for j in range(i, 8):
+                if not math.isnan(f[i, j]):
+                    name = f"{i + 1}" if i == j else f"{i + 1}+{j + 1}"
+                    lines.append(f"| {name} | {f[i, j]:.4g} | {u[i, j]:.2f} |")
+        lines.append("")
     bad = flagged(rows)
-    lines += ["", f"{len(bad)} of {len(rows)} runs left the region ({outside} > 0) or lost rank:", "",
+    lines += [f"{len(bad)} of {len(rows)} runs left the region ({outside} > 0) or lost rank:", "",
               f"| id | faults | fault_time | kappa_r | allocator | f_max | theta_hat_fraction | current | {outside} | lost_rank |",
               "|---|---|---|---|---|---|---|---|---|---|"]
     lines += [f"| {r['id']} | {r['faults']} | {r['fault_time']} | {r['kappa_r']} | {r.get('allocator', '0')} | "
@@ -76,23 +92,24 @@ def write(out):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     from matplotlib.colors import LogNorm
-    fig, axes = plt.subplots(1, 2, figsize=(11, 5.2))
-    # Total input spans decades when a fault pair makes the loop diverge: log colour scale.
-    log = LogNorm() if np.nanmin(u, initial=np.inf) > 0 else None
-    for ax, m, title, norm in ((axes[0], f, f"worst {_key(rows, EXCURSION)}", None),
-                               (axes[1], u, "largest total input (N s), log scale", log)):
-        im = ax.imshow(np.ma.masked_invalid(m), cmap="viridis", norm=norm)
-        ax.set_xticks(range(8), [str(k) for k in range(1, 9)])
-        ax.set_yticks(range(8), [str(k) for k in range(1, 9)])
-        ax.set_xlabel("failed thruster")
-        ax.set_ylabel("failed thruster")
-        ax.set_title(title)
-        fig.colorbar(im, ax=ax, shrink=0.85)
+    fig, axes = plt.subplots(len(matrices), 2, figsize=(11, 5.2 * len(matrices)), squeeze=False)
+    for row_axes, (k, (f, u)) in zip(axes, matrices.items()):
+        # Total input spans decades when a fault pair makes the loop diverge: log colour scale.
+        log = LogNorm() if np.nanmin(u, initial=np.inf) > 0 else None
+        for ax, m, title, norm in ((row_axes[0], f, f"kappa_r = {k}: worst {excursion}", None),
+                                   (row_axes[1], u, f"kappa_r = {k}: largest total input (N s), log scale", log)):
+            im = ax.imshow(np.ma.masked_invalid(m), cmap="viridis", norm=norm)
+            ax.set_xticks(range(8), [str(t) for t in range(1, 9)])
+            ax.set_yticks(range(8), [str(t) for t in range(1, 9)])
+            ax.set_xlabel("failed thruster")
+            ax.set_ylabel("failed thruster")
+            ax.set_title(title, fontsize=10)
+            fig.colorbar(im, ax=ax, shrink=0.85)
     fig.suptitle("per fault pair (diagonal: single faults)")
     fig.tight_layout()
     fig.savefig(out / "summary.png", dpi=110)
     plt.close(fig)
-    return f, u, bad
+    return matrices, bad
 
 
 def main(argv=None):
