@@ -6,6 +6,7 @@
 pub mod fmi2;
 pub mod logging;
 pub mod model;
+pub mod shared;
 pub mod xml;
 
 pub use model::*;

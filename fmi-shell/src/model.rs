@@ -114,6 +114,17 @@ pub struct ModelInfo {
     pub default_experiment: (f64, f64, f64),
     pub can_get_and_set_fmu_state: bool,
     pub can_serialize_fmu_state: bool,
+    /// `modelIdentifier` of the FMI 3.0 FMU (its shared library in `binaries/x86_64-linux/`),
+    /// when it differs from the FMI 2.0 one: the same library can then be shipped in both
+    /// FMUs without two files of one name. None: the same identifier.
+    pub fmi3_model_identifier: Option<&'static str>,
+}
+
+impl ModelInfo {
+    /// The FMI 3.0 `modelIdentifier`.
+    pub fn fmi3_identifier(&self) -> &'static str {
+        self.fmi3_model_identifier.unwrap_or(self.model_identifier)
+    }
 }
 
 /// A log message a model wants the environment to see (through the callback).
@@ -168,7 +179,8 @@ pub trait Model: Clone + Send + 'static {
         Err(ModelError::error(format!("no Boolean variable with value reference {vr}")))
     }
 
-    /// Called by fmi2ExitInitializationMode: check parameters, compute the initial outputs.
+    /// Called by fmi2ExitInitializationMode / fmi3ExitInitializationMode: check parameters,
+    /// compute the initial outputs.
     fn exit_initialization(&mut self, start_time: f64) -> ModelResult<()>;
 
     /// Advance from `t` to `t + h` (h > 0, checked by the adapter) with the inputs held.
@@ -177,7 +189,8 @@ pub trait Model: Clone + Send + 'static {
     /// Hand over the messages queued since the last call (the adapter logs them).
     fn drain_messages(&mut self, _sink: &mut dyn FnMut(Message)) {}
 
-    /// Bytes that [`Model::deserialize`] turns back into this state (for fmi2SerializeFMUstate).
+    /// Bytes that [`Model::deserialize`] turns back into this state (for fmi2SerializeFMUstate
+    /// and fmi3SerializeFMUState).
     fn serialize(&self) -> ModelResult<Vec<u8>> {
         Err(ModelError::error("serialization of the FMU state is not supported"))
     }

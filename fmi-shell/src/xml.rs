@@ -19,7 +19,7 @@ pub fn real_text(x: f64) -> String {
     }
 }
 
-fn causality_name(c: Causality) -> &'static str {
+pub(crate) fn causality_name(c: Causality) -> &'static str {
     match c {
         Causality::Parameter => "parameter",
         Causality::CalculatedParameter => "calculatedParameter",
@@ -30,7 +30,7 @@ fn causality_name(c: Causality) -> &'static str {
     }
 }
 
-fn variability_name(v: Variability) -> &'static str {
+pub(crate) fn variability_name(v: Variability) -> &'static str {
     match v {
         Variability::Constant => "constant",
         Variability::Fixed => "fixed",
@@ -40,7 +40,7 @@ fn variability_name(v: Variability) -> &'static str {
     }
 }
 
-fn initial_name(i: Initial) -> &'static str {
+pub(crate) fn initial_name(i: Initial) -> &'static str {
     match i {
         Initial::Exact => "exact",
         Initial::Approx => "approx",
@@ -62,9 +62,9 @@ pub fn effective_initial(v: &Variable) -> Option<Initial> {
     }
 }
 
-type W = Writer<Vec<u8>>;
+pub(crate) type W = Writer<Vec<u8>>;
 
-fn empty(w: &mut W, name: &str, attrs: &[(&str, String)]) {
+pub(crate) fn empty(w: &mut W, name: &str, attrs: &[(&str, String)]) {
     let mut e = BytesStart::new(name);
     for (k, v) in attrs {
         e.push_attribute((*k, v.as_str()));
@@ -72,7 +72,7 @@ fn empty(w: &mut W, name: &str, attrs: &[(&str, String)]) {
     w.write_event(Event::Empty(e)).expect("writing to a Vec cannot fail");
 }
 
-fn start(w: &mut W, name: &str, attrs: &[(&str, String)]) {
+pub(crate) fn start(w: &mut W, name: &str, attrs: &[(&str, String)]) {
     let mut e = BytesStart::new(name);
     for (k, v) in attrs {
         e.push_attribute((*k, v.as_str()));
@@ -80,11 +80,11 @@ fn start(w: &mut W, name: &str, attrs: &[(&str, String)]) {
     w.write_event(Event::Start(e)).expect("writing to a Vec cannot fail");
 }
 
-fn end(w: &mut W, name: &str) {
+pub(crate) fn end(w: &mut W, name: &str) {
     w.write_event(Event::End(BytesEnd::new(name))).expect("writing to a Vec cannot fail");
 }
 
-fn unit(w: &mut W, u: &Unit) {
+pub(crate) fn unit(w: &mut W, u: &Unit) {
     start(w, "Unit", &[("name", u.name.to_string())]);
     let exps: Vec<(&str, String)> = [("kg", u.kg), ("m", u.m), ("s", u.s), ("rad", u.rad)]
         .into_iter()

@@ -39,6 +39,7 @@ static INFO: ModelInfo = ModelInfo {
     default_experiment: (0.0, 300.0, 0.01),
     can_get_and_set_fmu_state: true,
     can_serialize_fmu_state: true,
+    fmi3_model_identifier: None,
 };
 
 const ETA_UNITS: [&str; 6] = ["m", "m", "m", "rad", "rad", "rad"];

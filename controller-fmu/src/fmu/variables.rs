@@ -90,6 +90,7 @@ pub static INFO: ModelInfo = ModelInfo {
     default_experiment: (0.0, 300.0, 0.01),
     can_get_and_set_fmu_state: true,
     can_serialize_fmu_state: true,
+    fmi3_model_identifier: Some("OdinRegionController3"),
 };
 
 struct Table(Vec<Variable>);

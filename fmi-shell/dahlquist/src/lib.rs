@@ -27,6 +27,7 @@ static INFO: ModelInfo = ModelInfo {
     default_experiment: (0.0, 10.0, 0.1),
     can_get_and_set_fmu_state: true,
     can_serialize_fmu_state: true,
+    fmi3_model_identifier: None,
 };
 
 fn var(name: &str, vr: u32, causality: Causality, variability: Variability, initial: Option<Initial>, start: Start, description: &str) -> Variable {

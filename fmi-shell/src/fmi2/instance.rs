@@ -6,28 +6,14 @@ use std::ffi::CString;
 use super::state::{allowed, Call, State};
 use super::types::*;
 use crate::logging::{category_for, LogFilter};
-use crate::{Message, Model, ModelError, Status};
+use crate::{Message, Model, Status};
 
 /// Tells a pointer to an instance of this shell from an arbitrary one (cheap sanity check,
 /// it cannot make a dangling pointer safe).
 pub(crate) const INSTANCE_TAG: u64 = 0x4f44_494e_464d_4932; // "ODINFMI2"
 
 /// What fmi2GetFMUstate saves: everything that changes while simulating.
-#[derive(Clone, Debug)]
-pub struct Core<M> {
-    pub model: M,
-    pub time: f64,
-    pub start_time: f64,
-    pub stop_time: Option<f64>,
-    pub state: State,
-}
-
-impl<M: Model> Core<M> {
-    pub fn fresh() -> Self {
-        let start = M::info().default_experiment.0;
-        Self { model: M::new(), time: start, start_time: start, stop_time: None, state: State::Instantiated }
-    }
-}
+pub type Core<M> = crate::shared::Core<M, State>;
 
 pub struct Instance<M> {
     pub(crate) tag: u64,
@@ -37,36 +23,8 @@ pub struct Instance<M> {
     pub filter: LogFilter,
 }
 
-/// Why a call was refused, with the status to return; logged by the entry point.
-#[derive(Debug)]
-pub struct Refusal {
-    pub status: Status,
-    pub message: String,
-}
-
-impl Refusal {
-    pub fn error(message: impl Into<String>) -> Self {
-        Self { status: Status::Error, message: message.into() }
-    }
-    pub fn discard(message: impl Into<String>) -> Self {
-        Self { status: Status::Discard, message: message.into() }
-    }
-}
-
-impl From<ModelError> for Refusal {
-    fn from(e: ModelError) -> Self {
-        // A model "error" with status OK would make the call look successful.
-        let status = if e.status == Status::Ok { Status::Error } else { e.status };
-        Self { status, message: e.message }
-    }
-}
-
-pub type CallResult<T = ()> = Result<T, Refusal>;
-
-/// A C string without interior NULs (they would truncate the message).
-pub(crate) fn c_string(text: &str) -> CString {
-    CString::new(text.replace('\0', "\u{FFFD}")).unwrap_or_default()
-}
+pub use crate::shared::refusal::{CallResult, Refusal};
+pub(crate) use crate::shared::refusal::c_string;
 
 impl<M: Model> Instance<M> {
     pub fn new(name: &str, callbacks: fmi2CallbackFunctions, logging_on: bool) -> Self {

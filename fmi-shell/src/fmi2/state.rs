@@ -31,11 +31,12 @@ impl fmt::Display for State {
     }
 }
 
-impl State {
-    pub(crate) fn to_byte(self) -> u8 {
+impl crate::shared::MachineState for State {
+    const INSTANTIATED: Self = State::Instantiated;
+    fn to_byte(self) -> u8 {
         self as u8
     }
-    pub(crate) fn from_byte(b: u8) -> Option<State> {
+    fn from_byte(b: u8) -> Option<State> {
         use State::*;
         [Instantiated, InitializationMode, StepComplete, StepFailed, StepCanceled, Terminated, Error, Fatal]
             .get(b as usize)

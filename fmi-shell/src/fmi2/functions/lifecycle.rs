@@ -161,24 +161,12 @@ pub(crate) fn model_transition<M: Model>(
     ok: State,
     discarded: State,
 ) -> CallResult<Status> {
-    match f(&mut inst.core.model) {
-        Ok(()) => {
-            inst.core.state = ok;
-            Ok(Status::Ok)
-        }
-        Err(e) if e.status == Status::Warning => {
-            inst.core.state = ok;
-            inst.log(Status::Warning, "logStatusWarning", &e.message);
+    let to = crate::shared::Outcomes { ok, discarded, error: State::Error, fatal: State::Fatal };
+    match crate::shared::transition(&mut inst.core, f, to)? {
+        None => Ok(Status::Ok),
+        Some(warning) => {
+            inst.log(Status::Warning, "logStatusWarning", &warning);
             Ok(Status::Warning)
-        }
-        Err(e) => {
-            let refusal = Refusal::from(e);
-            inst.core.state = match refusal.status {
-                Status::Discard => discarded,
-                Status::Fatal => State::Fatal,
-                _ => State::Error,
-            };
-            Err(refusal)
         }
     }
 }

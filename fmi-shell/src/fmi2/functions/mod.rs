@@ -15,7 +15,6 @@ pub use lifecycle::*;
 pub use stepping::*;
 pub use values::*;
 
-use std::any::Any;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use super::instance::{CallResult, Instance, INSTANCE_TAG};
@@ -23,16 +22,8 @@ use super::state::State;
 use super::types::*;
 use crate::{Model, Status};
 
-/// The text of a panic payload (`panic!` with a literal or a formatted message).
-pub(crate) fn panic_text(payload: &(dyn Any + Send)) -> String {
-    if let Some(s) = payload.downcast_ref::<&str>() {
-        (*s).to_string()
-    } else if let Some(s) = payload.downcast_ref::<String>() {
-        s.clone()
-    } else {
-        "unknown panic payload".to_string()
-    }
-}
+pub(crate) use crate::shared::ffi::{read_slice, read_str, write_slice};
+pub(crate) use crate::shared::refusal::panic_text;
 
 /// The instance behind `c`, or None for NULL or a pointer that is not one of ours.
 ///
@@ -83,36 +74,4 @@ pub(crate) unsafe fn with_instance<M: Model>(
             fmi2Status::fmi2Fatal
         }
     }
-}
-
-/// Reads a C string argument; `what` names it in the refusal.
-pub(crate) unsafe fn read_str(s: fmi2String, what: &str) -> CallResult<String> {
-    if s.is_null() {
-        return Err(super::instance::Refusal::error(format!("{what} is NULL")));
-    }
-    std::ffi::CStr::from_ptr(s)
-        .to_str()
-        .map(str::to_owned)
-        .map_err(|_| super::instance::Refusal::error(format!("{what} is not valid UTF-8")))
-}
-
-/// A slice from a C array; NULL is accepted only when `n == 0`.
-pub(crate) unsafe fn read_slice<'a, T>(p: *const T, n: usize, what: &str) -> CallResult<&'a [T]> {
-    if n == 0 {
-        return Ok(&[]);
-    }
-    if p.is_null() {
-        return Err(super::instance::Refusal::error(format!("{what} is NULL but its length is {n}")));
-    }
-    Ok(std::slice::from_raw_parts(p, n))
-}
-
-pub(crate) unsafe fn write_slice<'a, T>(p: *mut T, n: usize, what: &str) -> CallResult<&'a mut [T]> {
-    if n == 0 {
-        return Ok(&mut []);
-    }
-    if p.is_null() {
-        return Err(super::instance::Refusal::error(format!("{what} is NULL but its length is {n}")));
-    }
-    Ok(std::slice::from_raw_parts_mut(p, n))
 }

@@ -6,7 +6,7 @@ use super::{read_slice, with_instance, write_slice};
 use crate::fmi2::instance::{CallResult, Instance, Refusal};
 use crate::fmi2::state::{Call, State};
 use crate::fmi2::types::*;
-use crate::{Causality, Model, ModelResult, Status, VarType, Variability, Variable};
+use crate::{Model, ModelResult, Status, VarType, Variable};
 
 fn type_name(t: VarType) -> &'static str {
     match t {
@@ -16,15 +16,7 @@ fn type_name(t: VarType) -> &'static str {
     }
 }
 
-/// The variable with value reference `vr`, in O(1) when the table is dense (the value
-/// reference is its index, as in every model of this project), else by binary search (the
-/// table is sorted by value reference, a `Model` contract).
-pub(crate) fn find_variable(vars: &'static [Variable], vr: u32) -> Option<&'static Variable> {
-    match vars.get(vr as usize) {
-        Some(v) if v.value_reference == vr => Some(v),
-        _ => vars.binary_search_by_key(&vr, |v| v.value_reference).ok().map(|i| &vars[i]),
-    }
-}
+pub(crate) use crate::shared::checks::{check_range, find_variable};
 
 /// The variable with value reference `vr` and type `t`.
 pub(crate) fn lookup<M: Model>(vr: u32, t: VarType) -> CallResult<&'static Variable> {
@@ -43,35 +35,8 @@ pub(crate) fn lookup<M: Model>(vr: u32, t: VarType) -> CallResult<&'static Varia
 /// Whether `v` may be set in `state`: inputs and tunable parameters until the end,
 /// fixed parameters only before fmi2ExitInitializationMode, nothing else ever.
 pub(crate) fn may_set(v: &Variable, state: State) -> CallResult {
-    let refuse = |why: &str| Err(Refusal::error(format!("cannot set value reference {} ({}): {why}", v.value_reference, v.name)));
-    if v.variability == Variability::Constant {
-        return refuse("it is a constant");
-    }
     let before_init_end = matches!(state, State::Instantiated | State::InitializationMode);
-    match v.causality {
-        Causality::Input => Ok(()),
-        Causality::Parameter => match v.variability {
-            Variability::Tunable => Ok(()),
-            _ if before_init_end => Ok(()),
-            _ => refuse(&format!("it is a fixed parameter, settable only before fmi2ExitInitializationMode (state is {state})")),
-        },
-        other => refuse(&format!("its causality is {other:?}; only inputs and parameters can be set")),
-    }
-}
-
-fn check_range(v: &Variable, x: f64) -> CallResult {
-    let below = v.min.is_some_and(|min| x < min);
-    let above = v.max.is_some_and(|max| x > max);
-    if below || above {
-        return Err(Refusal::error(format!(
-            "value {x} for value reference {} ({}) is outside [{}, {}]",
-            v.value_reference,
-            v.name,
-            v.min.map_or("-inf".into(), |m| m.to_string()),
-            v.max.map_or("inf".into(), |m| m.to_string()),
-        )));
-    }
-    Ok(())
+    crate::shared::checks::may_set(v, before_init_end, "fmi2ExitInitializationMode", &state)
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -210,40 +175,4 @@ pub unsafe fn get_string<M: Model>(c: fmi2Component, vr: *const fmi2ValueReferen
 /// As [`get_real`].
 pub unsafe fn set_string<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2String) -> fmi2Status {
     no_strings::<M>(c, "fmi2SetString", Call::Set, vr, nvr, value.is_null())
-}
-
-#[cfg(test)]
-mod tests {
-    use super::find_variable;
-    use crate::{Causality, Start, Variability, Variable};
-
-    fn var(vr: u32) -> Variable {
-        Variable {
-            name: format!("x{vr}"),
-            value_reference: vr,
-            causality: Causality::Input,
-            variability: Variability::Continuous,
-            initial: None,
-            start: Start::Real(Some(0.0)),
-            unit: None,
-            min: None,
-            max: None,
-            description: String::new(),
-            feedthrough: false,
-        }
-    }
-
-    /// A sparse table takes the binary-search path; every vr in it is found, no other is.
-    #[test]
-    fn lookup_finds_exactly_the_table_in_dense_and_sparse_tables() {
-        let dense: &'static [Variable] = Box::leak((0..10).map(var).collect::<Vec<_>>().into_boxed_slice());
-        let sparse: &'static [Variable] = Box::leak([0, 3, 4, 9, 100, 4_000_000_000].map(var).to_vec().into_boxed_slice());
-        for table in [dense, sparse] {
-            let vrs: Vec<u32> = table.iter().map(|v| v.value_reference).collect();
-            for probe in (0..200).chain([3_999_999_999, 4_000_000_000, u32::MAX]) {
-                let found = find_variable(table, probe).map(|v| v.value_reference);
-                assert_eq!(found, vrs.contains(&probe).then_some(probe), "vr {probe}");
-            }
-        }
-    }
 }

@@ -1,0 +1,127 @@
+//! FMU states: a boxed copy of the instance's [`Core`], and its byte format for
+//! fmi2SerializeFMUstate / fmi3SerializeFMUState.
+//!
+//! Format (little endian): 8-byte magic (one per FMI version, so that a state of the FMI 2.0
+//! FMU is refused by the FMI 3.0 one even where the model is the same), format version (u32),
+//! model identifier and GUID (each u32 length + UTF-8), time, start time (f64), stop time
+//! (u8 flag + f64), state (u8), then the model's own bytes (u64 length + `M::serialize()`).
+//! The header lets deserialization refuse bytes of another model, build or format instead of
+//! misreading them.
+
+use super::machine::{Core, MachineState};
+use super::refusal::{CallResult, Refusal};
+use crate::Model;
+
+pub const SNAPSHOT_TAG: u64 = 0x4f44_494e_5354_4154; // "ODINSTAT"
+pub const FORMAT_VERSION: u32 = 1;
+
+/// What an FMU-state pointer points to. The tag tells a snapshot from an arbitrary pointer
+/// (a sanity check; it cannot make a dangling pointer safe).
+pub struct Snapshot<M, S> {
+    pub(crate) tag: u64,
+    pub core: Core<M, S>,
+}
+
+impl<M, S> Snapshot<M, S> {
+    pub fn new(core: Core<M, S>) -> Self {
+        Self { tag: SNAPSHOT_TAG, core }
+    }
+}
+
+/// Which FMU the bytes belong to: the magic of the FMI version and the model identifier
+/// of that FMU's description.
+#[derive(Clone, Copy)]
+pub struct Header {
+    pub magic: &'static [u8; 8],
+    pub model_identifier: &'static str,
+}
+
+fn put_str(out: &mut Vec<u8>, s: &str) {
+    out.extend_from_slice(&(s.len() as u32).to_le_bytes());
+    out.extend_from_slice(s.as_bytes());
+}
+
+pub fn serialize<M: Model, S: MachineState>(core: &Core<M, S>, header: Header) -> CallResult<Vec<u8>> {
+    let model = core.model.serialize()?;
+    let mut out = Vec::with_capacity(64 + model.len());
+    out.extend_from_slice(header.magic);
+    out.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
+    put_str(&mut out, header.model_identifier);
+    put_str(&mut out, M::info().guid);
+    out.extend_from_slice(&core.time.to_le_bytes());
+    out.extend_from_slice(&core.start_time.to_le_bytes());
+    out.push(core.stop_time.is_some() as u8);
+    out.extend_from_slice(&core.stop_time.unwrap_or(0.0).to_le_bytes());
+    out.push(core.state.to_byte());
+    out.extend_from_slice(&(model.len() as u64).to_le_bytes());
+    out.extend_from_slice(&model);
+    Ok(out)
+}
+
+struct Reader<'a> {
+    bytes: &'a [u8],
+}
+
+impl<'a> Reader<'a> {
+    fn take(&mut self, n: usize, what: &str) -> CallResult<&'a [u8]> {
+        if self.bytes.len() < n {
+            return Err(Refusal::error(format!("serialized FMU state is truncated (in {what})")));
+        }
+        let (head, rest) = self.bytes.split_at(n);
+        self.bytes = rest;
+        Ok(head)
+    }
+    fn array<const N: usize>(&mut self, what: &str) -> CallResult<[u8; N]> {
+        Ok(self.take(N, what)?.try_into().expect("take returned N bytes"))
+    }
+    fn f64(&mut self, what: &str) -> CallResult<f64> {
+        Ok(f64::from_le_bytes(self.array(what)?))
+    }
+    fn string(&mut self, what: &str) -> CallResult<String> {
+        let n = u32::from_le_bytes(self.array(what)?) as usize;
+        let b = self.take(n, what)?;
+        String::from_utf8(b.to_vec()).map_err(|_| Refusal::error(format!("serialized FMU state: {what} is not UTF-8")))
+    }
+}
+
+/// The magics of both adapters, to say which FMI version foreign bytes came from.
+const KNOWN_MAGICS: [(&[u8; 8], &str); 2] = [(b"FMISHELL", "FMI 2.0"), (b"FMISHEL3", "FMI 3.0")];
+
+pub fn deserialize<M: Model, S: MachineState>(bytes: &[u8], header: Header) -> CallResult<Core<M, S>> {
+    let info = M::info();
+    let mut r = Reader { bytes };
+    let magic = r.take(header.magic.len(), "magic")?;
+    if magic != header.magic {
+        if let Some((_, version)) = KNOWN_MAGICS.iter().find(|(m, _)| m.as_slice() == magic) {
+            return Err(Refusal::error(format!("these bytes are an FMU state of the {version} interface, not of this one")));
+        }
+        return Err(Refusal::error("these bytes are not an FMU state serialized by fmi-shell (wrong magic)"));
+    }
+    let version = u32::from_le_bytes(r.array("format version")?);
+    if version != FORMAT_VERSION {
+        return Err(Refusal::error(format!("serialized FMU state has format version {version}, this FMU reads version {FORMAT_VERSION}")));
+    }
+    let id = r.string("model identifier")?;
+    if id != header.model_identifier {
+        return Err(Refusal::error(format!("serialized FMU state is of model {id}, not {}", header.model_identifier)));
+    }
+    let guid = r.string("GUID")?;
+    if guid != info.guid {
+        return Err(Refusal::error(format!("serialized FMU state is of GUID {guid}, this FMU is {}", info.guid)));
+    }
+    let time = r.f64("time")?;
+    let start_time = r.f64("start time")?;
+    let has_stop = r.array::<1>("stop time")?[0] != 0;
+    let stop = r.f64("stop time")?;
+    let state = S::from_byte(r.array::<1>("state")?[0]).ok_or_else(|| Refusal::error("serialized FMU state has an unknown state-machine state"))?;
+    let n = u64::from_le_bytes(r.array("model length")?) as usize;
+    let model_bytes = r.take(n, "model data")?;
+    if !r.bytes.is_empty() {
+        return Err(Refusal::error(format!("serialized FMU state has {} bytes after its end", r.bytes.len())));
+    }
+    if !time.is_finite() || !start_time.is_finite() {
+        return Err(Refusal::error("serialized FMU state has a non-finite time"));
+    }
+    let model = M::deserialize(model_bytes)?;
+    Ok(Core { model, time, start_time, stop_time: has_stop.then_some(stop), state })
+}
