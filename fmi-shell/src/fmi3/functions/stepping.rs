@@ -1,0 +1,71 @@
+//! fmi3DoStep, and fmi3EnterStepMode (only from Event Mode, which this FMU has not).
+
+use super::lifecycle::model_transition;
+use super::with_instance;
+use crate::fmi3::state::{Call, State};
+use crate::fmi3::types::*;
+use crate::shared::Refusal;
+use crate::Model;
+
+/// Relative tolerance between currentCommunicationPoint and the FMU's clock (as FMI 2.0).
+pub const TIME_TOLERANCE: f64 = crate::fmi2::functions::TIME_TOLERANCE;
+
+/// One communication step. The four out-arguments are required (NULL is refused before
+/// anything happens) and written whenever the step was attempted: `eventHandlingNeeded`,
+/// `terminateSimulation` and `earlyReturn` are always false (no Event Mode, the FMU never asks
+/// to stop, never returns early), `lastSuccessfulTime` is the FMU's time after the call:
+/// `t + h` after a completed step, the unchanged time after a discarded or failed one.
+///
+/// # Safety
+/// `c` NULL or a live instance of this model; the out-pointers NULL or writable.
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn do_step<M: Model>(
+    c: fmi3Instance,
+    t: fmi3Float64,
+    h: fmi3Float64,
+    _no_set_prior: fmi3Boolean,
+    event_handling_needed: *mut fmi3Boolean,
+    terminate_simulation: *mut fmi3Boolean,
+    early_return: *mut fmi3Boolean,
+    last_successful_time: *mut fmi3Float64,
+) -> fmi3Status {
+    with_instance::<M>(c, "fmi3DoStep", |inst| {
+        inst.check_state(Call::DoStep)?;
+        for (p, name) in [(event_handling_needed, "eventHandlingNeeded"), (terminate_simulation, "terminateSimulation"), (early_return, "earlyReturn")] {
+            if p.is_null() {
+                return Err(Refusal::error(format!("{name} is NULL")));
+            }
+        }
+        if last_successful_time.is_null() {
+            return Err(Refusal::error("lastSuccessfulTime is NULL"));
+        }
+        *event_handling_needed = fmi3False;
+        *terminate_simulation = fmi3False;
+        *early_return = fmi3False;
+        let now = inst.core.time;
+        *last_successful_time = now;
+        if !(h.is_finite() && h > 0.0) {
+            return Err(Refusal::error(format!("communicationStepSize {h} must be finite and > 0")));
+        }
+        if !t.is_finite() || (t - now).abs() > TIME_TOLERANCE * now.abs().max(1.0) {
+            return Err(Refusal::error(format!("currentCommunicationPoint {t} differs from the FMU time {now}")));
+        }
+        // A discarded or failed step leaves the clock where it was.
+        let status = model_transition(inst, |m| m.do_step(t, h), State::StepMode)?;
+        // The importer's clock wins within the tolerance, so rounding cannot accumulate.
+        inst.core.time = t + h;
+        *last_successful_time = inst.core.time;
+        Ok(status)
+    })
+}
+
+/// # Safety
+/// `c` must be NULL or a live instance of this model.
+pub unsafe fn enter_step_mode<M: Model>(c: fmi3Instance) -> fmi3Status {
+    with_instance::<M>(c, "fmi3EnterStepMode", |inst| {
+        Err(Refusal::error(format!(
+            "not allowed in state {}: only Event Mode leads to Step Mode, and this FMU has no Event Mode (hasEventMode=\"false\"; fmi3ExitInitializationMode enters Step Mode)",
+            inst.state()
+        )))
+    })
+}
