@@ -15,3 +15,4 @@ pub use law::{evaluate, Gains, LawOutput};
 pub use reference::{Reference, ScenarioPath};
 pub mod fmu;
 pub mod fmi2_exports;
+pub mod fmi3_exports;
