@@ -23,21 +23,28 @@ pub fn run_checked(cmd: &mut Command, what: &str) -> Result<()> {
     if status.success() { Ok(()) } else { Err(format!("{what} failed ({status})")) }
 }
 
-/// Whether the shared library defines `fmi2Instantiate` in its dynamic symbol table.
-fn exports_fmi2(lib: &Path) -> Result<bool> {
+/// Whether the shared library defines `symbol` in its dynamic symbol table.
+fn exports(lib: &Path, symbol: &str) -> Result<bool> {
     use object::{Object, ObjectSymbol};
     let data = std::fs::read(lib).map_err(|e| format!("{}: {e}", lib.display()))?;
     let file = object::File::parse(&*data).map_err(|e| format!("{}: not a shared library: {e}", lib.display()))?;
-    Ok(file.dynamic_symbols().any(|s| s.is_definition() && s.name() == Ok("fmi2Instantiate")))
+    Ok(file.dynamic_symbols().any(|s| s.is_definition() && s.name() == Ok(symbol)))
 }
 
 /// `cargo build --lib` of every FMU package (a compile error is an error), then the FMUs
-/// whose library exports the FMI 2.0 interface; the others are skipped with a warning.
+/// whose library exports their FMI interface; the others are skipped with a warning.
 pub fn build_ready(paths: &Paths, release: bool) -> Result<Vec<&'static Fmu>> {
     let mut cmd = cargo();
     cmd.current_dir(&paths.root).args(["build", "--lib"]).args(profile_args(release));
+    // A package shipped as two FMUs (FMI 2.0 and 3.0) is built once.
+    let mut packages: Vec<&str> = Vec::new();
     for f in FMUS {
-        cmd.args(["-p", f.package]);
+        if !packages.contains(&f.package) {
+            packages.push(f.package);
+        }
+    }
+    for p in packages {
+        cmd.args(["-p", p]);
     }
     run_checked(&mut cmd, "cargo build --lib of the FMU packages")?;
     let dir = profile_dir(paths, release);
@@ -46,14 +53,14 @@ pub fn build_ready(paths: &Paths, release: bool) -> Result<Vec<&'static Fmu>> {
         let lib = dir.join(f.library_file());
         if !lib.exists() {
             eprintln!("warning: skipping {}: {} not built (no cdylib crate type yet?)", f.package, lib.display());
-        } else if !exports_fmi2(&lib)? {
-            eprintln!("warning: skipping {}: {} does not export fmi2Instantiate yet", f.package, lib.display());
+        } else if !exports(&lib, f.instantiate_symbol())? {
+            eprintln!("warning: skipping {}: {} does not export {} yet", f.model_identifier, lib.display(), f.instantiate_symbol());
         } else {
             ready.push(f);
         }
     }
     if ready.is_empty() {
-        return Err("no FMU package exports the FMI 2.0 interface".into());
+        return Err("no FMU package exports an FMI interface".into());
     }
     Ok(ready)
 }

@@ -1,4 +1,5 @@
-//! One `.fmu`: the zip of `modelDescription.xml` and `binaries/linux64/<id>.so`.
+//! One `.fmu`: the zip of `modelDescription.xml` and `binaries/<platform>/<id>.so`
+//! (`linux64` for FMI 2.0, `x86_64-linux` for FMI 3.0).
 
 use std::io::Write;
 
@@ -15,6 +16,8 @@ fn model_description(paths: &Paths, fmu: &Fmu, release: bool) -> Result<String> 
         .current_dir(&paths.root)
         .args(["run", "--quiet", "-p", fmu.package, "--bin", &bin])
         .args(profile_args(release))
+        .arg("--")
+        .args(fmu.description_args())
         .output()
         .map_err(|e| format!("cargo run --bin {bin}: {e}"))?;
     if !out.status.success() {
@@ -65,14 +68,14 @@ pub fn package(paths: &Paths, fmu: &Fmu, release: bool) -> Result<()> {
     let options = zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
     let entries: [(String, &[u8]); 2] = [
         ("modelDescription.xml".into(), xml.as_bytes()),
-        (format!("binaries/linux64/{id}.so"), &lib),
+        (format!("{}/{id}.so", fmu.binary_dir()), &lib),
     ];
     for (name, bytes) in entries {
         zip.start_file(name.as_str(), options).map_err(|e| format!("{}: {e}", path.display()))?;
         zip.write_all(bytes).map_err(|e| format!("{}: {e}", path.display()))?;
     }
     zip.finish().map_err(|e| format!("{}: {e}", path.display()))?;
-    println!("wrote {} (modelDescription.xml, binaries/linux64/{id}.so)", path.display());
+    println!("wrote {} (modelDescription.xml, {}/{id}.so)", path.display(), fmu.binary_dir());
 
     if fmu.top_level_description {
         let top = paths.root.join("modelDescription.xml");
