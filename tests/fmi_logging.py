@@ -27,3 +27,16 @@ def collecting_callbacks(messages):
     addLoggerProxy(ctypes.byref(callbacks))
     _KEEP_ALIVE.append(callbacks)
     return callbacks
+
+
+def collecting_log_message(messages):
+    """An FMI 3.0 logMessage (for FMU3Slave.instantiate(logMessage=...)) that appends
+    (status, category, message) to `messages`. FMI 3.0's logMessage is not variadic, so no
+    native proxy is involved; the callable is still kept alive for the session, like the
+    FMI 2.0 callbacks above."""
+
+    def log(_env, status, category, message):
+        messages.append((status, category.decode(), message.decode()))
+
+    _KEEP_ALIVE.append(log)
+    return log
