@@ -77,11 +77,24 @@ allocator = [0, 2]
 """
 
 
-def test_rust_and_dask_runners_give_the_same_metrics(built, tmp_path):
+# The issue's example: every fault set (none, 8 singles, 28 doubles) x 2 controllers, 60 s each.
+FAULT_PAIRS = """# 37 fault sets x region control and conventional tracking = 74 runs of 60 s
+duration = 60.0
+[faults]
+sets = ["none", "singles", "doubles"]
+times = [30.0]
+[parameters]
+kappa_r = [0.25, 0.001]
+"""
+
+
+def compare_runners(built, tmp_path, text, n_runs):
+    """Runs `text` with the Rust runner and with Dask on a LocalCluster of 2 workers and checks
+    that every run has the same metrics in both (to 1e-9; NaN exactly where both have NaN)."""
     from distributed import Client, LocalCluster
     from odin_campaign import cli, plan
-    campaign = tmp_path / "small.toml"
-    campaign.write_text(SMALL)
+    campaign = tmp_path / "campaign.toml"
+    campaign.write_text(text)
     subprocess.run([str(built), str(campaign), "--out", str(tmp_path / "rust"), "--quiet", "--fmu",
                     str(FMU / "OdinRegionController.fmu")], check=True, cwd=ROOT)
     p = plan.load(campaign)
@@ -89,27 +102,41 @@ def test_rust_and_dask_runners_give_the_same_metrics(built, tmp_path):
             Client(cluster) as client:
         ran, skipped, failed, _ = cli.execute(p, tmp_path / "dask", client, FMU / "OdinPlant.fmu",
                                               FMU / "OdinRegionController.fmu")
-    assert (ran, skipped, failed) == (8, 0, 0)
+    assert (ran, skipped, failed) == (n_runs, 0, 0)
     rust = {r["id"]: r for r in rows(tmp_path / "rust" / "results.csv")}
     dask = {r["id"]: r for r in rows(tmp_path / "dask" / "results.csv")}
-    assert len(rust) == len(dask) == 8 and set(rust) == set(dask)
+    assert len(rust) == len(dask) == n_runs and set(rust) == set(dask)
     worst = 0.0
     for rid, a in rust.items():
         b = dask[rid]
         assert a["status"] == b["status"] == "ok"
         for m in p["metrics"]:
             x, y = float(a[m]), float(b[m])
+            if m.endswith("_after_fault"):
+                # Defined after a fault only: NaN for the fault-free runs, a number otherwise.
+                assert math.isnan(x) == (a["faults"] == "none"), (rid, m, x)
             if math.isnan(x) or math.isnan(y):
-                # The after-fault metrics of a fault-free run: NaN in both, or a mismatch.
-                assert math.isnan(x) and math.isnan(y) and a["faults"] == "none", (rid, m, x, y)
+                assert math.isnan(x) and math.isnan(y), (rid, m, x, y)
                 continue
             worst = max(worst, abs(x - y) / max(1.0, abs(x)))
             assert math.isclose(x, y, rel_tol=1e-9, abs_tol=1e-9), (rid, m, x, y)
         for col in ("faults", "fault_time", "kappa_r", "theta_hat_fraction", "f_max", "allocator", "lost_rank"):
             assert a[col] == b[col]
     # The faults change the runs: a comparison of identical rows would prove nothing.
-    assert len({r["total_input_Ns"] for r in rust.values()}) == 8
-    print(f"largest relative difference Rust vs Dask: {worst:.1e}")
+    assert len({r["total_input_Ns"] for r in rust.values()}) == n_runs
+    print(f"largest relative difference Rust vs Dask over {n_runs} runs: {worst:.1e}")
+    return rust
+
+
+def test_rust_and_dask_runners_give_the_same_metrics(built, tmp_path):
+    rust = compare_runners(built, tmp_path, SMALL, 8)
+    assert {r["allocator"] for r in rust.values()} == {"0", "2"}
+
+
+def test_rust_and_dask_agree_on_every_fault_pair_with_both_controllers(built, tmp_path):
+    rust = compare_runners(built, tmp_path, FAULT_PAIRS, 74)
+    assert {r["kappa_r"] for r in rust.values()} == {"0.25", "0.001"}
+    assert sum(r["lost_rank"] == "true" for r in rust.values()) == 2 * 12
 
 
 RESUME = """# 37 runs of 30 s: long enough to be killed in the middle with one thread
