@@ -52,11 +52,22 @@ pub struct Controller {
     pub theta_hat: Theta,
     pub source: ReferenceSource,
     allocator: AnyAllocator,
+    /// θ̂̇ of the last [`Controller::outputs`] and what it was computed from. With the reference
+    /// held (ReferenceSource::Inputs) θ̂̇ depends on nothing else, so the step that follows a
+    /// `get` of the outputs reuses it instead of evaluating the law again. A cache only: never
+    /// part of the FMU state (the same bits are recomputed when it is empty).
+    theta_hat_dot_at: Option<(Inputs, Gains, Theta)>,
 }
 
 impl Controller {
     pub fn new(gains: Gains, theta_hat: Theta, source: ReferenceSource, config: ConfigMatrix) -> Self {
-        Self { gains, theta_hat, source, allocator: AnyAllocator::Pseudoinverse(PseudoinverseAllocator::new(config)) }
+        Self {
+            gains,
+            theta_hat,
+            source,
+            allocator: AnyAllocator::Pseudoinverse(PseudoinverseAllocator::new(config)),
+            theta_hat_dot_at: None,
+        }
     }
 
     /// Replace the paper's pseudoinverse by another allocator with thruster limit `f_max` (N).
@@ -90,7 +101,17 @@ impl Controller {
         self.allocator.set_health(&inputs.health);
         let law = evaluate(&inputs.eta, &inputs.nu, &self.reference_at(t, inputs), &self.theta_hat, &self.gains);
         let allocation = self.allocator.allocate(&law.tau);
+        self.theta_hat_dot_at = (self.source == ReferenceSource::Inputs).then_some((*inputs, self.gains, law.theta_hat_dot));
         Outputs { law, allocation }
+    }
+
+    /// θ̂̇ for held inputs and a held reference: the cached one when it was computed from the
+    /// same inputs and gains (compared bit for bit by `==`; a NaN never matches), else evaluated.
+    fn held_theta_hat_dot(&self, t: f64, inputs: &Inputs) -> Theta {
+        match &self.theta_hat_dot_at {
+            Some((i, g, dot)) if i == inputs && *g == self.gains => *dot,
+            _ => self.theta_hat_dot(t, inputs),
+        }
     }
 
     fn theta_hat_dot(&self, t: f64, inputs: &Inputs) -> Theta {
@@ -114,12 +135,21 @@ impl Controller {
         let ratio = h / MAX_SUBSTEP;
         let n = (ratio - 1e-9 * ratio.max(1.0)).ceil().max(1.0) as usize;
         let dt = h / n as f64;
-        for k in 0..n {
-            let t0 = t + k as f64 * dt;
-            let k1 = self.theta_hat_dot(t0, inputs);
-            let k23 = self.theta_hat_dot(t0 + 0.5 * dt, inputs);
-            let k4 = self.theta_hat_dot(t0 + dt, inputs);
-            self.theta_hat += (k1 + k23 * 4.0 + k4) * (dt / 6.0);
+        if self.source == ReferenceSource::Inputs {
+            // Nothing in θ̂̇ changes over the step: the three RK4 stages are the same vector, so
+            // one evaluation gives the very bits three would (the sum below is kept as it is).
+            let k = self.held_theta_hat_dot(t, inputs);
+            for _ in 0..n {
+                self.theta_hat += (k + k * 4.0 + k) * (dt / 6.0);
+            }
+        } else {
+            for k in 0..n {
+                let t0 = t + k as f64 * dt;
+                let k1 = self.theta_hat_dot(t0, inputs);
+                let k23 = self.theta_hat_dot(t0 + 0.5 * dt, inputs);
+                let k4 = self.theta_hat_dot(t0 + dt, inputs);
+                self.theta_hat += (k1 + k23 * 4.0 + k4) * (dt / 6.0);
+            }
         }
         Ok(())
     }
@@ -145,5 +175,73 @@ mod step_limit_tests {
         assert_eq!(c.theta_hat, before);
         assert!(c.advance(0.0, 0.01, &inputs).is_ok());
         assert_ne!(c.theta_hat, before);
+    }
+}
+
+#[cfg(test)]
+mod held_reference_tests {
+    use super::*;
+    use crate::law::default_theta_hat_start;
+    use vehicle::Odin;
+
+    fn inputs(x: f64) -> Inputs {
+        let mut i = Inputs {
+            eta: Vec6::new(1.6 + x, 0.1, -1.1, 0.02, -0.01, 0.3),
+            nu: Vec6::new(0.1, -0.05, 0.02, 0.01, 0.0, -0.02),
+            ..Inputs::default()
+        };
+        i.reference.eta_d = Vec6::new(1.5, 0.0, -1.2, 0.0, 0.0, 0.0);
+        i.reference.eta_d_dot = Vec6::new(0.0, 0.09, 0.0, 0.0, 0.0, 0.0);
+        i
+    }
+
+    fn controller() -> Controller {
+        Controller::new(Gains::default(), default_theta_hat_start(), ReferenceSource::Inputs, Odin::default().config)
+    }
+
+    /// The three RK4 stages written out with `law::evaluate`, as `advance` did before it
+    /// evaluated θ̂̇ once per step.
+    fn three_stage(c: &Controller, h: f64, i: &Inputs) -> Theta {
+        let dot = || evaluate(&i.eta, &i.nu, &i.reference, &c.theta_hat, &c.gains).theta_hat_dot;
+        let (k1, k23, k4) = (dot(), dot(), dot());
+        c.theta_hat + (k1 + k23 * 4.0 + k4) * (h / 6.0)
+    }
+
+    #[test]
+    fn one_evaluation_per_step_gives_the_bits_of_three() {
+        let i = inputs(0.0);
+        let mut fresh = controller();
+        let expected = three_stage(&fresh, 0.01, &i);
+        fresh.advance(0.0, 0.01, &i).unwrap();
+        assert_eq!(fresh.theta_hat, expected);
+        assert_ne!(fresh.theta_hat, controller().theta_hat, "the step changes θ̂");
+
+        // After a get of the outputs at the same inputs the cached θ̂̇ is used: same bits.
+        let mut after_get = controller();
+        after_get.outputs(0.0, &i);
+        after_get.advance(0.0, 0.01, &i).unwrap();
+        assert_eq!(after_get.theta_hat, expected);
+    }
+
+    #[test]
+    fn a_stale_cache_is_never_used() {
+        let i = inputs(0.0);
+        let mut reference = controller();
+        reference.advance(0.0, 0.01, &i).unwrap();
+
+        // Outputs at other inputs, then the step at `i`.
+        let mut other_inputs = controller();
+        other_inputs.outputs(0.0, &inputs(0.3));
+        other_inputs.advance(0.0, 0.01, &i).unwrap();
+        assert_eq!(other_inputs.theta_hat, reference.theta_hat);
+
+        // Outputs, then a gain changed (as a parameter set would), then the step.
+        let mut other_gains = controller();
+        other_gains.outputs(0.0, &i);
+        other_gains.gains.l_d *= 2.0;
+        let expected = three_stage(&other_gains, 0.01, &i);
+        other_gains.advance(0.0, 0.01, &i).unwrap();
+        assert_eq!(other_gains.theta_hat, expected);
+        assert_ne!(other_gains.theta_hat, reference.theta_hat);
     }
 }
