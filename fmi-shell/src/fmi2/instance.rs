@@ -87,3 +87,22 @@ pub(crate) fn log_raw(callbacks: &fmi2CallbackFunctions, name: &CString, status:
         );
     }
 }
+
+impl<M: Model> crate::shared::Guarded for Instance<M> {
+    type State = State;
+    fn state(&self) -> State {
+        self.core.state
+    }
+    fn set_state(&mut self, state: State) {
+        self.core.state = state;
+    }
+    fn filter(&self) -> &LogFilter {
+        &self.filter
+    }
+    fn log(&self, status: Status, category: &str, text: &str) {
+        Instance::log(self, status, category, text)
+    }
+    fn drain_model_messages(&mut self) {
+        Instance::drain_model_messages(self)
+    }
+}

@@ -33,6 +33,7 @@ impl fmt::Display for State {
 
 impl crate::shared::MachineState for State {
     const INSTANTIATED: Self = State::Instantiated;
+    const FATAL: Self = State::Fatal;
     fn to_byte(self) -> u8 {
         self as u8
     }

@@ -79,3 +79,22 @@ pub(crate) fn log_raw(log_message: fmi3LogMessageCallback, environment: fmi3Inst
     // instance; both strings outlive the call.
     unsafe { log(environment, fmi3Status::from(status), category.as_ptr(), text.as_ptr()) }
 }
+
+impl<M: Model> crate::shared::Guarded for Instance<M> {
+    type State = State;
+    fn state(&self) -> State {
+        self.core.state
+    }
+    fn set_state(&mut self, state: State) {
+        self.core.state = state;
+    }
+    fn filter(&self) -> &LogFilter {
+        &self.filter
+    }
+    fn log(&self, status: Status, category: &str, text: &str) {
+        Instance::log(self, status, category, text)
+    }
+    fn drain_model_messages(&mut self) {
+        Instance::drain_model_messages(self)
+    }
+}

@@ -10,6 +10,8 @@ use crate::Model;
 pub trait MachineState: Copy + Eq + Display + std::fmt::Debug {
     /// The state after instantiate and reset.
     const INSTANTIATED: Self;
+    /// The state after a panic or a fatal refusal: only freeing the instance is allowed.
+    const FATAL: Self;
     fn to_byte(self) -> u8;
     fn from_byte(b: u8) -> Option<Self>;
 }

@@ -5,10 +5,12 @@
 //! which call is allowed where).
 
 pub mod checks;
+pub(crate) mod guard;
 pub mod machine;
 pub mod ffi;
 pub mod refusal;
 pub mod snapshot;
 
+pub(crate) use guard::{guarded, Guarded};
 pub use machine::{transition, Core, MachineState, Outcomes};
 pub use refusal::{c_string, panic_text, CallResult, Refusal};

@@ -15,10 +15,8 @@ pub use lifecycle::*;
 pub use stepping::*;
 pub use values::*;
 
-use std::panic::{catch_unwind, AssertUnwindSafe};
-
 use super::instance::{CallResult, Instance, INSTANCE_TAG};
-use super::state::State;
+use crate::shared::guarded;
 use super::types::*;
 use crate::{Model, Status};
 
@@ -38,7 +36,8 @@ pub(crate) unsafe fn instance_mut<'a, M: Model>(c: fmi2Component) -> Option<&'a 
     (inst.tag == INSTANCE_TAG).then_some(inst)
 }
 
-/// Runs `body` on the instance behind `c` and turns its outcome into an `fmi2Status`.
+/// Runs `body` on the instance behind `c` ([`crate::shared::guarded`]) and turns its outcome
+/// into an `fmi2Status`.
 ///
 /// # Safety
 /// `c` must be NULL or a component returned by [`instantiate`] of the same `M` and not freed.
@@ -49,29 +48,5 @@ pub(crate) unsafe fn with_instance<M: Model>(
 ) -> fmi2Status {
     // Without an instance there is no logger to tell: the status is all the caller gets.
     let Some(inst) = instance_mut::<M>(c) else { return fmi2Status::fmi2Error };
-    if inst.filter.passes(Status::Ok, "logEvents") {
-        inst.log(Status::Ok, "logEvents", &format!("{function} called in state {}", inst.state()));
-    }
-    let outcome = catch_unwind(AssertUnwindSafe(|| {
-        let result = body(inst);
-        inst.drain_model_messages();
-        result
-    }));
-    match outcome {
-        Ok(Ok(status)) => status.into(),
-        Ok(Err(refusal)) => {
-            if refusal.status == Status::Fatal {
-                inst.core.state = State::Fatal;
-            }
-            inst.log(refusal.status, crate::logging::category_for(refusal.status), &format!("{function}: {}", refusal.message));
-            refusal.status.into()
-        }
-        Err(payload) => {
-            // The model may have been left half-updated: nothing but fmi2FreeInstance is safe.
-            inst.core.state = State::Fatal;
-            let text = panic_text(payload.as_ref());
-            inst.log(Status::Fatal, "logStatusFatal", &format!("{function}: panic in the model: {text}"));
-            fmi2Status::fmi2Fatal
-        }
-    }
+    guarded(inst, function, body).into()
 }

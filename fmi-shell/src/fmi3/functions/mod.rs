@@ -17,12 +17,9 @@ pub use refused::*;
 pub use stepping::*;
 pub use values::*;
 
-use std::panic::{catch_unwind, AssertUnwindSafe};
-
 use super::instance::{Instance, INSTANCE_TAG};
-use super::state::State;
 use super::types::*;
-use crate::shared::{panic_text, CallResult};
+use crate::shared::{guarded, CallResult};
 use crate::{Model, Status};
 
 /// The instance behind `c`, or None for NULL or a pointer that is not one of ours.
@@ -38,11 +35,11 @@ pub(crate) unsafe fn instance_mut<'a, M: Model>(c: fmi3Instance) -> Option<&'a m
     (inst.tag == INSTANCE_TAG).then_some(inst)
 }
 
-/// Runs `body` on the instance behind `c` and turns its outcome into an `fmi3Status`.
+/// Runs `body` on the instance behind `c` ([`crate::shared::guarded`]) and turns its outcome
+/// into an `fmi3Status`.
 ///
 /// # Safety
-/// `c` must be NULL or an instance returned by [`instantiate_co_simulation`] of the same
-/// `M` and not freed.
+/// `c` must be NULL or a instance returned by [`instantiate_co_simulation`] of the same `M` and not freed.
 pub(crate) unsafe fn with_instance<M: Model>(
     c: fmi3Instance,
     function: &str,
@@ -50,29 +47,5 @@ pub(crate) unsafe fn with_instance<M: Model>(
 ) -> fmi3Status {
     // Without an instance there is no logger to tell: the status is all the caller gets.
     let Some(inst) = instance_mut::<M>(c) else { return fmi3Status::fmi3Error };
-    if inst.filter.passes(Status::Ok, "logEvents") {
-        inst.log(Status::Ok, "logEvents", &format!("{function} called in state {}", inst.state()));
-    }
-    let outcome = catch_unwind(AssertUnwindSafe(|| {
-        let result = body(inst);
-        inst.drain_model_messages();
-        result
-    }));
-    match outcome {
-        Ok(Ok(status)) => status.into(),
-        Ok(Err(refusal)) => {
-            if refusal.status == Status::Fatal {
-                inst.core.state = State::Fatal;
-            }
-            inst.log(refusal.status, crate::logging::category_for(refusal.status), &format!("{function}: {}", refusal.message));
-            refusal.status.into()
-        }
-        Err(payload) => {
-            // The model may have been left half-updated: nothing but fmi3FreeInstance is safe.
-            inst.core.state = State::Fatal;
-            let text = panic_text(payload.as_ref());
-            inst.log(Status::Fatal, "logStatusFatal", &format!("{function}: panic in the model: {text}"));
-            fmi3Status::fmi3Fatal
-        }
-    }
+    guarded(inst, function, body).into()
 }
