@@ -116,7 +116,7 @@ def compare_runners(built, tmp_path, text, n_runs):
                 # Defined after a fault only: NaN for the fault-free runs, a number otherwise.
                 assert math.isnan(x) == (a["faults"] == "none"), (rid, m, x)
             if math.isnan(x) or math.isnan(y):
-                assert math.isnan(x) and math.isnan(y), (rid, m, x, y)
+                assert a[m] == b[m] == "NaN", (rid, m, a[m], b[m])
                 continue
             worst = max(worst, abs(x - y) / max(1.0, abs(x)))
             assert math.isclose(x, y, rel_tol=1e-9, abs_tol=1e-9), (rid, m, x, y)

@@ -2,6 +2,7 @@
 run, keyed by run id; a folder holds one plan (its fingerprint is checked on resume)."""
 import csv
 import json
+import math
 import os
 import pathlib
 
@@ -20,13 +21,18 @@ def _num(x):
     return s[:-2] if s.endswith(".0") else s
 
 
+def _metric(x):
+    """A metric as text that reads back to the same double; NaN spelled as Rust spells it."""
+    return "NaN" if math.isnan(x) else repr(x)
+
+
 def row(run, metrics, values, wall, error=None):
     faults = "+".join(str(n) for n in run["fault_set"]) or "none"
     r = [run["id"], faults, "" if run["fault_time"] is None else _num(run["fault_time"]), _num(run["kappa_r"]),
          _num(run["theta_hat_fraction"]), _num(run["current_speed"]), _num(run["current_direction_deg"]),
          _num(run["f_max"]), str(run["allocator"]), "true" if run["lost_rank"] else "false"]
     if error is None:
-        r += [repr(values[m]) for m in metrics] + ["ok"]
+        r += [_metric(values[m]) for m in metrics] + ["ok"]
     else:
         r += [""] * len(metrics) + ["error: " + " ".join(str(error).split())]
     return r + [f"{wall:.3f}"]
