@@ -9,9 +9,11 @@ pub mod fmi3;
 pub mod logging;
 pub mod model;
 pub mod shared;
+pub mod table;
 pub mod xml;
 pub mod xml3;
 
 pub use model::*;
+pub use table::{Element, Table};
 pub use xml::model_description;
 pub use xml3::model_description3;

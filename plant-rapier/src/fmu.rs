@@ -3,9 +3,7 @@
 
 use crate::config::{PlantConfig, DEFAULT_F_MAX};
 use crate::plant::{RapierPlant, SNAPSHOT_LEN};
-use fmi_shell::{
-    Causality, Initial, Model, ModelError, ModelInfo, ModelResult, Start, Unit, Variability, Variable,
-};
+use fmi_shell::{Causality, Element, Model, ModelError, ModelInfo, ModelResult, Table, Unit, Variability, Variable};
 use std::sync::OnceLock;
 use vehicle::{Thrust, Vec3, Vec6, N_THRUSTERS};
 
@@ -47,76 +45,46 @@ const NU_UNITS: [&str; 6] = ["m/s", "m/s", "m/s", "rad/s", "rad/s", "rad/s"];
 const ETA_NAMES: [&str; 6] = ["x (north)", "y (east)", "z (down)", "roll phi", "pitch theta", "yaw psi"];
 const NU_NAMES: [&str; 6] = ["surge u", "sway v", "heave w", "roll rate p", "pitch rate q", "yaw rate r"];
 
-fn real(name: String, vr: u32, causality: Causality, variability: Variability, start: Option<f64>, unit: Option<&'static str>, description: String) -> Variable {
-    let initial = match causality {
-        Causality::Parameter => Some(Initial::Exact),
-        Causality::Output => Some(Initial::Calculated),
-        _ => None,
-    };
-    Variable {
-        name,
-        value_reference: vr,
-        causality,
-        variability,
-        initial,
-        start: Start::Real(start),
-        unit,
-        min: None,
-        max: None,
-        description,
-        feedthrough: false,
-    }
-}
-
-/// The table, sorted by value reference.
+/// The table, sorted by value reference; the `VR_…` constants are checked against it.
 fn variables() -> Vec<Variable> {
     use Causality::*;
     use Variability::*;
     let d = PlantConfig::default();
-    let mut v = Vec::new();
-    for i in 0..N_THRUSTERS {
-        v.push(real(format!("F_th[{}]", i + 1), VR_F_TH + i as u32, Input, Continuous, Some(0.0), Some("N"),
-            format!("commanded force of thruster {} (E column {}), held over a step", i + 1, i + 1)));
-    }
-    for i in 0..N_THRUSTERS {
-        v.push(Variable {
-            min: Some(0.0),
-            max: Some(1.0),
-            ..real(format!("thruster_health[{}]", i + 1), VR_HEALTH + i as u32, Input, Continuous, Some(1.0), None,
-                format!("health of thruster {}: 1 healthy, 0 failed, between them the delivered fraction", i + 1))
-        });
-    }
-    for (i, axis) in ["north", "east", "down"].iter().enumerate() {
-        v.push(real(format!("current[{}]", i + 1), VR_CURRENT + i as u32, Input, Continuous, Some(0.0), Some("m/s"),
-            format!("ocean current, earth frame ({axis})")));
-    }
-    for i in 0..6 {
-        v.push(real(format!("eta[{}]", i + 1), VR_ETA + i as u32, Output, Continuous, None, Some(ETA_UNITS[i]),
-            format!("pose, NED, ZYX Euler: {} (angles unwrapped, continuous)", ETA_NAMES[i])));
-    }
-    for i in 0..6 {
-        v.push(real(format!("nu[{}]", i + 1), VR_NU + i as u32, Output, Continuous, None, Some(NU_UNITS[i]),
-            format!("body-frame velocity of the body origin: {}", NU_NAMES[i])));
-    }
-    for i in 0..6 {
-        v.push(real(format!("eta_start[{}]", i + 1), VR_ETA_START + i as u32, Parameter, Fixed, Some(d.eta0[i]), Some(ETA_UNITS[i]),
-            format!("initial pose: {}", ETA_NAMES[i])));
-    }
-    for i in 0..6 {
-        v.push(real(format!("nu_start[{}]", i + 1), VR_NU_START + i as u32, Parameter, Fixed, Some(d.nu0[i]), Some(NU_UNITS[i]),
-            format!("initial velocity: {}", NU_NAMES[i])));
-    }
-    v.push(Variable {
-        min: Some(0.0),
-        ..real("F_max".into(), VR_F_MAX, Parameter, Fixed, Some(DEFAULT_F_MAX), Some("N"), "saturation of every thruster, |F| <= F_max (> 0)".into())
-    });
-    v.push(Variable {
-        min: Some(0.0),
-        ..real("thruster_time_constant".into(), VR_TIME_CONSTANT, Parameter, Fixed, Some(d.time_constant), Some("s"),
-            "first-order lag of the thrusters; 0 = none".into())
-    });
-    debug_assert!(v.windows(2).all(|w| w[0].value_reference < w[1].value_reference));
-    v
+    let el = |start: Option<f64>, unit: Option<&'static str>, description: String| Element { start, unit, description };
+    // The outputs are the plant's states: they do not depend directly on its inputs.
+    let mut t = Table::new(false);
+    let vr = t.reals("F_th", Input, Continuous, (1..=N_THRUSTERS).map(|i| {
+        el(Some(0.0), Some("N"), format!("commanded force of thruster {i} (E column {i}), held over a step"))
+    }));
+    debug_assert_eq!(vr, VR_F_TH);
+    let vr = t.reals("thruster_health", Input, Continuous, (1..=N_THRUSTERS).map(|i| {
+        el(Some(1.0), None, format!("health of thruster {i}: 1 healthy, 0 failed, between them the delivered fraction"))
+    }));
+    debug_assert_eq!(vr, VR_HEALTH);
+    t.bound(VR_HEALTH, N_THRUSTERS, Some(0.0), Some(1.0));
+    let vr = t.reals("current", Input, Continuous, ["north", "east", "down"].iter().map(|axis| {
+        el(Some(0.0), Some("m/s"), format!("ocean current, earth frame ({axis})"))
+    }));
+    debug_assert_eq!(vr, VR_CURRENT);
+    let vr = t.reals("eta", Output, Continuous, (0..6).map(|i| {
+        el(None, Some(ETA_UNITS[i]), format!("pose, NED, ZYX Euler: {} (angles unwrapped, continuous)", ETA_NAMES[i]))
+    }));
+    debug_assert_eq!(vr, VR_ETA);
+    let vr = t.reals("nu", Output, Continuous, (0..6).map(|i| {
+        el(None, Some(NU_UNITS[i]), format!("body-frame velocity of the body origin: {}", NU_NAMES[i]))
+    }));
+    debug_assert_eq!(vr, VR_NU);
+    let vr = t.reals("eta_start", Parameter, Fixed, (0..6).map(|i| el(Some(d.eta0[i]), Some(ETA_UNITS[i]), format!("initial pose: {}", ETA_NAMES[i]))));
+    debug_assert_eq!(vr, VR_ETA_START);
+    let vr = t.reals("nu_start", Parameter, Fixed, (0..6).map(|i| el(Some(d.nu0[i]), Some(NU_UNITS[i]), format!("initial velocity: {}", NU_NAMES[i]))));
+    debug_assert_eq!(vr, VR_NU_START);
+    let vr = t.reals("F_max", Parameter, Fixed, [el(Some(DEFAULT_F_MAX), Some("N"), "saturation of every thruster, |F| <= F_max (> 0)".into())]);
+    debug_assert_eq!(vr, VR_F_MAX);
+    t.bound(VR_F_MAX, 1, Some(0.0), None);
+    let vr = t.reals("thruster_time_constant", Parameter, Fixed, [el(Some(d.time_constant), Some("s"), "first-order lag of the thrusters; 0 = none".into())]);
+    debug_assert_eq!(vr, VR_TIME_CONSTANT);
+    t.bound(VR_TIME_CONSTANT, 1, Some(0.0), None);
+    t.into_vec()
 }
 
 /// The plant FMU's model: parameters and inputs as set, and the plant once initialized.

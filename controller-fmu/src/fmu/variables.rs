@@ -3,7 +3,7 @@
 
 use crate::allocation::F_MAX_DEFAULT;
 use crate::law::{default_theta_hat_start, Gains};
-use fmi_shell::{Causality, Initial, ModelInfo, Start, Unit, Variability, Variable};
+use fmi_shell::{Causality, Initial, ModelInfo, Start, Table, Unit, Variability, Variable};
 use std::sync::LazyLock;
 
 /// Value references. Reals are numbered 0.. in table order; each block is a structured array.
@@ -93,65 +93,11 @@ pub static INFO: ModelInfo = ModelInfo {
     fmi3_model_identifier: Some("OdinRegionController3"),
 };
 
-struct Table(Vec<Variable>);
-
-impl Table {
-    #[allow(clippy::too_many_arguments)]
-    fn push(
-        &mut self,
-        name: String,
-        causality: Causality,
-        variability: Variability,
-        initial: Option<Initial>,
-        start: Start,
-        unit: Option<&'static str>,
-        description: String,
-    ) {
-        let value_reference = self.0.len() as u32;
-        let feedthrough = causality == Causality::Output;
-        self.0.push(Variable {
-            name,
-            value_reference,
-            causality,
-            variability,
-            initial,
-            start,
-            unit,
-            min: None,
-            max: None,
-            description,
-            feedthrough,
-        });
-    }
-
-    fn inputs(&mut self, name: &str, starts: &[f64], units: &[&'static str], description: &str) {
-        for (i, s) in starts.iter().enumerate() {
-            let unit = units.get(i).copied();
-            self.push(format!("{name}[{}]", i + 1), Causality::Input, Variability::Continuous, None, Start::Real(Some(*s)), unit, description.to_string());
-        }
-    }
-
-    fn parameters(&mut self, name: &str, starts: &[f64], units: &[&'static str], description: &str) {
-        for (i, s) in starts.iter().enumerate() {
-            let unit = units.get(i).copied();
-            let name = if starts.len() == 1 { name.to_string() } else { format!("{name}[{}]", i + 1) };
-            self.push(name, Causality::Parameter, Variability::Fixed, Some(Initial::Exact), Start::Real(Some(*s)), unit, description.to_string());
-        }
-    }
-
-    fn outputs(&mut self, name: &str, n: usize, units: &[&'static str], description: &str) {
-        for i in 0..n {
-            let unit = units.get(i).copied();
-            let name = if n == 1 { name.to_string() } else { format!("{name}[{}]", i + 1) };
-            self.push(name, Causality::Output, Variability::Continuous, Some(Initial::Calculated), Start::Real(None), unit, description.to_string());
-        }
-    }
-}
-
 fn build() -> Vec<Variable> {
     let g = Gains::default();
     let theta_hat_0 = default_theta_hat_start();
-    let mut t = Table(Vec::with_capacity(116));
+    // Outputs depend directly on the inputs (the law is evaluated at the current inputs).
+    let mut t = Table::new(true);
     t.inputs("eta", &[0.0; 6], &POSE_UNITS, "Measured pose [x, y, z, phi, theta, psi] in NED, ZYX Euler angles");
     t.inputs("nu", &[0.0; 6], &VELOCITY_UNITS, "Measured body velocity [u, v, w, p, q, r]");
     t.inputs("eta_d", &[0.0; 6], &POSE_UNITS, "Reference point of the region (used when reference = 0)");
@@ -174,8 +120,8 @@ fn build() -> Vec<Variable> {
     t.outputs("region_f", 1, &[], "Region function f (<= 0 inside the region)");
     t.outputs("theta_hat", 8, &THETA_UNITS, "Current parameter estimate theta_hat");
     t.outputs("allocation_wrench_error", 1, &["N"], "Euclidean norm of tau_alloc - tau (N and N.m mixed): 0 when the allocation is exact");
-    debug_assert_eq!(t.0.len(), vr::N_REAL);
-    t.0.push(Variable {
+    debug_assert_eq!(t.next_vr() as usize, vr::N_REAL);
+    t.push(Variable {
         name: "reference".into(),
         value_reference: vr::REFERENCE,
         causality: Causality::Parameter,
@@ -188,7 +134,7 @@ fn build() -> Vec<Variable> {
         description: "Source of the reference: 0 = the eta_d inputs, 1 = the scenario path built in".into(),
         feedthrough: false,
     });
-    t.0.push(Variable {
+    t.push(Variable {
         name: "allocator".into(),
         value_reference: vr::ALLOCATOR,
         causality: Causality::Parameter,
@@ -203,7 +149,7 @@ fn build() -> Vec<Variable> {
             .into(),
         feedthrough: false,
     });
-    t.0.push(Variable {
+    t.push(Variable {
         name: "allocation_status".into(),
         value_reference: vr::ALLOCATION_STATUS,
         causality: Causality::Output,
@@ -216,7 +162,7 @@ fn build() -> Vec<Variable> {
         description: "0 ok, 1 a thruster command at or beyond F_max (allocators 1-3), 2 healthy thrusters do not span 6 DOF (least squares), 3 no healthy thruster".into(),
         feedthrough: true,
     });
-    t.0.push(Variable {
+    t.push(Variable {
         name: "inside_region".into(),
         value_reference: vr::INSIDE_REGION,
         causality: Causality::Output,
@@ -229,7 +175,7 @@ fn build() -> Vec<Variable> {
         description: "True when region_f <= 0".into(),
         feedthrough: true,
     });
-    t.0
+    t.into_vec()
 }
 
 pub static VARIABLES: LazyLock<Vec<Variable>> = LazyLock::new(build);
