@@ -78,14 +78,7 @@ allocator = [0, 2]
 
 
 # The issue's example: every fault set (none, 8 singles, 28 doubles) x 2 controllers, 60 s each.
-FAULT_PAIRS = """# 37 fault sets x region control and conventional tracking = 74 runs of 60 s
-duration = 60.0
-[faults]
-sets = ["none", "singles", "doubles"]
-times = [30.0]
-[parameters]
-kappa_r = [0.25, 0.001]
-"""
+FAULT_PAIRS = (ROOT / "campaigns" / "fault-pairs.toml").read_text()
 
 
 def compare_runners(built, tmp_path, text, n_runs):
