@@ -1,0 +1,91 @@
+"""docs/architecture.md's crate graph is the workspace's: the table between the crate-graph
+markers lists every workspace crate, its folder and its workspace-internal dependencies, and
+must equal what `cargo metadata` reports; the layer diagram must put every dependency below the
+crate that uses it.
+"""
+import json
+import pathlib
+import re
+import shutil
+import subprocess
+
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+DOC = ROOT / "docs" / "architecture.md"
+
+
+def parse_graph(text: str) -> dict[str, dict]:
+    """{crate: {"folder": str, "normal": set, "dev": set}} from the table between the markers."""
+    m = re.search(r"<!-- crate-graph: begin -->\n(.*?)<!-- crate-graph: end -->", text, re.S)
+    assert m, "docs/architecture.md has no <!-- crate-graph: begin/end --> block"
+    rows = [line for line in m.group(1).splitlines() if line.startswith("|")]
+    header = [c.strip() for c in rows[0].strip("|").split("|")]
+    assert header == ["crate", "folder", "depends on", "dev-dependencies"], header
+    graph = {}
+    for line in rows[2:]:  # after the header and the |---| line
+        cells = [c.strip() for c in line.strip("|").split("|")]
+        assert len(cells) == 4, f"malformed row: {line!r}"
+        names = [re.findall(r"`([^`]+)`", c) for c in cells]
+        assert len(names[0]) == 1 and len(names[1]) == 1, f"malformed row: {line!r}"
+        crate = names[0][0]
+        assert crate not in graph, f"{crate} listed twice"
+        graph[crate] = {"folder": names[1][0].rstrip("/"), "normal": set(names[2]), "dev": set(names[3])}
+    return graph
+
+
+def parse_layers(text: str) -> dict[str, int]:
+    layers = {}
+    for n, names in re.findall(r"^layer (\d+) +(.+)$", text, re.M):
+        for name in names.split():
+            assert name not in layers, f"{name} in two layers"
+            layers[name] = int(n)
+    return layers
+
+
+def metadata_graph() -> dict[str, dict]:
+    cargo = shutil.which("cargo")
+    if cargo is None:
+        pytest.fail("cargo is not on PATH", pytrace=False)
+    out = subprocess.run([cargo, "metadata", "--format-version", "1", "--no-deps"], cwd=ROOT,
+                         check=True, capture_output=True, text=True).stdout
+    packages = json.loads(out)["packages"]
+    members = {p["name"] for p in packages}
+    graph = {}
+    for p in packages:
+        folder = pathlib.Path(p["manifest_path"]).parent.relative_to(ROOT).as_posix()
+        deps = {"normal": set(), "dev": set()}
+        for d in p["dependencies"]:
+            if d["name"] not in members:
+                continue
+            kind = d["kind"] or "normal"
+            assert kind in deps, f"{p['name']} has a workspace {kind}-dependency on {d['name']}: give the table a column for it"
+            deps[kind].add(d["name"])
+        graph[p["name"]] = {"folder": folder, **deps}
+    return graph
+
+
+def test_crate_graph_in_the_doc_is_cargo_metadata():
+    documented = parse_graph(DOC.read_text(encoding="utf-8"))
+    actual = metadata_graph()
+    assert sorted(documented) == sorted(actual), "crates in docs/architecture.md differ from the workspace's"
+    for crate, a in actual.items():
+        assert documented[crate] == a, f"{crate}: docs/architecture.md says {documented[crate]}, cargo metadata {a}"
+
+
+def test_every_dependency_points_down_the_layers():
+    text = DOC.read_text(encoding="utf-8")
+    layers = parse_layers(text)
+    graph = parse_graph(text)
+    assert sorted(layers) == sorted(graph), "the layer diagram and the table name different crates"
+    for crate, g in graph.items():
+        for dep in g["normal"] | g["dev"]:
+            assert layers[dep] < layers[crate], f"{crate} (layer {layers[crate]}) uses {dep} (layer {layers[dep]})"
+
+
+def test_parser_sees_a_wrong_row():
+    """The comparison can fail: one changed dependency in the table is a difference."""
+    text = DOC.read_text(encoding="utf-8").replace(
+        "| `render` | `render/` | `vehicle` |", "| `render` | `render/` | `vehicle`, `sim` |")
+    assert parse_graph(text)["render"]["normal"] == {"vehicle", "sim"}
+    assert parse_graph(text) != metadata_graph()
