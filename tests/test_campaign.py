@@ -77,7 +77,7 @@ allocator = [0, 2]
 """
 
 
-# The issue's example: every fault set (none, 8 singles, 28 doubles) x 2 controllers, 60 s each.
+# The fault-pairs campaign: every fault set (none, 8 singles, 28 doubles) x 2 controllers, 60 s each.
 FAULT_PAIRS = (ROOT / "campaigns" / "fault-pairs.toml").read_text()
 
 

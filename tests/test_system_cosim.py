@@ -33,7 +33,7 @@ N = round(DURATION / 0.01)
 RUNS = [("no_fault", "region", 0.25), ("no_fault", "conventional", 0.001),
         ("fault", "region", 0.25), ("fault", "conventional", 0.001)]
 IDS = [f"{c}_{k}" for c, k, _ in RUNS]
-REQUIRED = 1e-6  # the issue's bound on |eta_engine - eta_master|
+REQUIRED = 1e-6  # the required bound on |eta_engine - eta_master|
 
 pytest.importorskip("libcosimpy", reason="libcosimpy is installed in the project venv")
 
@@ -170,7 +170,7 @@ def test_controller_time_rounding_alone_is_harmless(controller_fmu, plant_fmu, f
 
 @pytest.mark.parametrize("run", IDS)
 def test_libcosim_matches_rust_master(run, lc_runs, rust_jacobi, fmpy_jacobi, controller_fmu, plant_fmu):
-    """The issue's requirement: libcosim and the master with the same step and the same order of
+    """The requirement: libcosim and the master with the same step and the same order of
     calls agree on eta within 1e-6 over the whole 300 s.
 
     Both FMUs cut a step into ceil(h / max_substep) sub-steps (plant-rapier/src/plant.rs,

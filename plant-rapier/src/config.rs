@@ -30,7 +30,7 @@ pub const DEFAULT_F_MAX: f64 = 100.0;
 pub const DEFAULT_MAX_SUBSTEP: f64 = 0.0025;
 
 impl Default for PlantConfig {
-    /// The reference scenario (`shared/scenario.md`): η(0) = [1.5, 0, −1.2, 0, 0, 0], at rest.
+    /// The reference scenario (`docs/scenario.md`): η(0) = [1.5, 0, −1.2, 0, 0, 0], at rest.
     fn default() -> Self {
         Self {
             params: OdinParams::paper(),

@@ -1,5 +1,5 @@
 //! The rapier plant against `vehicle::Rk4Integrator` on open-loop thrust profiles: within 1 cm
-//! in position and 0.5° in attitude over 60 s (the bound), at the default sub-step.
+//! in position and 0.5° in attitude over 60 s (the required bound), at the default sub-step.
 
 mod common;
 use common::*;

@@ -1,4 +1,4 @@
-//! `shared/scenario.md` as code: what the paper leaves open, fixed once for every crate (the
+//! `docs/scenario.md` as code: what the paper leaves open, fixed once for every crate (the
 //! controller FMU's built-in path, the co-simulation master, the plots).
 
 pub mod cases;

@@ -117,7 +117,7 @@ impl ScenarioFile {
     }
 }
 
-/// One run's line of summary.json (field names as the project's issue fixes them, units in the name).
+/// One run's line of summary.json (field names fixed by the project, units in the name).
 #[derive(Clone, Debug, Serialize)]
 #[allow(non_snake_case)]
 pub struct RunSummary {

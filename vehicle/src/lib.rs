@@ -2,7 +2,7 @@
 //! matrices: everything the controller, the rapier plant and the checks agree on lives here,
 //! so that no two crates can disagree about a sign.
 //!
-//! Conventions (SNAME / Fossen, `shared/scenario.md`): earth frame North-East-Down, body frame
+//! Conventions (SNAME / Fossen, `docs/scenario.md`): earth frame North-East-Down, body frame
 //! x forward, y starboard, z down; η = [x, y, z, φ, θ, ψ] with ZYX Euler angles,
 //! ν = [u, v, w, p, q, r]; SI units, radians. The body origin is the geometric centre, which is
 //! also the centre of buoyancy; the centre of gravity sits z_G below it.

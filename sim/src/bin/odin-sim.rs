@@ -117,7 +117,7 @@ fn run(args: &RunArgs) -> Result<ExitCode> {
         scenario.faults = args.faults.iter().map(|f| f.to_string()).collect();
     }
     if !args.fmu.exists() {
-        anyhow::bail!("{} not found: build it with `cargo xtask fmu` (or run the main job with `cargo xtask paper`)", args.fmu.display());
+        anyhow::bail!("{} not found: build it with `cargo xtask fmu` (or run the main job, `scripts/paper.sh`)", args.fmu.display());
     }
     let specs = scenario.runs_with(args.coupling, args.reference)?;
     let results = run_all(&args.fmu, &specs, !args.quiet)?;
