@@ -9,6 +9,14 @@ if [ ! -x .venv/bin/python ]; then
   python3 -m venv .venv
 fi
 .venv/bin/python -m pip install -q --disable-pip-version-check -r tests/requirements.txt
+# The Dask campaign runner (python/pyproject.toml), editable: the tests import odin_campaign and run
+# `python -m odin_campaign` without PYTHONPATH.
+.venv/bin/python -m pip install -q --disable-pip-version-check -e python
+
+# Formatting (rustfmt.toml) and lints, before anything is built for the tests. Enabled once the tree is
+# formatted (one `cargo fmt --all` while nobody else is editing) and the remaining clippy warnings are fixed.
+# cargo fmt --all --check
+# cargo clippy --workspace --all-targets -- -D warnings
 
 # The FMUs the Python tests and the closed-loop Rust tests load. Built with the test profile, so
 # their dependencies are the ones `cargo test` compiles anyway (opt-level 3 for dependencies).

@@ -13,10 +13,9 @@ import time
 import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "python"))
 BIN = ROOT / "target" / "debug"
 FMU = ROOT / "target" / "fmu"
-ENV = dict(os.environ, PYTHONPATH=str(ROOT / "python"), ODIN_CAMPAIGN=str(BIN / "odin-campaign"))
+ENV = dict(os.environ, ODIN_CAMPAIGN=str(BIN / "odin-campaign"))
 
 
 @pytest.fixture(scope="module")

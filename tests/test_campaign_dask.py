@@ -5,12 +5,10 @@ import os
 import pathlib
 import signal
 import subprocess
-import sys
 
 import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "python"))
 FMU = ROOT / "target" / "fmu"
 
 CAMPAIGN = """# 18 runs of 20 s: each takes a few tenths of a second through fmpy

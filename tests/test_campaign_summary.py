@@ -3,11 +3,12 @@ over the other axes except kappa_r (one pair of maps per kappa_r), symmetric, si
 diagonal; flagged runs are those outside the region or with lost rank."""
 import csv
 import math
+import os
 import pathlib
+import subprocess
 import sys
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "python"))
 
 COLS = ["id", "faults", "fault_time", "kappa_r", "theta_hat_fraction", "current_speed", "current_direction_deg",
         "f_max", "lost_rank", "total_input_Ns", "max_region_f", "fraction_outside", "status", "wall_time_s"]
@@ -63,3 +64,13 @@ def test_after_fault_metrics_are_preferred(tmp_path):
     assert [r["id"] for r in bad] == ["c"]
     text = (tmp_path / "summary.md").read_text()
     assert "worst max_region_f_after_fault" in text and "| c | 1+5 | 5 | 0.25 | 2 | 5 |" in text
+
+
+def test_odin_campaign_is_installed_not_found_through_the_path():
+    """`pip install -e python` (scripts/test.sh) makes the package importable from anywhere:
+    from another directory and without PYTHONPATH, this interpreter finds the repository's copy."""
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
+    r = subprocess.run([sys.executable, "-c", "import odin_campaign; print(odin_campaign.__file__)"],
+                       cwd="/", env=env, capture_output=True, text=True)
+    assert r.returncode == 0, f"odin_campaign is not installed (pip install -e python): {r.stderr}"
+    assert pathlib.Path(r.stdout.strip()).resolve() == ROOT / "python" / "odin_campaign" / "__init__.py"
