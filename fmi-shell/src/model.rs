@@ -179,6 +179,24 @@ pub trait Model: Clone + Send + 'static {
         Err(ModelError::error(format!("no Boolean variable with value reference {vr}")))
     }
 
+    /// Whether [`Model::set_real`] would accept `value` for `vr`, without applying it. The
+    /// adapters call it for every element of a Set call before they apply the first one, so a
+    /// refused call changes nothing. Default: every (finite, in-range) value is accepted.
+    fn check_real(&self, _vr: u32, _value: f64) -> ModelResult<()> {
+        Ok(())
+    }
+    /// As [`Model::check_real`], for [`Model::set_integer`].
+    fn check_integer(&self, _vr: u32, _value: i32) -> ModelResult<()> {
+        Ok(())
+    }
+
+    /// The longest communication step the model takes (s). A longer `h` is refused by
+    /// fmi2DoStep / fmi3DoStep as an argument error, before the model sees it: the instance
+    /// keeps its state and time and stays usable. Default: no bound.
+    fn max_step_size(&self) -> f64 {
+        f64::INFINITY
+    }
+
     /// Called by fmi2ExitInitializationMode / fmi3ExitInitializationMode: check parameters,
     /// compute the initial outputs.
     fn exit_initialization(&mut self, start_time: f64) -> ModelResult<()>;

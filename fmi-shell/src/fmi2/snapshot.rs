@@ -7,7 +7,7 @@ use super::state::State;
 use crate::shared::snapshot::{self as shared, Header};
 use crate::Model;
 
-pub use shared::{FORMAT_VERSION, SNAPSHOT_TAG};
+pub use shared::FORMAT_VERSION;
 
 pub type Snapshot<M> = shared::Snapshot<M, State>;
 

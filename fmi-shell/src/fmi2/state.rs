@@ -34,6 +34,7 @@ impl fmt::Display for State {
 impl crate::shared::MachineState for State {
     const INSTANTIATED: Self = State::Instantiated;
     const FATAL: Self = State::Fatal;
+    const SNAPSHOT_TAG: u64 = crate::shared::snapshot::TAG_FMI2;
     fn to_byte(self) -> u8 {
         self as u8
     }

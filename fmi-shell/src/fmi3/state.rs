@@ -39,6 +39,7 @@ impl fmt::Display for State {
 impl crate::shared::MachineState for State {
     const INSTANTIATED: Self = State::Instantiated;
     const FATAL: Self = State::Fatal;
+    const SNAPSHOT_TAG: u64 = crate::shared::snapshot::TAG_FMI3;
     fn to_byte(self) -> u8 {
         self as u8
     }

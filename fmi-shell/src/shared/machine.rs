@@ -12,6 +12,10 @@ pub trait MachineState: Copy + Eq + Display + std::fmt::Debug {
     const INSTANTIATED: Self;
     /// The state after a panic or a fatal refusal: only freeing the instance is allowed.
     const FATAL: Self;
+    /// First word of an in-memory FMU state of this adapter (one per FMI version): a state
+    /// pointer of the other adapter of the same library is refused instead of read under the
+    /// wrong state enum.
+    const SNAPSHOT_TAG: u64;
     fn to_byte(self) -> u8;
     fn from_byte(b: u8) -> Option<Self>;
 }

@@ -12,19 +12,59 @@ use super::machine::{Core, MachineState};
 use super::refusal::{CallResult, Refusal};
 use crate::Model;
 
-pub const SNAPSHOT_TAG: u64 = 0x4f44_494e_5354_4154; // "ODINSTAT"
 pub const FORMAT_VERSION: u32 = 1;
 
-/// What an FMU-state pointer points to. The tag tells a snapshot from an arbitrary pointer
-/// (a sanity check; it cannot make a dangling pointer safe).
+/// [`MachineState::SNAPSHOT_TAG`] of the FMI 2.0 and the FMI 3.0 adapter.
+pub(crate) const TAG_FMI2: u64 = 0x4f44_494e_5354_4132; // "ODINSTA2"
+pub(crate) const TAG_FMI3: u64 = 0x4f44_494e_5354_4133; // "ODINSTA3"
+
+/// What an FMU-state pointer points to. The tag (first word, `repr(C)`) tells a snapshot of
+/// this adapter and model from an arbitrary pointer, from a state of the other FMI version's
+/// adapter of the same library and from a state of another model (a sanity check; it cannot
+/// make a dangling pointer safe).
+#[repr(C)]
 pub struct Snapshot<M, S> {
     pub(crate) tag: u64,
     pub core: Core<M, S>,
 }
 
-impl<M, S> Snapshot<M, S> {
+/// The tag of a live snapshot of model `M` under the adapter whose state type is `S`: the
+/// adapter's [`MachineState::SNAPSHOT_TAG`] mixed with an FNV-1a hash of the model's GUID.
+pub fn snapshot_tag<M: Model, S: MachineState>() -> u64 {
+    let mut hash: u64 = 0xcbf2_9ce4_8422_2325;
+    for b in M::info().guid.bytes() {
+        hash = (hash ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3);
+    }
+    S::SNAPSHOT_TAG ^ hash
+}
+
+impl<M: Model, S: MachineState> Snapshot<M, S> {
     pub fn new(core: Core<M, S>) -> Self {
-        Self { tag: SNAPSHOT_TAG, core }
+        Self { tag: snapshot_tag::<M, S>(), core }
+    }
+
+    /// The snapshot behind `p`, or why it is not one of this adapter and model (NULL, not
+    /// aligned, a freed snapshot, a state of the other FMI version, anything else).
+    ///
+    /// # Safety
+    /// `p` NULL or valid for reads of a `u64` (and, when the tag matches, a live snapshot).
+    pub unsafe fn from_ptr<'a>(p: *mut Self, name: &str) -> CallResult<&'a mut Self> {
+        if p.is_null() {
+            return Err(Refusal::error(format!("{name} is NULL")));
+        }
+        if !p.is_aligned() {
+            return Err(Refusal::error(format!("{name} is not an FMU state of this model (misaligned pointer)")));
+        }
+        let tag = *(p as *const u64);
+        if tag != snapshot_tag::<M, S>() {
+            let other = if tag ^ snapshot_tag::<M, S>() == TAG_FMI2 ^ TAG_FMI3 {
+                " (it is an FMU state of the other FMI version's interface of this library)"
+            } else {
+                ""
+            };
+            return Err(Refusal::error(format!("{name} is not an FMU state of this model and FMI version{other}")));
+        }
+        Ok(&mut *p)
     }
 }
 

@@ -3,7 +3,7 @@
 
 use super::{read_slice, with_instance, write_slice};
 use crate::fmi2::instance::{CallResult, Instance, Refusal};
-use crate::fmi2::snapshot::{self, Snapshot, SNAPSHOT_TAG};
+use crate::fmi2::snapshot::{self, Snapshot};
 use crate::fmi2::state::Call;
 use crate::fmi2::types::*;
 use crate::{Model, Status};
@@ -24,16 +24,10 @@ fn check_serialize<M: Model>(inst: &Instance<M>) -> CallResult {
     Ok(())
 }
 
-/// The snapshot behind `s`, refusing NULL and pointers that are not snapshots.
+/// The snapshot behind `s`, refusing NULL and pointers that are not snapshots of this model
+/// and adapter (a state of the other FMI version is refused: its state byte means other states).
 unsafe fn snapshot_mut<'a, M: Model>(s: fmi2FMUstate) -> CallResult<&'a mut Snapshot<M>> {
-    let p = s as *mut Snapshot<M>;
-    if p.is_null() {
-        return Err(Refusal::error("FMUstate is NULL"));
-    }
-    if !p.is_aligned() || (*p).tag != SNAPSHOT_TAG {
-        return Err(Refusal::error("FMUstate is not an FMU state of this model"));
-    }
-    Ok(&mut *p)
+    Snapshot::<M>::from_ptr(s as *mut Snapshot<M>, "FMUstate")
 }
 
 /// Stores `core` in `*slot`: reuses the snapshot already there (the standard lets the

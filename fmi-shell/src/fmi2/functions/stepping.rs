@@ -18,6 +18,10 @@ pub unsafe fn do_step<M: Model>(c: fmi2Component, t: fmi2Real, h: fmi2Real, _no_
         if !(h.is_finite() && h > 0.0) {
             return Err(Refusal::error(format!("communicationStepSize {h} must be finite and > 0")));
         }
+        let max_h = inst.core.model.max_step_size();
+        if h > max_h {
+            return Err(Refusal::error(format!("communicationStepSize {h} is longer than this FMU's longest step, {max_h} s (the instance is unchanged)")));
+        }
         let now = inst.core.time;
         if !t.is_finite() || (t - now).abs() > TIME_TOLERANCE * now.abs().max(1.0) {
             return Err(Refusal::error(format!("currentCommunicationPoint {t} differs from the FMU time {now}")));

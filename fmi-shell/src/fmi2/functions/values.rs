@@ -73,6 +73,7 @@ unsafe fn set_values<M: Model, T: Copy, C: Copy>(
     value: *const C,
     t: VarType,
     from_c: impl Fn(&Variable, C) -> CallResult<T>,
+    check: impl Fn(&M, u32, T) -> ModelResult<()>,
     set: impl Fn(&mut M, u32, T) -> ModelResult<()>,
 ) -> fmi2Status {
     with_instance::<M>(c, function, |inst: &mut Instance<M>| {
@@ -84,7 +85,7 @@ unsafe fn set_values<M: Model, T: Copy, C: Copy>(
         for (&r, &x) in vrs.iter().zip(vals) {
             let v = lookup::<M>(r, t)?;
             may_set(v, inst.core.state)?;
-            from_c(v, x)?;
+            check(&inst.core.model, r, from_c(v, x)?)?;
         }
         for (applied, (&r, &x)) in vrs.iter().zip(vals).enumerate() {
             let v = lookup::<M>(r, t)?;
@@ -129,7 +130,7 @@ pub unsafe fn set_real<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference
         }
         check_range(v, x)?;
         Ok(x)
-    }, M::set_real)
+    }, M::check_real, M::set_real)
 }
 
 /// # Safety
@@ -138,7 +139,7 @@ pub unsafe fn set_integer<M: Model>(c: fmi2Component, vr: *const fmi2ValueRefere
     set_values::<M, i32, fmi2Integer>(c, "fmi2SetInteger", vr, nvr, value, VarType::Integer, |v, x| {
         check_range(v, f64::from(x))?;
         Ok(x)
-    }, M::set_integer)
+    }, M::check_integer, M::set_integer)
 }
 
 /// Any non-zero fmi2Boolean is true (the C convention).
@@ -146,7 +147,7 @@ pub unsafe fn set_integer<M: Model>(c: fmi2Component, vr: *const fmi2ValueRefere
 /// # Safety
 /// As [`get_real`].
 pub unsafe fn set_boolean<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Boolean) -> fmi2Status {
-    set_values::<M, bool, fmi2Boolean>(c, "fmi2SetBoolean", vr, nvr, value, VarType::Boolean, |_, x| Ok(x != fmi2False), M::set_boolean)
+    set_values::<M, bool, fmi2Boolean>(c, "fmi2SetBoolean", vr, nvr, value, VarType::Boolean, |_, x| Ok(x != fmi2False), |_, _, _| Ok(()), M::set_boolean)
 }
 
 /// The models have no String variables: an empty request succeeds, any value reference is

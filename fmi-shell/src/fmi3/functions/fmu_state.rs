@@ -8,7 +8,7 @@ use crate::fmi3::instance::{Core, Instance};
 use crate::fmi3::state::{Call, State};
 use crate::fmi3::types::*;
 use crate::shared::ffi::{read_slice, write_slice};
-use crate::shared::snapshot::{self, Header, SNAPSHOT_TAG};
+use crate::shared::snapshot::{self, Header};
 use crate::shared::{CallResult, Refusal};
 use crate::{Model, Status};
 
@@ -34,16 +34,10 @@ fn check_serialize<M: Model>(inst: &Instance<M>) -> CallResult {
     Ok(())
 }
 
-/// The snapshot behind `s`, refusing NULL and pointers that are not snapshots.
+/// The snapshot behind `s`, refusing NULL and pointers that are not snapshots of this model
+/// and adapter (a state of the other FMI version is refused: its state byte means other states).
 unsafe fn snapshot_mut<'a, M: Model>(s: fmi3FMUState) -> CallResult<&'a mut Snapshot<M>> {
-    let p = s as *mut Snapshot<M>;
-    if p.is_null() {
-        return Err(Refusal::error("FMUState is NULL"));
-    }
-    if !p.is_aligned() || (*p).tag != SNAPSHOT_TAG {
-        return Err(Refusal::error("FMUState is not an FMU state of this model"));
-    }
-    Ok(&mut *p)
+    Snapshot::<M>::from_ptr(s as *mut Snapshot<M>, "FMUState")
 }
 
 /// Stores `core` in `*slot`: reuses the snapshot already there (the standard lets the

@@ -125,6 +125,7 @@ unsafe fn set_values<M: Model, T: Copy, C: Copy>(
     n_values: usize,
     t: VarType,
     from_c: impl Fn(&Variable, C) -> CallResult<T>,
+    check: impl Fn(&M, u32, T) -> ModelResult<()>,
     set: impl Fn(&mut M, u32, T) -> ModelResult<()>,
 ) -> fmi3Status {
     with_instance::<M>(c, function, |inst: &mut Instance<M>| {
@@ -145,7 +146,7 @@ unsafe fn set_values<M: Model, T: Copy, C: Copy>(
                     for k in 0..v.len {
                         let scalar = v.element(table, k);
                         may_set(scalar, before_init_end, "fmi3ExitInitializationMode", &state)?;
-                        from_c(scalar, vals[at])?;
+                        check(&inst.core.model, scalar.value_reference, from_c(scalar, vals[at])?)?;
                         at += 1;
                     }
                 }
@@ -200,7 +201,7 @@ pub unsafe fn set_float64<M: Model>(c: fmi3Instance, vr: *const fmi3ValueReferen
         }
         check_range(v, x)?;
         Ok(x)
-    }, M::set_real)
+    }, M::check_real, M::set_real)
 }
 
 /// # Safety
@@ -209,7 +210,7 @@ pub unsafe fn set_int32<M: Model>(c: fmi3Instance, vr: *const fmi3ValueReference
     set_values::<M, i32, fmi3Int32>(c, "fmi3SetInt32", vr, nvr, values, n_values, VarType::Integer, |v, x| {
         check_range(v, f64::from(x))?;
         Ok(x)
-    }, M::set_integer)
+    }, M::check_integer, M::set_integer)
 }
 
 /// Any non-zero byte is true (read as `u8`, see [`crate::fmi3::types`]).
@@ -217,7 +218,7 @@ pub unsafe fn set_int32<M: Model>(c: fmi3Instance, vr: *const fmi3ValueReference
 /// # Safety
 /// As [`set_float64`].
 pub unsafe fn set_boolean<M: Model>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3Boolean, n_values: usize) -> fmi3Status {
-    set_values::<M, bool, fmi3Boolean>(c, "fmi3SetBoolean", vr, nvr, values, n_values, VarType::Boolean, |_, x| Ok(x != fmi3False), M::set_boolean)
+    set_values::<M, bool, fmi3Boolean>(c, "fmi3SetBoolean", vr, nvr, values, n_values, VarType::Boolean, |_, x| Ok(x != fmi3False), |_, _, _| Ok(()), M::set_boolean)
 }
 
 /// The types the models have no variables of (Float32, the other integer types, String,
