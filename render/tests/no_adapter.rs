@@ -1,5 +1,6 @@
 //! Without a usable adapter the CLI prints one line naming the driver package, writes the
-//! figures anyway, exits with 3 and does not panic.
+//! figures anyway, exits with 3 and does not panic. With one, a headless start (no
+//! `XDG_RUNTIME_DIR`, no display) prints no line starting with "error:".
 
 use std::process::Command;
 
@@ -46,4 +47,28 @@ fn render_scene_returns_no_adapter_error() {
         .output()
         .unwrap();
     assert_eq!(out.status.code(), Some(3));
+}
+
+#[test]
+fn headless_start_without_xdg_runtime_dir_prints_no_error_line() {
+    // Mesa's device-select layer (and wgpu's EGL probe) ask libwayland for a compositor, which
+    // prints "error: XDG_RUNTIME_DIR is invalid or not set" when the variable is missing; the
+    // renderer gives itself a private one first. The scene must really be drawn (exit 0), so
+    // the Vulkan start-up ran.
+    let out = tempfile::tempdir().unwrap();
+    let res = Command::new(env!("CARGO_BIN_EXE_odin-render"))
+        .args(["--synthetic", "--no-plots", "--size", "64x48", "--out"])
+        .arg(out.path())
+        .env_remove("XDG_RUNTIME_DIR")
+        .env_remove("WAYLAND_DISPLAY")
+        .env_remove("DISPLAY")
+        .env_remove("WGPU_BACKEND")
+        .env_remove(render::scene::FORCE_NO_ADAPTER_ENV)
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&res.stderr);
+    assert_eq!(res.status.code(), Some(0), "stderr: {stderr}");
+    assert!(out.path().join("synthetic_scene.png").exists(), "no scene written; stderr: {stderr}");
+    let errors: Vec<&str> = stderr.lines().filter(|l| l.trim_start().starts_with("error:")).collect();
+    assert!(errors.is_empty(), "error lines although nothing failed: {errors:?}");
 }

@@ -52,7 +52,44 @@ pub(crate) struct Gpu {
 /// Set to any value to act as if no adapter existed (tests of the no-driver path).
 pub const FORCE_NO_ADAPTER_ENV: &str = "ODIN_RENDER_NO_ADAPTER";
 
+/// Gives a headless process a valid, private `XDG_RUNTIME_DIR` when it has none, before the
+/// first wgpu instance exists.
+///
+/// Why: wgpu enables `VK_KHR_wayland_surface` whenever the driver offers it, and Mesa's implicit
+/// `VK_LAYER_MESA_device_select` layer then calls `wl_display_connect(NULL)` to find the
+/// compositor's GPU (wgpu's EGL probe does the same). Without `XDG_RUNTIME_DIR`, libwayland
+/// prints `error: XDG_RUNTIME_DIR is invalid or not set in the environment.` on stderr, although
+/// nothing failed: there is no compositor either way. With an empty directory of our own the
+/// connection fails silently (no socket), and adapter selection is unchanged.
+///
+/// The directory is `<temp>/odin-runtime-<uid>`, mode 0700, reused between runs; if it cannot be
+/// made safely (exists but is not ours, or is a link), the variable is left unset. Runs once, in
+/// the thread that opens the first renderer, before wgpu starts any thread of its own.
+#[cfg(target_os = "linux")]
+fn ensure_xdg_runtime_dir() {
+    use std::os::unix::fs::{DirBuilderExt, MetadataExt, PermissionsExt};
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    ONCE.call_once(|| {
+        let valid = std::env::var_os("XDG_RUNTIME_DIR").is_some_and(|d| std::path::Path::new(&d).is_absolute());
+        if valid {
+            return;
+        }
+        let Ok(uid) = std::fs::metadata("/proc/self").map(|m| m.uid()) else { return };
+        let dir = std::env::temp_dir().join(format!("odin-runtime-{uid}"));
+        let _ = std::fs::DirBuilder::new().mode(0o700).create(&dir);
+        let ours = std::fs::symlink_metadata(&dir)
+            .is_ok_and(|m| m.is_dir() && m.uid() == uid && m.permissions().mode() & 0o077 == 0);
+        if ours && dir.is_absolute() {
+            std::env::set_var("XDG_RUNTIME_DIR", &dir);
+        }
+    });
+}
+
+#[cfg(not(target_os = "linux"))]
+fn ensure_xdg_runtime_dir() {}
+
 fn request_adapter(desc: wgpu::InstanceDescriptor) -> Result<wgpu::Adapter, RenderError> {
+    ensure_xdg_runtime_dir();
     let instance = wgpu::Instance::new(desc);
     pollster::block_on(instance.request_adapter(&wgpu::RequestAdapterOptions {
         power_preference: wgpu::PowerPreference::HighPerformance,
