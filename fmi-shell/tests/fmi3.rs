@@ -85,7 +85,7 @@ impl Model for Vec3 {
             }
             t.push(Variable { initial: Some(Initial::Exact), ..scalar("gain", GAIN, Parameter, Fixed, Start::Real(Some(2.0)), None) });
             for i in 0..2 {
-                let v = scalar(&format!("n[{}]", i + 1), N + i as u32, Parameter, Fixed, Start::Integer(Some(i as i32 + 1)), None);
+                let v = scalar(&format!("n[{}]", i + 1), N + i as u32, Parameter, Fixed, Start::Integer(Some(i + 1)), None);
                 t.push(Variable { initial: Some(Initial::Exact), min: Some(0.0), max: Some(10.0), ..v });
             }
             t.push(scalar("flag", FLAG, Input, Discrete, Start::Boolean(Some(false)), None));

@@ -106,7 +106,8 @@ impl Trajectory {
         if lens.iter().any(|&l| l != n) {
             return Err(RenderError::input(None, "columns of different lengths"));
         }
-        if let Some(k) = self.t.windows(2).position(|w| !(w[1] > w[0])) {
+        // `!= Greater` rather than `<=`: a NaN time counts as not increasing too.
+        if let Some(k) = self.t.windows(2).position(|w| w[1].partial_cmp(&w[0]) != Some(std::cmp::Ordering::Greater)) {
             return Err(RenderError::input(None, format!("time not increasing at sample {}", k + 1)));
         }
         let finite = |a: &[f64]| a.iter().all(|v| v.is_finite());

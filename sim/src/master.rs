@@ -53,6 +53,8 @@ pub struct RunSpec {
     pub allocator: i32,
     /// The controller FMU's `F_max` (the allocators' thruster limit); None keeps its default.
     pub controller_f_max: Option<f64>,
+    /// The controller FMU's `law` (0 = the paper's law, 1 = the robust region law).
+    pub law: i32,
 }
 
 pub struct RunResult {
@@ -172,7 +174,7 @@ pub fn run(fmu: Arc<Fmu>, spec: &RunSpec, mut progress: impl FnMut(usize, usize)
     let label = format!("{}_{}", spec.case, spec.controller);
     let slave = Slave::instantiate(fmu, &label)?;
     let mut ctrl = Controller { slave, ports, path: ScenarioPath::default(), reference: spec.reference };
-    let mut plant = RapierPlant::new(spec.plant.clone()).context("plant configuration")?;
+    let mut plant = RapierPlant::new(spec.plant).context("plant configuration")?;
     let steps = (spec.duration / spec.step).round() as usize;
     let time = |k: usize| k as f64 * spec.step;
 
@@ -182,6 +184,10 @@ pub fn run(fmu: Arc<Fmu>, spec: &RunSpec, mut progress: impl FnMut(usize, usize)
     if spec.allocator != 0 {
         let vr = ctrl.slave.fmu().description.scalar("allocator", VariableType::Integer)?;
         ctrl.slave.set_integer(&[vr], &[spec.allocator])?;
+    }
+    if spec.law != 0 {
+        let vr = ctrl.slave.fmu().description.scalar("law", VariableType::Integer)?;
+        ctrl.slave.set_integer(&[vr], &[spec.law])?;
     }
     if let Some(f_max) = spec.controller_f_max {
         let vr = ctrl.slave.fmu().description.scalar("F_max", VariableType::Real)?;

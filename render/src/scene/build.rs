@@ -128,7 +128,7 @@ pub(crate) fn frame(traj: &Trajectory, opts: &SceneOptions, cam: &Camera) -> (Gl
     let last = traj.index_at(until);
     let stride = (traj.len() / MAX_SEGMENTS).max(1);
     let mut k = 0;
-    while k + stride <= traj.len() - 1 {
+    while k + stride < traj.len() {
         let (a, b) = (k, k + stride);
         if ((traj.t[a] / 0.5) as i64) % 2 == 0 {
             opaque.cylinder(r3(pos(&traj.eta_d[a])), r3(pos(&traj.eta_d[b])), tube_r * 0.7, pal::PATH, 6, true);
