@@ -412,6 +412,87 @@
     <ScalarVariable name="inside_region" valueReference="115" description="True when region_f &lt;= 0" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
+    <ScalarVariable name="law" valueReference="116" description="Control law: 0 = the paper&apos;s law (21)-(22); 1 = the robust region law (feed-forward faded inside the region, bounded region error, projected estimates, adaptation frozen while tau is not delivered, commands within F_max, estimated steady disturbance; docs/controller.md)" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0" min="0" max="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="fade_band" valueReference="117" description="Law 1: the path feed-forward fades from full at the region boundary (f = 0) to none at f = -fade_band (units of f: m2 for positions); &gt; 0" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.02" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="region_error_max" valueReference="118" description="Law 1: bound of the region error |e_B| (the velocity the region term may demand, for region_scale = 1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0.2" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_min[1]" valueReference="119" description="Law 1: lower bounds of theta_hat (projection)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="93.69706224769784"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_min[2]" valueReference="120" description="Law 1: lower bounds of theta_hat (projection)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m" start="3.125"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_min[3]" valueReference="121" description="Law 1: lower bounds of theta_hat (projection)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="2.3144850905069045"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_min[4]" valueReference="122" description="Law 1: lower bounds of theta_hat (projection)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m" start="124.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_min[5]" valueReference="123" description="Law 1: lower bounds of theta_hat (projection)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="140.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_min[6]" valueReference="124" description="Law 1: lower bounds of theta_hat (projection)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2/s" start="115.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_min[7]" valueReference="125" description="Law 1: lower bounds of theta_hat (projection)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" start="1.0386387001683488"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_min[8]" valueReference="126" description="Law 1: lower bounds of theta_hat (projection)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" start="30.65625"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_max[1]" valueReference="127" description="Law 1: upper bounds of theta_hat (projection)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="281.09118674309354"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_max[2]" valueReference="128" description="Law 1: upper bounds of theta_hat (projection)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m" start="9.375"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_max[3]" valueReference="129" description="Law 1: upper bounds of theta_hat (projection)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="6.943455271520714"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_max[4]" valueReference="130" description="Law 1: upper bounds of theta_hat (projection)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m" start="372.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_max[5]" valueReference="131" description="Law 1: upper bounds of theta_hat (projection)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="420.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_max[6]" valueReference="132" description="Law 1: upper bounds of theta_hat (projection)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2/s" start="345.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_max[7]" valueReference="133" description="Law 1: upper bounds of theta_hat (projection)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" start="3.1159161005050464"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_max[8]" valueReference="134" description="Law 1: upper bounds of theta_hat (projection)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" start="91.96875"/>
+    </ScalarVariable>
+    <ScalarVariable name="disturbance_gain[1]" valueReference="135" description="Law 1: adaptation gain of the earth-frame disturbance estimate (north, east, down; N^2/(m/s)/s)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="300.0" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="disturbance_gain[2]" valueReference="136" description="Law 1: adaptation gain of the earth-frame disturbance estimate (north, east, down; N^2/(m/s)/s)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="300.0" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="disturbance_gain[3]" valueReference="137" description="Law 1: adaptation gain of the earth-frame disturbance estimate (north, east, down; N^2/(m/s)/s)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="300.0" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="disturbance_max" valueReference="138" description="Law 1: bound of each component of the disturbance estimate" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" start="60.0" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="disturbance_band" valueReference="139" description="Law 1: the disturbance estimate adapts where f &gt;= -disturbance_band kappa_r^2 (0: outside the region only, 1: everywhere), in [0, 1]" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1.0" min="0.0" max="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="disturbance_hat[1]" valueReference="140" description="Law 1: estimated steady disturbance force in the earth frame (north, east, down), compensated in tau; 0 with law 0" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="disturbance_hat[2]" valueReference="141" description="Law 1: estimated steady disturbance force in the earth frame (north, east, down), compensated in tau; 0 with law 0" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="disturbance_hat[3]" valueReference="142" description="Law 1: estimated steady disturbance force in the earth frame (north, east, down), compensated in tau; 0 with law 0" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -447,6 +528,9 @@
       <Unknown index="112" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
       <Unknown index="115" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
       <Unknown index="116" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
+      <Unknown index="141" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
+      <Unknown index="142" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
+      <Unknown index="143" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="83"/>
@@ -481,6 +565,9 @@
       <Unknown index="112"/>
       <Unknown index="115"/>
       <Unknown index="116"/>
+      <Unknown index="141"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -30,6 +30,42 @@ pub type AllocationMatrix = SMatrix<f64, N_THRUSTERS, 6>;
 /// Relative tolerance on singular values below which a direction counts as lost.
 pub(crate) const RANK_TOLERANCE: f64 = 1e-9;
 
+/// Health below this counts as a failed thruster (exactly 0) in every allocator: its column of
+/// E_h is dropped, it gets exactly 0 N and it does not count towards the rank. One threshold
+/// for all allocators, so that a thruster of health 1e-12 is neither commanded 1e13 N by one
+/// allocator nor counted as a direction by another (docs/allocation.md).
+pub const HEALTH_FAILED_BELOW: f64 = 1e-6;
+
+/// The health the allocators work with: entries below [`HEALTH_FAILED_BELOW`] (and NaN) are 0.
+pub fn effective_health(health: &Thrust) -> Thrust {
+    health.map(|h| if h >= HEALTH_FAILED_BELOW { h } else { 0.0 })
+}
+
+/// Most implicit-shift QR sweeps an SVD of the allocators may take. nalgebra's `svd` and
+/// `pseudo_inverse` iterate until convergence, which never comes on a NaN or infinite entry; a
+/// 6×8 matrix converges in a few dozen sweeps.
+const SVD_MAX_ITERATIONS: usize = 1000;
+/// nalgebra's own convergence tolerance of `svd` / `pseudo_inverse` (so results stay bit-identical).
+const SVD_EPS: f64 = f64::EPSILON * 5.0;
+
+/// Singular values of `m`, descending (as `m.svd(false, false)`), or None when `m` is not finite
+/// or the SVD did not converge within [`SVD_MAX_ITERATIONS`].
+pub(crate) fn singular_values(m: &ConfigMatrix) -> Option<Vec6> {
+    if m.iter().any(|x| !x.is_finite()) {
+        return None;
+    }
+    m.try_svd(false, false, SVD_EPS, SVD_MAX_ITERATIONS).map(|svd| svd.singular_values)
+}
+
+/// The SVD pseudoinverse of `m` with singular values below `eps` dropped (as
+/// `m.pseudo_inverse(eps)`), or None when `m` is not finite or the SVD did not converge.
+pub(crate) fn pseudo_inverse(m: &ConfigMatrix, eps: f64) -> Option<AllocationMatrix> {
+    if m.iter().any(|x| !x.is_finite()) || !(eps >= 0.0) {
+        return None;
+    }
+    m.try_svd_unordered(true, true, SVD_EPS, SVD_MAX_ITERATIONS)?.pseudo_inverse(eps).ok()
+}
+
 /// Default thruster limit, N: the plant's default `F_max` (docs/plant.md), so the controller and
 /// the plant agree on the limit unless both are changed.
 pub const F_MAX_DEFAULT: f64 = 100.0;

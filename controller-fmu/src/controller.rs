@@ -1,10 +1,15 @@
 //! The controller as a stateful object: the law, the allocator and the estimate θ̂ integrated
 //! over time. The FMU model, the benchmarks and the Rust checks all drive this one type.
 
-use crate::allocation::{Allocation, Allocator, AllocatorKind, AnyAllocator, PseudoinverseAllocator};
-use crate::law::{evaluate, Gains, LawOutput};
+use crate::allocation::{Allocation, AllocationStatus, Allocator, AllocatorKind, AnyAllocator, PseudoinverseAllocator, F_MAX_DEFAULT};
+use crate::law::{evaluate, Gains, LawKind, LawOutput};
 use crate::reference::{Reference, ScenarioPath};
-use vehicle::{ConfigMatrix, Theta, Thrust, Vec6};
+use crate::robust::{evaluate_robust, RobustTerms};
+use vehicle::{ConfigMatrix, Theta, Thrust, Vec3, Vec6};
+
+/// Law 1 freezes its adaptation while the allocation misses τ by more than this, relative to
+/// max(1, ‖τ‖): rounding of an exact allocation stays far below it.
+pub const DELIVERY_TOLERANCE: f64 = 1e-9;
 
 /// θ̂ is integrated with RK4 sub-steps no longer than this, whatever the communication step, so
 /// a 1 s step integrates the same as a hundred 0.01 s steps.
@@ -44,14 +49,20 @@ impl Default for Inputs {
 pub struct Outputs {
     pub law: LawOutput,
     pub allocation: Allocation,
+    /// Law 1 only: the fade and ŵ̇, and whether the adaptation is frozen (τ not delivered).
+    pub robust: Option<(RobustTerms, bool)>,
 }
 
 #[derive(Clone, Debug)]
 pub struct Controller {
     pub gains: Gains,
     pub theta_hat: Theta,
+    /// Law 1's estimate of the steady earth-frame disturbance force (N); stays 0 with the paper's law.
+    pub w_hat: Vec3,
     pub source: ReferenceSource,
     allocator: AnyAllocator,
+    /// The thruster limit law 1 scales every command into (the allocators 1–3 use it too).
+    f_max: f64,
     /// θ̂̇ of the last [`Controller::outputs`] and what it was computed from. With the reference
     /// held (ReferenceSource::Inputs) θ̂̇ depends on nothing else, so the step that follows a
     /// `get` of the outputs reuses it instead of evaluating the law again. A cache only: never
@@ -65,7 +76,9 @@ impl Controller {
             gains,
             theta_hat,
             source,
+            w_hat: Vec3::zeros(),
             allocator: AnyAllocator::Pseudoinverse(PseudoinverseAllocator::new(config)),
+            f_max: F_MAX_DEFAULT,
             theta_hat_dot_at: None,
         }
     }
@@ -77,6 +90,7 @@ impl Controller {
             _ => return Err("with_allocator is called once, on a new controller".into()),
         };
         self.allocator = AnyAllocator::new(kind, config, f_max)?;
+        self.f_max = f_max;
         Ok(self)
     }
 
@@ -99,10 +113,67 @@ impl Controller {
     /// The law and the allocation at time t for the current θ̂.
     pub fn outputs(&mut self, t: f64, inputs: &Inputs) -> Outputs {
         self.allocator.set_health(&inputs.health);
+        if self.gains.law == LawKind::Robust {
+            return self.robust_outputs(t, inputs);
+        }
         let law = evaluate(&inputs.eta, &inputs.nu, &self.reference_at(t, inputs), &self.theta_hat, &self.gains);
         let allocation = self.allocator.allocate(&law.tau);
         self.theta_hat_dot_at = (self.source == ReferenceSource::Inputs).then_some((*inputs, self.gains, law.theta_hat_dot));
-        Outputs { law, allocation }
+        Outputs { law, allocation, robust: None }
+    }
+
+    /// Law 1: the law, the allocation with every command scaled into |F_i| ≤ F_max (the
+    /// direction the allocator chose is kept), and whether τ is delivered.
+    fn robust_outputs(&mut self, t: f64, inputs: &Inputs) -> Outputs {
+        let reference = self.reference_at(t, inputs);
+        let (law, terms) = evaluate_robust(&inputs.eta, &inputs.nu, &reference, &self.theta_hat, &self.w_hat, &self.gains);
+        let mut allocation = self.allocator.allocate(&law.tau);
+        let largest = allocation.forces.amax();
+        if largest > self.f_max {
+            let k = self.f_max / largest;
+            allocation.forces *= k;
+            // Clamp the last ulp: k·largest may round a hair above F_max.
+            allocation.forces.apply(|f| *f = f.clamp(-self.f_max, self.f_max));
+            allocation.tau_delivered *= k;
+            allocation.wrench_error = (allocation.tau_delivered - law.tau).norm();
+            if allocation.status == AllocationStatus::Ok {
+                allocation.status = AllocationStatus::Saturated;
+            }
+        }
+        let frozen = !(allocation.wrench_error <= DELIVERY_TOLERANCE * law.tau.norm().max(1.0));
+        Outputs { law, allocation, robust: Some((terms, frozen)) }
+    }
+
+    /// Law 1's step: θ̂ and ŵ integrated (RK4 stages for the built-in path), each sub-step
+    /// projected into its box; nothing moves while the command at t does not deliver τ.
+    fn advance_robust(&mut self, t: f64, n: usize, dt: f64, inputs: &Inputs) {
+        let out = self.outputs(t, inputs);
+        if self.allocator.is_stateful() {
+            self.allocator.commit(&out.allocation);
+        }
+        let (terms, frozen) = out.robust.expect("law 1 outputs");
+        if frozen {
+            return;
+        }
+        let rg = self.gains.robust;
+        let (k_theta, k_w) = (out.law.theta_hat_dot, terms.w_hat_dot);
+        for k in 0..n {
+            let (d_theta, d_w) = if self.source == ReferenceSource::Inputs {
+                (k_theta * dt, k_w * dt)
+            } else {
+                let t0 = t + k as f64 * dt;
+                let rates = |tt: f64, c: &Self| {
+                    let (law, terms) = evaluate_robust(&inputs.eta, &inputs.nu, &c.reference_at(tt, inputs), &c.theta_hat, &c.w_hat, &c.gains);
+                    (law.theta_hat_dot, terms.w_hat_dot)
+                };
+                let (a1, b1) = rates(t0, self);
+                let (a2, b2) = rates(t0 + 0.5 * dt, self);
+                let (a4, b4) = rates(t0 + dt, self);
+                ((a1 + a2 * 4.0 + a4) * (dt / 6.0), (b1 + b2 * 4.0 + b4) * (dt / 6.0))
+            };
+            self.theta_hat = rg.project_theta(&(self.theta_hat + d_theta));
+            self.w_hat = rg.project_disturbance(&(self.w_hat + d_w));
+        }
     }
 
     /// θ̂̇ for held inputs and a held reference: the cached one when it was computed from the
@@ -126,15 +197,19 @@ impl Controller {
         if !(h.is_finite() && h > 0.0 && h <= MAX_STEP) {
             return Err(format!("communication step h = {h} s is outside (0, {MAX_STEP}] s"));
         }
-        if self.allocator.is_stateful() {
-            let commanded = self.outputs(t, inputs).allocation;
-            self.allocator.commit(&commanded);
-        }
         // Relative slack so that a step an ulp over 0.01 s (libcosim's nanosecond clock) is one
         // sub-step, not two.
         let ratio = h / MAX_SUBSTEP;
         let n = (ratio - 1e-9 * ratio.max(1.0)).ceil().max(1.0) as usize;
         let dt = h / n as f64;
+        if self.gains.law == LawKind::Robust {
+            self.advance_robust(t, n, dt, inputs);
+            return Ok(());
+        }
+        if self.allocator.is_stateful() {
+            let commanded = self.outputs(t, inputs).allocation;
+            self.allocator.commit(&commanded);
+        }
         if self.source == ReferenceSource::Inputs {
             // Nothing in θ̂̇ changes over the step: the three RK4 stages are the same vector, so
             // one evaluation gives the very bits three would (the sum below is kept as it is).

@@ -10,6 +10,7 @@
 use crate::reference::Reference;
 use crate::region::{region_error, RegionError};
 use crate::regressor::{regressor, Regressor};
+pub use crate::robust::{LawKind, RobustGains};
 use vehicle::kinematics::{jacobian, jacobian_inv, jacobian_inv_dot};
 use vehicle::{OdinParams, Theta, Vec6};
 
@@ -24,6 +25,10 @@ pub struct Gains {
     pub k_v: Vec6,
     /// Diagonal of L_d.
     pub l_d: Theta,
+    /// Which law runs: the paper's (the default) or law 1.
+    pub law: LawKind,
+    /// Law 1's parameters (unused by the paper's law).
+    pub robust: RobustGains,
 }
 
 impl Gains {
@@ -36,6 +41,8 @@ impl Gains {
             alpha: 1.0,
             k_v: Vec6::new(1.08, 1.08, 1.08, 1.1, 1.1, 1.1),
             l_d: theta_hat_0.component_mul(&theta_hat_0),
+            law: LawKind::Paper,
+            robust: RobustGains::default(),
         }
     }
 

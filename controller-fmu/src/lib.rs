@@ -9,6 +9,7 @@ pub mod law;
 pub use scenario::reference;
 pub mod region;
 pub mod regressor;
+pub mod robust;
 
 pub use allocation::{Allocation, AllocationStatus, Allocator, AllocatorKind, AnyAllocator, PseudoinverseAllocator};
 pub use controller::Controller;

@@ -193,7 +193,7 @@ impl BoxAllocator {
 
 impl Allocator for BoxAllocator {
     fn set_health(&mut self, health: &Thrust) {
-        if health != self.base.health() {
+        if super::effective_health(health) != *self.base.health() {
             self.base.set_health(health);
             self.rebuild();
         }

@@ -17,7 +17,7 @@
 //! still the minimax one and the status is Saturated (the plant clips it).
 
 use super::groups::{decompose, Group};
-use super::{limit_status, Allocation, AllocationMatrix, Allocator, PseudoinverseAllocator, RANK_TOLERANCE};
+use super::{effective_health, limit_status, pseudo_inverse, singular_values, Allocation, AllocationMatrix, Allocator, PseudoinverseAllocator, RANK_TOLERANCE};
 use vehicle::{ConfigMatrix, Thrust, Vec6, N_THRUSTERS};
 
 /// Null-space entries below this (relative to the unit null vector) count as zero.
@@ -71,14 +71,14 @@ impl MinimaxAllocator {
                 }
             }
             *null = Thrust::zeros();
-            let sv = e_g.svd(false, false).singular_values;
+            let Some(sv) = singular_values(&e_g) else { continue };
             let sigma_max = sv.max();
             if sigma_max == 0.0 {
                 continue;
             }
             let rank = sv.iter().filter(|&&s| s > RANK_TOLERANCE * sigma_max).count();
             self.rank += rank;
-            let pinv_g = e_g.pseudo_inverse(RANK_TOLERANCE * sigma_max).expect("the tolerance is non-negative");
+            let Some(pinv_g) = pseudo_inverse(&e_g, RANK_TOLERANCE * sigma_max) else { continue };
             let healthy = |i: usize| g.has_thruster(i) && health[i] > 0.0;
             for i in (0..N_THRUSTERS).filter(|&i| healthy(i)) {
                 self.pinv.row_mut(i).copy_from(&pinv_g.row(i));
@@ -163,7 +163,7 @@ fn minimax_1d(a: &Thrust, n: &Thrust, mask: u8) -> f64 {
 
 impl Allocator for MinimaxAllocator {
     fn set_health(&mut self, health: &Thrust) {
-        if health != self.base.health() {
+        if effective_health(health) != *self.base.health() {
             self.base.set_health(health);
             self.rebuild();
         }

@@ -8,7 +8,7 @@
 //! E_h changes only when the health does, so its pseudoinverse is cached: an allocation is one
 //! 8×6 matrix-vector product.
 
-use super::{rank_status, AllocationStatus, Allocation, AllocationMatrix, Allocator, RANK_TOLERANCE};
+use super::{effective_health, pseudo_inverse, rank_status, singular_values, AllocationStatus, Allocation, AllocationMatrix, Allocator, RANK_TOLERANCE};
 use vehicle::{ConfigMatrix, Thrust, Vec6};
 
 /// Weighted pseudoinverse allocation with a cache keyed by the health vector.
@@ -38,10 +38,12 @@ impl PseudoinverseAllocator {
         &self.pinv
     }
 
-    /// Set the health (each entry in [0, 1]); recomputes the pseudoinverse only if it changed.
+    /// Set the health (each entry in [0, 1]; below [`super::HEALTH_FAILED_BELOW`] counts as 0);
+    /// recomputes the pseudoinverse only if it changed.
     pub fn set_health(&mut self, health: &Thrust) {
-        if *health != self.health {
-            self.health = *health;
+        let health = effective_health(health);
+        if health != self.health {
+            self.health = health;
             self.rebuild();
         }
     }
@@ -74,13 +76,10 @@ impl PseudoinverseAllocator {
         for (i, h) in self.health.iter().enumerate() {
             self.e_h.column_mut(i).scale_mut(*h);
         }
-        let svd = self.e_h.svd(false, false);
-        let sigma_max = svd.singular_values.max();
-        self.rank = if sigma_max > 0.0 {
-            svd.singular_values.iter().filter(|&&s| s > RANK_TOLERANCE * sigma_max).count()
-        } else {
-            0
-        };
+        // None only for a non-finite E_h (health is checked before it gets here): no direction.
+        let sv = singular_values(&self.e_h).unwrap_or_else(Vec6::zeros);
+        let sigma_max = sv.max();
+        self.rank = if sigma_max > 0.0 { sv.iter().filter(|&&s| s > RANK_TOLERANCE * sigma_max).count() } else { 0 };
         self.pinv = match self.rank {
             0 => AllocationMatrix::zeros(),
             // (20) with W⁻¹ = 1 on healthy thrusters (zero columns contribute nothing to E_h E_hᵀ).
@@ -89,10 +88,7 @@ impl PseudoinverseAllocator {
                 let inv = gram.cholesky().expect("rank 6 makes E_h E_hᵀ positive definite").inverse();
                 self.e_h.transpose() * inv
             }
-            _ => self
-                .e_h
-                .pseudo_inverse(RANK_TOLERANCE * sigma_max)
-                .expect("the tolerance is non-negative"),
+            _ => pseudo_inverse(&self.e_h, RANK_TOLERANCE * sigma_max).unwrap_or_else(AllocationMatrix::zeros),
         };
         // A failed thruster's row is zero in exact arithmetic; make it exactly zero in floating point.
         for (i, h) in self.health.iter().enumerate() {

@@ -72,8 +72,8 @@ impl Allocator for SaturationWeightedAllocator {
             // Least squares, minimum weighted norm: F = W^{-1/2} (E_h W^{-1/2})⁺ τ.
             let s = w_inv.map(f64::sqrt);
             let e_s = ConfigMatrix::from_fn(|r, c| e_h[(r, c)] * s[c]);
-            let sigma_max = e_s.svd(false, false).singular_values.max();
-            let pinv: SMatrix<f64, N_THRUSTERS, 6> = e_s.pseudo_inverse(RANK_TOLERANCE * sigma_max).unwrap_or_else(|_| SMatrix::zeros());
+            let sigma_max = super::singular_values(&e_s).map_or(0.0, |sv| sv.max());
+            let pinv: SMatrix<f64, N_THRUSTERS, 6> = super::pseudo_inverse(&e_s, RANK_TOLERANCE * sigma_max).unwrap_or_else(SMatrix::zeros);
             (pinv * tau).component_mul(&s)
         };
         // A zero column gives exactly 0 in exact arithmetic; make sure rounding cannot leave dust.

@@ -5,16 +5,19 @@
 use super::variables::{vr, INFO, VARIABLES};
 use crate::allocation::{validate_f_max, AllocationStatus, Allocator, AllocatorKind};
 use crate::controller::{Controller, Inputs, ReferenceSource};
-use crate::law::Gains;
+use crate::law::{Gains, LawKind, RobustGains};
 use crate::reference::{Reference, ScenarioPath};
 use fmi_shell::{Message, Model, ModelError, ModelInfo, ModelResult, Start, Status, Variable};
-use vehicle::{Odin, Theta, Thrust, Vec6, N_THETA, N_THRUSTERS};
+mod checks;
+
+use vehicle::{Odin, Theta, Thrust, Vec3, Vec6, N_THETA, N_THRUSTERS};
 
 #[derive(Clone, Debug)]
 pub struct ControllerModel {
     reals: Vec<f64>,
     reference: i32,
     allocator: i32,
+    law: i32,
     allocation_status: i32,
     inside_region: bool,
     time: f64,
@@ -43,6 +46,17 @@ impl ControllerModel {
             alpha: self.reals[vr::ALPHA as usize],
             k_v: self.vec6(vr::K_V),
             l_d: Theta::from(block::<N_THETA>(&self.reals, vr::L_D)),
+            // Law 0 and 1 are the only values set_integer lets in.
+            law: LawKind::from_i32(self.law).unwrap_or_default(),
+            robust: RobustGains {
+                fade_band: self.reals[vr::FADE_BAND as usize],
+                region_error_max: self.reals[vr::REGION_ERROR_MAX as usize],
+                theta_min: Theta::from(block::<N_THETA>(&self.reals, vr::THETA_MIN)),
+                theta_max: Theta::from(block::<N_THETA>(&self.reals, vr::THETA_MAX)),
+                disturbance_gain: Vec3::from(block::<3>(&self.reals, vr::DISTURBANCE_GAIN)),
+                disturbance_max: self.reals[vr::DISTURBANCE_MAX as usize],
+                disturbance_band: self.reals[vr::DISTURBANCE_BAND as usize],
+            },
         }
     }
 
@@ -71,6 +85,9 @@ impl ControllerModel {
             other => return Err(ModelError::error(format!("reference must be 0 (inputs) or 1 (scenario path), got {other}"))),
         };
         let theta_hat = Theta::from(block::<N_THETA>(&self.reals, vr::THETA_HAT_START));
+        if gains.law == LawKind::Robust {
+            gains.robust.validate(&theta_hat).map_err(ModelError::error)?;
+        }
         let kind = AllocatorKind::from_i32(self.allocator).map_err(ModelError::error)?;
         Controller::new(gains, theta_hat, source, Odin::default().config)
             .with_allocator(kind, self.reals[vr::F_MAX as usize])
@@ -92,13 +109,10 @@ impl ControllerModel {
         let (time, inputs) = (self.time, self.inputs());
         let controller = self.controller()?;
         let out = controller.outputs(time, &inputs);
-        let theta_hat = controller.theta_hat;
+        let (theta_hat, w_hat) = (controller.theta_hat, controller.w_hat);
         let values = out.allocation.forces.iter().chain(out.law.tau.iter()).chain(out.allocation.tau_delivered.iter());
-        if values.clone().chain(theta_hat.iter()).any(|v| !v.is_finite()) || !out.law.region.f.is_finite() {
-            return Err(ModelError::error(format!(
-                "the control law is not finite at t = {time} (pitch {} rad: the Euler-angle Jacobian is singular at ±pi/2)",
-                inputs.eta[4]
-            )));
+        if values.clone().chain(theta_hat.iter()).chain(w_hat.iter()).any(|v| !v.is_finite()) || !out.law.region.f.is_finite() || !out.allocation.wrench_error.is_finite() {
+            return Err(checks::law_not_finite(time, &inputs, &self.reals));
         }
         for (slot, v) in self.reals[vr::F_TH as usize..vr::TAU_ALLOC as usize + 6].iter_mut().zip(values) {
             *slot = *v;
@@ -106,6 +120,7 @@ impl ControllerModel {
         self.reals[vr::REGION_F as usize] = out.law.region.f;
         self.reals[vr::ALLOCATION_WRENCH_ERROR as usize] = out.allocation.wrench_error;
         self.reals[vr::THETA_HAT as usize..vr::THETA_HAT as usize + N_THETA].copy_from_slice(theta_hat.as_slice());
+        self.reals[vr::DISTURBANCE_HAT as usize..vr::DISTURBANCE_HAT as usize + 3].copy_from_slice(w_hat.as_slice());
         self.inside_region = out.law.region.inside();
         let status = out.allocation.status;
         self.allocation_status = status as i32;
@@ -118,7 +133,7 @@ impl ControllerModel {
 
     fn report_allocation(&mut self, status: AllocationStatus, health: &Thrust) {
         let rank = self.controller.as_ref().map_or(0, |c| c.allocator().rank());
-        let failed: Vec<String> = health.iter().enumerate().filter(|(_, h)| **h == 0.0).map(|(i, _)| (i + 1).to_string()).collect();
+        let failed: Vec<String> = health.iter().enumerate().filter(|(_, h)| **h < crate::allocation::HEALTH_FAILED_BELOW).map(|(i, _)| (i + 1).to_string()).collect();
         let (msg_status, category, text) = match status {
             AllocationStatus::Ok => (Status::Ok, "logEvents", format!("allocation: healthy thrusters span 6 DOF again (failed: [{}])", failed.join(", "))),
             AllocationStatus::RankDeficient => (
@@ -145,6 +160,17 @@ impl ControllerModel {
         if vr == vr::F_MAX {
             validate_f_max(value).map_err(ModelError::error)?;
         }
+        let positive = |name: &str| if value > 0.0 { Ok(()) } else { Err(ModelError::error(format!("{name} must be > 0, got {value}"))) };
+        match vr {
+            vr::FADE_BAND => positive("fade_band")?,
+            vr::REGION_ERROR_MAX => positive("region_error_max")?,
+            vr::DISTURBANCE_MAX if value < 0.0 => return Err(ModelError::error(format!("disturbance_max must be >= 0, got {value}"))),
+            vr::DISTURBANCE_BAND if !(0.0..=1.0).contains(&value) => return Err(ModelError::error(format!("disturbance_band must be in [0, 1], got {value}"))),
+            _ if in_block(vr::DISTURBANCE_GAIN, 3) && value < 0.0 => {
+                return Err(ModelError::error(format!("disturbance_gain[{}] must be >= 0, got {value}", vr - vr::DISTURBANCE_GAIN + 1)));
+            }
+            _ => {}
+        }
         if in_block(vr::THRUSTER_HEALTH, 8) && !(0.0..=1.0).contains(&value) {
             return Err(ModelError::error(format!("thruster_health[{}] must be in [0, 1], got {value}", vr - vr::THRUSTER_HEALTH + 1)));
         }
@@ -162,7 +188,8 @@ impl Model for ControllerModel {
     }
 
     fn new() -> Self {
-        let mut reals = vec![0.0; vr::N_REAL];
+        // Indexed by value reference; the slots of the Integer and Boolean variables stay unused.
+        let mut reals = vec![0.0; vr::N_VR];
         for v in VARIABLES.iter() {
             if let Start::Real(Some(s)) = v.start {
                 reals[v.value_reference as usize] = s;
@@ -172,6 +199,7 @@ impl Model for ControllerModel {
             reals,
             reference: 0,
             allocator: 0,
+            law: 0,
             allocation_status: 0,
             inside_region: false,
             time: 0.0,
@@ -183,7 +211,7 @@ impl Model for ControllerModel {
     }
 
     fn get_real(&mut self, vr: u32) -> ModelResult<f64> {
-        if vr >= vr::F_TH {
+        if vr::is_real_output(vr) {
             self.refresh_outputs()?;
         }
         Ok(self.reals[vr as usize])
@@ -192,7 +220,7 @@ impl Model for ControllerModel {
     fn set_real(&mut self, vr: u32, value: f64) -> ModelResult<()> {
         Self::check_input(vr, value)?;
         self.reals[vr as usize] = value;
-        if vr >= vr::KAPPA_R {
+        if vr::is_real_parameter(vr) {
             // A parameter (only settable before initialization ends): rebuild on demand.
             self.controller = None;
         }
@@ -200,10 +228,24 @@ impl Model for ControllerModel {
         Ok(())
     }
 
+    fn check_real(&self, vr: u32, value: f64) -> ModelResult<()> {
+        Self::check_input(vr, value)
+    }
+
+    /// Integers are set rarely (parameters): a trial on a copy checks exactly what set_integer does.
+    fn check_integer(&self, vr: u32, value: i32) -> ModelResult<()> {
+        self.clone().set_integer(vr, value)
+    }
+
+    fn max_step_size(&self) -> f64 {
+        crate::controller::MAX_STEP
+    }
+
     fn get_integer(&mut self, vr: u32) -> ModelResult<i32> {
         match vr {
             vr::REFERENCE => Ok(self.reference),
             vr::ALLOCATOR => Ok(self.allocator),
+            vr::LAW => Ok(self.law),
             vr::ALLOCATION_STATUS => {
                 self.refresh_outputs()?;
                 Ok(self.allocation_status)
@@ -224,6 +266,13 @@ impl Model for ControllerModel {
             vr::ALLOCATOR => {
                 AllocatorKind::from_i32(value).map_err(ModelError::error)?;
                 self.allocator = value;
+                self.controller = None;
+                self.outputs_stale = true;
+                Ok(())
+            }
+            vr::LAW => {
+                LawKind::from_i32(value).map_err(ModelError::error)?;
+                self.law = value;
                 self.controller = None;
                 self.outputs_stale = true;
                 Ok(())
@@ -271,7 +320,7 @@ impl Model for ControllerModel {
 
     fn serialize(&self) -> ModelResult<Vec<u8>> {
         let theta_hat = self.controller.as_ref().map(|c| c.theta_hat);
-        let mut out = Vec::with_capacity(8 * (vr::N_REAL + 12));
+        let mut out = Vec::with_capacity(8 * (vr::N_VR + 16));
         for v in &self.reals {
             out.extend_from_slice(&v.to_le_bytes());
         }
@@ -288,14 +337,20 @@ impl Model for ControllerModel {
         for v in &memory {
             out.extend_from_slice(&v.to_le_bytes());
         }
+        out.extend_from_slice(&self.law.to_le_bytes());
+        for v in self.controller.as_ref().map(|c| c.w_hat).unwrap_or_default().iter() {
+            out.extend_from_slice(&v.to_le_bytes());
+        }
         Ok(out)
     }
 
     fn deserialize(bytes: &[u8]) -> ModelResult<Self> {
         // Fixed part, then the allocator's memory: a u32 count and that many f64.
-        let fixed = 8 * vr::N_REAL + 8 + 4 + 1 + 8 * N_THETA + 4 + 4 + 4;
+        // Fixed part, the allocator's memory (a u32 count and that many f64), then law 1's part:
+        // the law (i32) and ŵ (3 f64).
+        let fixed = 8 * vr::N_VR + 8 + 4 + 1 + 8 * N_THETA + 4 + 4 + 4;
         let count = if bytes.len() >= fixed { u32::from_le_bytes(bytes[fixed - 4..fixed].try_into().expect("4 bytes")) as usize } else { 0 };
-        let expected = fixed + 8 * count;
+        let expected = fixed + 8 * count + 4 + 8 * 3;
         if bytes.len() != expected {
             return Err(ModelError::error(format!("serialized controller state has {} bytes, expected {expected}", bytes.len())));
         }
@@ -305,7 +360,7 @@ impl Model for ControllerModel {
         for (k, slot) in m.reals.iter_mut().enumerate() {
             *slot = f64_at(8 * k);
         }
-        let mut at = 8 * vr::N_REAL;
+        let mut at = 8 * vr::N_VR;
         m.time = f64_at(at);
         at += 8;
         m.reference = i32_at(at);
@@ -319,9 +374,16 @@ impl Model for ControllerModel {
         m.allocator = i32_at(at);
         at += 8;
         let memory: Vec<f64> = (0..count).map(|k| f64_at(at + 8 * k)).collect();
+        at += 8 * count;
+        m.law = i32_at(at);
+        LawKind::from_i32(m.law).map_err(ModelError::error)?;
+        at += 4;
+        let w_hat = Vec3::from_fn(|i, _| f64_at(at + 8 * i));
+        checks::restored(&m, &[("theta_hat", theta_hat.as_slice()), ("allocator memory", &memory), ("disturbance_hat", w_hat.as_slice())])?;
         if initialized {
             let mut c = m.build_controller()?;
             c.theta_hat = theta_hat;
+            c.w_hat = w_hat;
             c.allocator_mut().restore(&memory).map_err(ModelError::error)?;
             m.controller = Some(c);
         }

@@ -41,6 +41,30 @@ pub mod vr {
     pub const ALLOCATION_STATUS: u32 = 114;
     /// Boolean output: f ≤ 0.
     pub const INSIDE_REGION: u32 = 115;
+    /// Integer parameter: 0 = the paper's law (21)-(22), 1 = the robust region law (law 1).
+    pub const LAW: u32 = 116;
+    // Law 1's Real parameters and output, after the paper's variables so that those keep their
+    // value references.
+    pub const FADE_BAND: u32 = 117;
+    pub const REGION_ERROR_MAX: u32 = 118;
+    pub const THETA_MIN: u32 = 119;
+    pub const THETA_MAX: u32 = 127;
+    pub const DISTURBANCE_GAIN: u32 = 135;
+    pub const DISTURBANCE_MAX: u32 = 138;
+    pub const DISTURBANCE_BAND: u32 = 139;
+    pub const DISTURBANCE_HAT: u32 = 140;
+    /// Number of value references (0..N_VR); Reals are 0..N_REAL and FADE_BAND..N_VR.
+    pub const N_VR: usize = 143;
+
+    /// Whether a Real value reference is an output (computed by the model).
+    pub fn is_real_output(vr: u32) -> bool {
+        (F_TH..N_REAL as u32).contains(&vr) || (DISTURBANCE_HAT..DISTURBANCE_HAT + 3).contains(&vr)
+    }
+
+    /// Whether a Real value reference is a parameter (fixed after initialization).
+    pub fn is_real_parameter(vr: u32) -> bool {
+        (KAPPA_R..F_TH).contains(&vr) || (FADE_BAND..DISTURBANCE_HAT).contains(&vr)
+    }
 }
 
 pub const GUID: &str = "{5f1c2a9e-7d43-4b8e-9a61-0d2e4c6b8a10}";
@@ -95,6 +119,7 @@ pub static INFO: ModelInfo = ModelInfo {
 
 fn build() -> Vec<Variable> {
     let g = Gains::default();
+    let rg = g.robust;
     let theta_hat_0 = default_theta_hat_start();
     // Outputs depend directly on the inputs (the law is evaluated at the current inputs).
     let mut t = Table::new(true);
@@ -175,6 +200,34 @@ fn build() -> Vec<Variable> {
         description: "True when region_f <= 0".into(),
         feedthrough: true,
     });
+    t.push(Variable {
+        name: "law".into(),
+        value_reference: vr::LAW,
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        initial: Some(Initial::Exact),
+        start: Start::Integer(Some(0)),
+        unit: None,
+        min: Some(0.0),
+        max: Some(1.0),
+        description: "Control law: 0 = the paper's law (21)-(22); 1 = the robust region law (feed-forward faded inside the region, \
+                      bounded region error, projected estimates, adaptation frozen while tau is not delivered, commands within F_max, \
+                      estimated steady disturbance; docs/controller.md)"
+            .into(),
+        feedthrough: false,
+    });
+    t.parameters("fade_band", &[rg.fade_band], &[], "Law 1: the path feed-forward fades from full at the region boundary (f = 0) to none at f = -fade_band (units of f: m2 for positions); > 0");
+    t.parameters("region_error_max", &[rg.region_error_max], &["m/s"], "Law 1: bound of the region error |e_B| (the velocity the region term may demand, for region_scale = 1)");
+    t.parameters("theta_min", rg.theta_min.as_slice(), &THETA_UNITS, "Law 1: lower bounds of theta_hat (projection)");
+    t.parameters("theta_max", rg.theta_max.as_slice(), &THETA_UNITS, "Law 1: upper bounds of theta_hat (projection)");
+    t.parameters("disturbance_gain", rg.disturbance_gain.as_slice(), &[], "Law 1: adaptation gain of the earth-frame disturbance estimate (north, east, down; N^2/(m/s)/s)");
+    t.parameters("disturbance_max", &[rg.disturbance_max], &["N"], "Law 1: bound of each component of the disturbance estimate");
+    t.parameters("disturbance_band", &[rg.disturbance_band], &[], "Law 1: the disturbance estimate adapts where f >= -disturbance_band kappa_r^2 (0: outside the region only, 1: everywhere), in [0, 1]");
+    t.bound(vr::FADE_BAND, 2, Some(0.0), None);
+    t.bound(vr::DISTURBANCE_GAIN, 4, Some(0.0), None);
+    t.bound(vr::DISTURBANCE_BAND, 1, Some(0.0), Some(1.0));
+    t.outputs("disturbance_hat", 3, &["N"; 3], "Law 1: estimated steady disturbance force in the earth frame (north, east, down), compensated in tau; 0 with law 0");
+    debug_assert_eq!(t.next_vr() as usize, vr::N_VR);
     t.into_vec()
 }
 
@@ -218,6 +271,16 @@ mod tests {
             ("reference", vr::REFERENCE),
             ("allocation_status", vr::ALLOCATION_STATUS),
             ("inside_region", vr::INSIDE_REGION),
+            ("law", vr::LAW),
+            ("fade_band", vr::FADE_BAND),
+            ("region_error_max", vr::REGION_ERROR_MAX),
+            ("theta_min[1]", vr::THETA_MIN),
+            ("theta_max[1]", vr::THETA_MAX),
+            ("disturbance_gain[1]", vr::DISTURBANCE_GAIN),
+            ("disturbance_max", vr::DISTURBANCE_MAX),
+            ("disturbance_band", vr::DISTURBANCE_BAND),
+            ("disturbance_hat[1]", vr::DISTURBANCE_HAT),
+            ("disturbance_hat[3]", vr::DISTURBANCE_HAT + 2),
         ] {
             assert_eq!(by_name(name).value_reference, vr, "{name}");
         }

@@ -1,0 +1,444 @@
+//! Law 1, the robust region law (docs/controller.md, "Law 1"): the paper's structure (12), (13),
+//! (21), (22) with five changes, each chosen so that the Lyapunov argument of (26)–(28) survives:
+//!
+//! 1. the path feed-forward η̇_d (and its derivative) is faded by σ(f) ∈ [0, 1] inside the region,
+//!    σ = 1 on and outside the boundary, so the cross term ẽ_Bᵀ B (σ − 1) η̇_d is identically zero
+//!    (the band is in units of f, not relative to κ_r², so that a tiny region, conventional
+//!    tracking, is not faded at all and σ̇ stays moderate);
+//! 2. the region error is the gradient of a potential Ψ(ρ), ρ = √(f + κ_r²), whose slope saturates
+//!    at `region_error_max` (ẽ_B = Ψ'(ρ)/ρ · δη, ‖ẽ_B‖ ≤ region_error_max for B = I);
+//! 3. θ̂ is kept in the box [θ_min, θ_max] by the projection operator;
+//! 4. (in [`crate::controller::Controller`]) the adaptation is frozen while the allocation does not
+//!    deliver τ, and thrust commands are scaled into |F_i| ≤ F_max;
+//! 5. a steady earth-frame force ŵ (the current's drag, a buoyancy error) is estimated with its own
+//!    gain and bound, and adapted only near or beyond the region's boundary.
+
+use crate::reference::Reference;
+use crate::region::RegionError;
+use crate::regressor::regressor;
+use vehicle::kinematics::{jacobian, jacobian_inv, jacobian_inv_dot, rotation};
+use vehicle::{OdinParams, Theta, Vec3, Vec6};
+
+/// Which law the controller runs.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum LawKind {
+    /// The paper's law (21)–(22), the default.
+    #[default]
+    Paper,
+    /// Law 1 of this module.
+    Robust,
+}
+
+impl LawKind {
+    pub fn from_i32(v: i32) -> Result<Self, String> {
+        match v {
+            0 => Ok(Self::Paper),
+            1 => Ok(Self::Robust),
+            other => Err(format!("law must be 0 (the paper's law) or 1 (the robust region law), got {other}")),
+        }
+    }
+
+    pub fn as_i32(self) -> i32 {
+        match self {
+            Self::Paper => 0,
+            Self::Robust => 1,
+        }
+    }
+}
+
+/// The parameters of law 1 (unused by the paper's law).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RobustGains {
+    /// Width of the feed-forward fade in units of f (m² for the position entries): σ falls from 1
+    /// at f = 0 to 0 at f = −fade_band (never reached when fade_band > κ_r²).
+    pub fade_band: f64,
+    /// Bound of the region error ‖ẽ_B‖ (m/s for B = I; the velocity the region term may demand).
+    pub region_error_max: f64,
+    /// Projection box of θ̂.
+    pub theta_min: Theta,
+    pub theta_max: Theta,
+    /// Adaptation gain Γ_w (diagonal) of the earth-frame disturbance estimate ŵ (N² s⁻¹ per m/s).
+    pub disturbance_gain: Vec3,
+    /// |ŵ_k| ≤ disturbance_max (N).
+    pub disturbance_max: f64,
+    /// ŵ adapts where f ≥ −disturbance_band·κ_r² (0: only outside the region, 1: everywhere).
+    pub disturbance_band: f64,
+}
+
+impl Default for RobustGains {
+    fn default() -> Self {
+        let theta = OdinParams::paper().theta();
+        Self {
+            // About a third of κ_r² of region control (0.25 m): chosen on the paper's path with
+            // Γ_w below (docs/controller.md, "Choosing the defaults").
+            fade_band: 0.02,
+            region_error_max: 0.2,
+            theta_min: theta * 0.5,
+            theta_max: theta * 1.5,
+            disturbance_gain: Vec3::repeat(300.0),
+            disturbance_max: 60.0,
+            disturbance_band: 1.0,
+        }
+    }
+}
+
+impl RobustGains {
+    /// Why the parameters cannot be used, naming the FMU variable, if they cannot.
+    pub fn validate(&self, theta_hat_start: &Theta) -> Result<(), String> {
+        if !(self.fade_band.is_finite() && self.fade_band > 0.0) {
+            return Err(format!("fade_band must be finite and > 0, got {}", self.fade_band));
+        }
+        if !(self.region_error_max.is_finite() && self.region_error_max > 0.0) {
+            return Err(format!("region_error_max must be finite and > 0, got {}", self.region_error_max));
+        }
+        for i in 0..theta_hat_start.len() {
+            let (lo, hi, t0) = (self.theta_min[i], self.theta_max[i], theta_hat_start[i]);
+            if !(lo.is_finite() && hi.is_finite() && lo < hi) {
+                return Err(format!("theta_min[{0}] < theta_max[{0}] must hold (both finite), got {lo} and {hi}", i + 1));
+            }
+            if !(lo..=hi).contains(&t0) {
+                return Err(format!("theta_hat_start[{}] = {t0} is outside [theta_min, theta_max] = [{lo}, {hi}]", i + 1));
+            }
+        }
+        if let Some(k) = self.disturbance_gain.iter().position(|g| !(g.is_finite() && *g >= 0.0)) {
+            return Err(format!("disturbance_gain[{}] must be finite and >= 0, got {}", k + 1, self.disturbance_gain[k]));
+        }
+        if !(self.disturbance_max.is_finite() && self.disturbance_max >= 0.0) {
+            return Err(format!("disturbance_max must be finite and >= 0, got {}", self.disturbance_max));
+        }
+        if !(0.0..=1.0).contains(&self.disturbance_band) {
+            return Err(format!("disturbance_band must be in [0, 1], got {}", self.disturbance_band));
+        }
+        Ok(())
+    }
+
+    /// θ̂ moved into the box (the projection of a sub-step's result: for a diagonal L_d this never
+    /// moves θ̂ away from a θ inside the box).
+    pub fn project_theta(&self, theta_hat: &Theta) -> Theta {
+        Theta::from_fn(|i, _| theta_hat[i].clamp(self.theta_min[i], self.theta_max[i]))
+    }
+
+    /// ŵ moved into |ŵ_k| ≤ disturbance_max.
+    pub fn project_disturbance(&self, w_hat: &Vec3) -> Vec3 {
+        w_hat.map(|w| w.clamp(-self.disturbance_max, self.disturbance_max))
+    }
+}
+
+/// The paper's max(0, f), made C¹ at the boundary: m(f) = 2f²/ε − f³/ε² on [0, ε], f beyond,
+/// ε = 0.01 κ_r² (a millimetre or so outside a 0.25 m region). With max(0, f) the region error's
+/// derivative, and so ν̇_r and the commanded force, jump every time the vehicle crosses the
+/// boundary, which a region controller riding its boundary does all the time. Returns (m, m').
+pub fn smoothed_excess(f: f64, kappa_r: f64) -> (f64, f64) {
+    let eps = 0.01 * kappa_r * kappa_r;
+    if f <= 0.0 {
+        (0.0, 0.0)
+    } else if f >= eps {
+        (f, 1.0)
+    } else {
+        let x = f / eps;
+        (f * x * (2.0 - x), x * (4.0 - 3.0 * x))
+    }
+}
+
+/// The bounded region error: ẽ_B = c(ρ) δη with c = Ψ'(ρ)/ρ, Ψ'(ρ) = e_max tanh(2 k_p m(f) ρ / e_max),
+/// f = ρ² − κ_r², m of [`smoothed_excess`]. Near the boundary c = 2 k_p f (the paper's), far away
+/// Ψ' → e_max.
+pub fn bounded_region_error(eta: &Vec6, eta_dot: &Vec6, reference: &Reference, kappa_r: f64, k_p: f64, e_max: f64) -> RegionError {
+    let delta = eta - reference.eta_d;
+    let delta_dot = eta_dot - reference.eta_d_dot;
+    let s = &reference.scale;
+    let f = s.component_mul(&delta).dot(&delta) - kappa_r * kappa_r;
+    if f <= 0.0 {
+        return RegionError { delta, delta_dot, f, e: Vec6::zeros(), e_dot: Vec6::zeros() };
+    }
+    let f_dot = reference.scale_dot.component_mul(&delta).dot(&delta) + 2.0 * s.component_mul(&delta).dot(&delta_dot);
+    let rho = (f + kappa_r * kappa_r).sqrt();
+    let (m, m_prime) = smoothed_excess(f, kappa_r);
+    let k = 2.0 * k_p / e_max;
+    let th = (k * m * rho).tanh();
+    let c = e_max * th / rho;
+    // dc/df with dρ/df = 1/(2ρ) and d(m ρ)/df = m' ρ + m/(2ρ).
+    let dc_df = e_max * ((1.0 - th * th) * k * (m_prime * rho + m / (2.0 * rho)) / rho - th / (2.0 * rho * rho * rho));
+    let e = delta * c;
+    let e_dot = delta * (dc_df * f_dot) + delta_dot * c;
+    RegionError { delta, delta_dot, f, e, e_dot }
+}
+
+/// Ψ'(ρ), the slope of the bounded potential (0 inside the region).
+pub fn potential_slope(rho: f64, kappa_r: f64, k_p: f64, e_max: f64) -> f64 {
+    if rho <= kappa_r {
+        return 0.0;
+    }
+    let (m, _) = smoothed_excess(rho * rho - kappa_r * kappa_r, kappa_r);
+    e_max * (2.0 * k_p * m * rho / e_max).tanh()
+}
+
+/// Ψ(ρ_b) − Ψ(ρ_a) = ∫ Ψ'(x) dx, by 16-point Gauss–Legendre on panels of at most κ_r/4 (exact to
+/// rounding for the smooth integrand; for the Lyapunov checks, which take differences over a step).
+pub fn potential_change(rho_a: f64, rho_b: f64, kappa_r: f64, k_p: f64, e_max: f64) -> f64 {
+    let (a, b) = (rho_a.max(kappa_r), rho_b.max(kappa_r));
+    if a == b {
+        return 0.0;
+    }
+    let panels = (((b - a).abs() / (0.25 * kappa_r.max(1e-3))).ceil() as usize).clamp(1, 100_000);
+    let h = (b - a) / panels as f64;
+    let mut sum = 0.0;
+    for p in 0..panels {
+        let mid = a + (p as f64 + 0.5) * h;
+        for (x, w) in GAUSS_16 {
+            sum += w * potential_slope(mid + 0.5 * h * x, kappa_r, k_p, e_max);
+        }
+    }
+    0.5 * h * sum
+}
+
+/// Nodes and weights of 16-point Gauss–Legendre quadrature on [−1, 1].
+const GAUSS_16: [(f64, f64); 16] = [
+    (-0.989_400_934_991_649_9, 0.027_152_459_411_754_1),
+    (-0.944_575_023_073_232_6, 0.062_253_523_938_647_9),
+    (-0.865_631_202_387_831_7, 0.095_158_511_682_492_8),
+    (-0.755_404_408_355_003_0, 0.124_628_971_255_533_9),
+    (-0.617_876_244_402_643_7, 0.149_595_988_816_576_7),
+    (-0.458_016_777_657_227_4, 0.169_156_519_395_002_5),
+    (-0.281_603_550_779_258_9, 0.182_603_415_044_923_6),
+    (-0.095_012_509_837_637_4, 0.189_450_610_455_068_5),
+    (0.095_012_509_837_637_4, 0.189_450_610_455_068_5),
+    (0.281_603_550_779_258_9, 0.182_603_415_044_923_6),
+    (0.458_016_777_657_227_4, 0.169_156_519_395_002_5),
+    (0.617_876_244_402_643_7, 0.149_595_988_816_576_7),
+    (0.755_404_408_355_003_0, 0.124_628_971_255_533_9),
+    (0.865_631_202_387_831_7, 0.095_158_511_682_492_8),
+    (0.944_575_023_073_232_6, 0.062_253_523_938_647_9),
+    (0.989_400_934_991_649_9, 0.027_152_459_411_754_1),
+];
+
+/// σ(f) and dσ/df: 1 for f ≥ 0, 1 − (3x² − 2x³) with x = −f/band inside, 0 for x ≥ 1. C¹.
+pub fn fade(f: f64, band: f64) -> (f64, f64) {
+    if f >= 0.0 || band <= 0.0 {
+        return (1.0, 0.0);
+    }
+    let x = -f / band;
+    if x >= 1.0 {
+        return (0.0, 0.0);
+    }
+    (1.0 - x * x * (3.0 - 2.0 * x), 6.0 * x * (1.0 - x) / band)
+}
+
+/// What law 1 computes beyond the paper's law.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RobustTerms {
+    /// σ(f), the share of the path feed-forward in force.
+    pub feedforward: f64,
+    /// ŵ̇ (earth frame, N/s), before the freeze under saturation.
+    pub w_hat_dot: Vec3,
+}
+
+/// Law 1 at measured (η, ν) with estimates θ̂, ŵ: the same outputs as [`crate::law::evaluate`],
+/// θ̂̇ already projected onto the box.
+pub fn evaluate_robust(eta: &Vec6, nu: &Vec6, reference: &Reference, theta_hat: &Theta, w_hat: &Vec3, gains: &crate::law::Gains) -> (crate::law::LawOutput, RobustTerms) {
+    let rg = &gains.robust;
+    let j = jacobian(eta);
+    let j_inv = jacobian_inv(eta);
+    let eta_dot = j * nu;
+    let region = bounded_region_error(eta, &eta_dot, reference, gains.kappa_r, gains.k_p, rg.region_error_max);
+    let (sigma, dsigma_df) = fade(region.f, rg.fade_band);
+    let (s, s_dot, s_ddot) = (&reference.scale, &reference.scale_dot, &reference.scale_ddot);
+    // ḟ, needed only where σ moves (inside the band, where ẽ_B = 0).
+    let sigma_dot = if dsigma_df == 0.0 {
+        0.0
+    } else {
+        let f_dot = s_dot.component_mul(&region.delta).dot(&region.delta) + 2.0 * s.component_mul(&region.delta).dot(&region.delta_dot);
+        dsigma_df * f_dot
+    };
+    let alpha = gains.alpha;
+    let mut a = Vec6::zeros();
+    let mut a_dot = Vec6::zeros();
+    for i in 0..6 {
+        let ratio = s_dot[i] / s[i];
+        let ratio_dot = s_ddot[i] / s[i] - ratio * ratio;
+        let (d, dd) = (region.delta[i], region.delta_dot[i]);
+        let (e, ed) = (region.e[i], region.e_dot[i]);
+        a[i] = sigma * reference.eta_d_dot[i] - 0.5 * ratio * d - alpha * e / s[i];
+        a_dot[i] = sigma_dot * reference.eta_d_dot[i] + sigma * reference.eta_d_ddot[i]
+            - 0.5 * (ratio_dot * d + ratio * dd)
+            - alpha * (ed / s[i] - e * ratio / s[i]);
+    }
+    let nu_r = j_inv * a;
+    let nu_r_dot = jacobian_inv_dot(eta, &eta_dot) * a + j_inv * a_dot;
+    let r = nu - nu_r;
+    let y = regressor(eta, nu, &nu_r, &nu_r_dot);
+    // The earth-frame force ŵ in the body frame: τ cancels it, [Rᵀ ŵ; 0].
+    let rot = rotation(eta[3], eta[4], eta[5]);
+    let w_body = rot.transpose() * w_hat;
+    let mut tau = -(j.transpose() * s.component_mul(&region.e)) * alpha - gains.k_v.component_mul(&r) + y * theta_hat;
+    for k in 0..3 {
+        tau[k] -= w_body[k];
+    }
+    // θ̂̇ = Proj(−L_d Yᵀ r): a component at a bound that would leave the box is stopped.
+    let raw = -gains.l_d.component_mul(&(y.transpose() * r));
+    let theta_hat_dot = Theta::from_fn(|i, _| {
+        let leaving = (theta_hat[i] >= rg.theta_max[i] && raw[i] > 0.0) || (theta_hat[i] <= rg.theta_min[i] && raw[i] < 0.0);
+        if leaving {
+            0.0
+        } else {
+            raw[i]
+        }
+    });
+    // ŵ̇ = Γ_w R r_v where the gate is open, projected likewise.
+    let gate_open = region.f >= -rg.disturbance_band * gains.kappa_r * gains.kappa_r;
+    let w_hat_dot = if gate_open {
+        let rv = rot * Vec3::new(r[0], r[1], r[2]);
+        Vec3::from_fn(|k, _| {
+            let raw = rg.disturbance_gain[k] * rv[k];
+            let leaving = (w_hat[k] >= rg.disturbance_max && raw > 0.0) || (w_hat[k] <= -rg.disturbance_max && raw < 0.0);
+            if leaving {
+                0.0
+            } else {
+                raw
+            }
+        })
+    } else {
+        Vec3::zeros()
+    };
+    (
+        crate::law::LawOutput { region, nu_r, nu_r_dot, r, y, tau, theta_hat_dot },
+        RobustTerms { feedforward: sigma, w_hat_dot },
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::law::Gains;
+
+    fn robust_gains(kappa_r: f64) -> Gains {
+        Gains { law: LawKind::Robust, ..Gains::scenario(kappa_r) }
+    }
+
+    #[test]
+    fn bounded_error_is_the_scaled_gradient_of_its_potential() {
+        // ∇_η Ψ(ρ) by central differences of the quadrature, then B⁻¹: equals ẽ_B.
+        let (k_p, kappa, e_max) = (28.0, 0.25, 0.2);
+        let reference = Reference { eta_d: Vec6::new(1.0, -0.5, 0.3, 0.0, 0.1, 0.2), scale: Vec6::new(1.5, 0.7, 2.0, 1.0, 1.2, 0.9), ..Reference::default() };
+        for eta in [Vec6::new(1.3, -0.2, 0.5, 0.1, 0.05, 0.0), Vec6::new(4.0, 2.0, -3.0, 0.5, 0.1, 1.5)] {
+            let re = bounded_region_error(&eta, &Vec6::zeros(), &reference, kappa, k_p, e_max);
+            let rho = |e: &Vec6| (reference.scale.component_mul(&(e - reference.eta_d)).dot(&(e - reference.eta_d))).sqrt();
+            assert!(re.f > 0.0);
+            let h = 1e-6;
+            for i in 0..6 {
+                let (mut ep, mut em) = (eta, eta);
+                ep[i] += h;
+                em[i] -= h;
+                let grad = potential_change(rho(&em), rho(&ep), kappa, k_p, e_max) / (2.0 * h);
+                assert!((grad / reference.scale[i] - re.e[i]).abs() < 1e-6 * re.e.norm().max(1e-3), "axis {i}: {} vs {}", grad / reference.scale[i], re.e[i]);
+            }
+        }
+    }
+
+    #[test]
+    fn bounded_error_never_exceeds_its_bound_and_matches_the_paper_near_the_boundary() {
+        let reference = Reference::default();
+        let (k_p, kappa, e_max) = (28.0, 0.25, 0.2);
+        let mut largest: f64 = 0.0;
+        for k in 1..2000 {
+            let d = 0.0005 * k as f64 * (1.0 + k as f64 * 0.01);
+            let eta = Vec6::new(d, 0.3 * d, -0.2 * d, 0.1 * d, 0.0, 0.05 * d);
+            let e = bounded_region_error(&eta, &Vec6::zeros(), &reference, kappa, k_p, e_max).e.norm();
+            largest = largest.max(e);
+            assert!(e <= e_max * (1.0 + 1e-12), "d = {d}: {e}");
+        }
+        assert!(largest > 0.999 * e_max, "the bound is reached far away: {largest}");
+        // Beyond the smoothing band (f > 0.01 κ_r²) and far below the bound it is the paper's
+        // ẽ_B = 2 k_p f δη (relative difference u²/3, u = 2 k_p f ρ / e_max ≈ 2e-4 with e_max = 100).
+        let eta = Vec6::new(0.2525, 0.0, 0.0, 0.0, 0.0, 0.0);
+        let paper = crate::region::region_error(&eta, &Vec6::zeros(), &reference, kappa, k_p).e;
+        let ours = bounded_region_error(&eta, &Vec6::zeros(), &reference, kappa, k_p, 100.0).e;
+        assert!((paper - ours).norm() < 1e-6 * paper.norm(), "{paper} vs {ours}");
+        // Inside the band the error and its slope in f start from 0 (C¹ at the boundary).
+        let (m, m1) = smoothed_excess(1e-9, kappa);
+        assert!(m < 1e-12 && m1 < 1e-4);
+        let eps = 0.01 * kappa * kappa;
+        let (lo, hi) = (smoothed_excess(eps * (1.0 - 1e-9), kappa), smoothed_excess(eps * (1.0 + 1e-9), kappa));
+        assert!((lo.0 - hi.0).abs() < 3e-9 * eps && (lo.1 - hi.1).abs() < 1e-6);
+    }
+
+    #[test]
+    fn bounded_error_time_derivative_matches_finite_differences() {
+        let at = |t: f64| {
+            let reference = Reference {
+                eta_d: Vec6::new(t.cos(), t.sin(), 0.2 * t, 0.0, 0.0, 0.0),
+                eta_d_dot: Vec6::new(-t.sin(), t.cos(), 0.2, 0.0, 0.0, 0.0),
+                scale: Vec6::repeat(1.0 + 0.3 * t),
+                scale_dot: Vec6::repeat(0.3),
+                ..Reference::default()
+            };
+            let eta = Vec6::new(1.5 * t.cos(), 0.4 * t, 0.1, 0.2 * t, 0.0, -0.1 * t);
+            let eta_dot = Vec6::new(-1.5 * t.sin(), 0.4, 0.0, 0.2, 0.0, -0.1);
+            bounded_region_error(&eta, &eta_dot, &reference, 0.25, 28.0, 0.2)
+        };
+        for t in [0.3, 0.7, 2.0] {
+            let h = 1e-6;
+            let fd = (at(t + h).e - at(t - h).e) / (2.0 * h);
+            assert!(at(t).f > 0.0);
+            assert!((fd - at(t).e_dot).norm() < 1e-5 * fd.norm().max(1e-3), "t = {t}");
+        }
+    }
+
+    #[test]
+    fn fade_is_one_outside_zero_deep_inside_and_its_slope_is_its_derivative() {
+        assert_eq!(fade(0.01, 0.03), (1.0, 0.0));
+        assert_eq!(fade(-0.04, 0.03), (0.0, 0.0));
+        for f in [-0.03, -0.01, -0.002] {
+            let h = 1e-8;
+            let fd = (fade(f + h, 0.04).0 - fade(f - h, 0.04).0) / (2.0 * h);
+            assert!((fd - fade(f, 0.04).1).abs() < 1e-5 * fd.abs().max(1.0));
+        }
+        // Conventional tracking (κ_r = 0.001, f ≥ −1e-6) is not faded by the default band.
+        assert!(fade(-1e-6, RobustGains::default().fade_band).0 > 1.0 - 1e-7);
+    }
+
+    #[test]
+    fn nu_r_dot_is_the_time_derivative_of_nu_r_inside_the_fade_and_outside() {
+        let gains = robust_gains(0.25);
+        for offset in [0.05, 0.6] {
+            let motion = |t: f64| {
+                let eta = Vec6::new(1.5 * t.cos() + offset, 1.5 * t.sin() + 0.1 * t, -1.0 + 0.02 * t, 0.01 * t, -0.02 * t, 0.03 * t);
+                let eta_dot = Vec6::new(-1.5 * t.sin(), 1.5 * t.cos() + 0.1, 0.02, 0.01, -0.02, 0.03);
+                let nu = jacobian_inv(&eta) * eta_dot;
+                let reference = Reference {
+                    eta_d: Vec6::new(1.5 * t.cos(), 1.5 * t.sin(), -1.0, 0.0, 0.0, 0.0),
+                    eta_d_dot: Vec6::new(-1.5 * t.sin(), 1.5 * t.cos(), 0.0, 0.0, 0.0, 0.0),
+                    eta_d_ddot: Vec6::new(-1.5 * t.cos(), -1.5 * t.sin(), 0.0, 0.0, 0.0, 0.0),
+                    ..Reference::default()
+                };
+                evaluate_robust(&eta, &nu, &reference, &crate::law::default_theta_hat_start(), &Vec3::zeros(), &gains).0
+            };
+            let (t, h) = (0.8, 1e-6);
+            let fd = (motion(t + h).nu_r - motion(t - h).nu_r) / (2.0 * h);
+            let err = (fd - motion(t).nu_r_dot).norm();
+            assert!(err < 1e-5 * fd.norm().max(1.0), "offset {offset}: {err}");
+        }
+    }
+
+    #[test]
+    fn projection_stops_theta_hat_at_its_bounds() {
+        let gains = robust_gains(0.25);
+        let rg = gains.robust;
+        let eta = Vec6::new(3.0, 1.0, -1.2, 0.1, 0.0, 0.2);
+        let nu = Vec6::new(0.5, -0.3, 0.1, 0.05, -0.02, 0.1);
+        let reference = Reference::default();
+        let inside = crate::law::default_theta_hat_start();
+        let free = evaluate_robust(&eta, &nu, &reference, &inside, &Vec3::zeros(), &gains).0.theta_hat_dot;
+        // At each bound, the component that would leave is zero, the others untouched.
+        let at_max = rg.theta_max;
+        let at_min = rg.theta_min;
+        let d_max = evaluate_robust(&eta, &nu, &reference, &at_max, &Vec3::zeros(), &gains).0.theta_hat_dot;
+        let d_min = evaluate_robust(&eta, &nu, &reference, &at_min, &Vec3::zeros(), &gains).0.theta_hat_dot;
+        let mut stopped = 0;
+        for i in 0..8 {
+            assert!(d_max[i] <= 0.0 && d_min[i] >= 0.0, "θ̂[{i}] leaves its box");
+            stopped += (free[i] != 0.0 && (d_max[i] == 0.0 || d_min[i] == 0.0)) as usize;
+        }
+        assert!(stopped >= 4, "the case exercises the projection ({stopped})");
+    }
+}
