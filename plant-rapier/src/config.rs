@@ -51,6 +51,8 @@ pub enum PlantError {
     NotFinite(&'static str),
     /// A number outside the range it must lie in.
     OutOfRange { what: &'static str, value: f64, expected: &'static str },
+    /// The state left its physical bounds (or is not finite) in a step: the integration blew up.
+    Diverged { what: &'static str, value: f64, bound: f64, time: f64 },
 }
 
 impl fmt::Display for PlantError {
@@ -60,6 +62,10 @@ impl fmt::Display for PlantError {
             PlantError::OutOfRange { what, value, expected } => {
                 write!(f, "{what} = {value} is out of range: expected {expected}")
             }
+            PlantError::Diverged { what, value, bound, time } => write!(
+                f,
+                "the state diverged at t = {time}: {what} = {value} is beyond its physical bound ±{bound} (the integration blew up; the step is refused and the state is no longer valid)"
+            ),
         }
     }
 }

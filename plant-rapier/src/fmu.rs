@@ -2,7 +2,7 @@
 //! [`RapierPlant`], with its variable table built in [`variables`] and nowhere else.
 
 use crate::config::{PlantConfig, DEFAULT_F_MAX};
-use crate::plant::{RapierPlant, SNAPSHOT_LEN};
+use crate::plant::{RapierPlant, MAX_SUBSTEPS_PER_CALL, SNAPSHOT_LEN};
 use fmi_shell::{Causality, Element, Model, ModelError, ModelInfo, ModelResult, Table, Unit, Variability, Variable};
 use std::sync::OnceLock;
 use vehicle::{Thrust, Vec3, Vec6, N_THRUSTERS};
@@ -214,6 +214,18 @@ impl Model for PlantModel {
         }
     }
 
+    /// The longest step the plant takes in one call: MAX_SUBSTEPS_PER_CALL sub-steps.
+    fn max_step_size(&self) -> f64 {
+        self.config.max_substep * MAX_SUBSTEPS_PER_CALL
+    }
+
+    fn check_real(&self, vr: u32, value: f64) -> ModelResult<()> {
+        match index(vr, VR_HEALTH, N_THRUSTERS) {
+            Some(i) if !(0.0..=1.0).contains(&value) => Err(ModelError::error(format!("thruster_health[{}] = {value} is outside [0, 1]", i + 1))),
+            _ => Ok(()),
+        }
+    }
+
     fn serialize(&self) -> ModelResult<Vec<u8>> {
         let mut numbers = config_numbers(&self.config);
         numbers.extend(self.command.iter());
@@ -248,6 +260,24 @@ impl Model for PlantModel {
         k += N_THRUSTERS;
         let current = Vec3::new(n[k], n[k + 1], n[k + 2]);
         k += 3;
+        // The checks fmi2SetReal applies to these inputs, and the parameters' own.
+        let refuse = |what: String| ModelError::error(format!("OdinPlant: serialized state refused: {what}"));
+        for (name, values) in [
+            ("F_th", command.as_slice()),
+            ("thruster_health", health.as_slice()),
+            ("current", current.as_slice()),
+            ("eta_start", config.eta0.as_slice()),
+            ("nu_start", config.nu0.as_slice()),
+        ] {
+            if let Some((i, x)) = values.iter().enumerate().find(|(_, x)| !x.is_finite()) {
+                return Err(refuse(format!("{name}[{}] = {x} is not finite", i + 1)));
+            }
+        }
+        if let Some((i, x)) = health.iter().enumerate().find(|(_, x)| !(0.0..=1.0).contains(*x)) {
+            return Err(refuse(format!("thruster_health[{}] = {x} is outside [0, 1]", i + 1)));
+        }
+        // The other parameters are checked where the plant is built (from_snapshot below, or
+        // exit_initialization), as they are when set.
         let has_plant = n.len() == head + SNAPSHOT_LEN;
         let plant = if n[k] == 0.0 && !has_plant {
             None

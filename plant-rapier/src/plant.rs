@@ -16,8 +16,21 @@ use vehicle::dynamics::relative_velocity;
 use vehicle::{Mat3, Odin, Thrust, Vec3, Vec6};
 
 /// Refuse steps that would need more rapier steps than this (a caller's unit mistake, e.g. ms
-/// passed as s, rather than a simulation anyone wants).
-const MAX_SUBSTEPS_PER_CALL: f64 = 1.0e7;
+/// passed as s, rather than a simulation anyone wants): 1e5 sub-steps block a call for about
+/// 0.2 s (release), and with the default sub-step of 2.5 ms allow steps up to 250 s.
+pub const MAX_SUBSTEPS_PER_CALL: f64 = 1.0e5;
+
+/// Physical bounds of the state, checked after every sub-step: beyond them the explicit
+/// integration has blown up (ODIN's top speed is about 1 m/s; a 200 m/s current or a 1e5 N
+/// thruster drives it far past these within a few steps, and rapier then freezes the body).
+pub const MAX_SPEED: f64 = 1.0e3;
+/// Bound on |p|, |q|, |r| (rad/s).
+pub const MAX_RATE: f64 = 1.0e3;
+/// Bound on |x|, |y|, |z| (m) and on the unwrapped |φ|, |ψ| (rad, thousands of turns).
+pub const MAX_POSITION: f64 = 1.0e7;
+
+const ETA_NAMES: [&str; 6] = ["eta[1] (x)", "eta[2] (y)", "eta[3] (z)", "eta[4] (phi)", "eta[5] (theta)", "eta[6] (psi)"];
+const NU_NAMES: [&str; 6] = ["nu[1] (u)", "nu[2] (v)", "nu[3] (w)", "nu[4] (p)", "nu[5] (q)", "nu[6] (r)"];
 
 pub struct RapierPlant {
     config: PlantConfig,
@@ -156,7 +169,7 @@ impl RapierPlant {
             return Err(PlantError::OutOfRange {
                 what: "dt",
                 value: dt,
-                expected: "> 0 and at most 1e7 sub-steps",
+                expected: "> 0 and at most 1e5 sub-steps",
             });
         }
         let n = (n as usize).max(1);
@@ -166,8 +179,25 @@ impl RapierPlant {
         for k in 0..n {
             self.substep(h);
             self.time = t0 + (k + 1) as f64 * h;
+            self.check_state()?;
         }
         self.time = t0 + dt;
+        Ok(())
+    }
+
+    /// The state after a sub-step: finite and within [`MAX_POSITION`], [`MAX_SPEED`],
+    /// [`MAX_RATE`]; else the error names the first variable outside and the time.
+    fn check_state(&self) -> Result<(), PlantError> {
+        let bounds = [MAX_POSITION, MAX_POSITION, MAX_POSITION, MAX_POSITION, MAX_POSITION, MAX_POSITION];
+        let limits = [MAX_SPEED, MAX_SPEED, MAX_SPEED, MAX_RATE, MAX_RATE, MAX_RATE];
+        for (values, bounds, names) in [(&self.eta, bounds, ETA_NAMES), (&self.nu, limits, NU_NAMES)] {
+            for i in 0..6 {
+                let x = values[i];
+                if !(x.abs() <= bounds[i]) {
+                    return Err(PlantError::Diverged { what: names[i], value: x, bound: bounds[i], time: self.time });
+                }
+            }
+        }
         Ok(())
     }
 
