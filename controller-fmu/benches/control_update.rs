@@ -8,7 +8,7 @@
 //! the law is skipped.
 
 use controller_fmu::controller::{Inputs, ReferenceSource};
-use controller_fmu::law::{default_theta_hat_start, Gains};
+use controller_fmu::law::{default_theta_hat_start, Gains, LawKind};
 use controller_fmu::{evaluate, Controller, ScenarioPath};
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use vehicle::{Mat6, Odin, Vec6};
@@ -60,6 +60,23 @@ fn bench(c: &mut Criterion) {
             let forces = black_box(ctrl.outputs(black_box(T), black_box(&inputs))).allocation.forces;
             ctrl.advance(T, 0.01, &inputs).expect("a 0.01 s step");
             black_box((forces, ctrl.theta_hat))
+        })
+    });
+    group.finish();
+
+    // Law 1 (the robust region law) on the same state, beside the paper's law in this process.
+    let mut robust = Controller::new(Gains { law: LawKind::Robust, ..Gains::default() }, default_theta_hat_start(), ReferenceSource::Inputs, Odin::default().config);
+    let mut group = c.benchmark_group("control_update_law1");
+    group.bench_function("outputs (law 1 + allocation)", |b| {
+        b.iter(|| black_box(robust.outputs(black_box(T), black_box(&inputs))).allocation.forces)
+    });
+    let (theta0, w0) = (robust.theta_hat, robust.w_hat);
+    group.bench_function("outputs + advance 0.01 s", |b| {
+        b.iter(|| {
+            (robust.theta_hat, robust.w_hat) = (theta0, w0);
+            let forces = black_box(robust.outputs(black_box(T), black_box(&inputs))).allocation.forces;
+            robust.advance(T, 0.01, &inputs).expect("a 0.01 s step");
+            black_box((forces, robust.theta_hat))
         })
     });
     group.finish();

@@ -68,6 +68,10 @@ pub struct Controller {
     /// `get` of the outputs reuses it instead of evaluating the law again. A cache only: never
     /// part of the FMU state (the same bits are recomputed when it is empty).
     theta_hat_dot_at: Option<(Inputs, Gains, Theta)>,
+    /// Law 1's last outputs and what they were computed from (time, inputs, gains, θ̂, ŵ): the
+    /// step that follows a `get` at the same point uses them once instead of evaluating again.
+    /// Taken by that step (a stateful allocator's memory changes when it commits). A cache only.
+    robust_at: Option<Box<(f64, Inputs, Gains, Theta, Vec3, Outputs)>>,
 }
 
 impl Controller {
@@ -80,6 +84,7 @@ impl Controller {
             allocator: AnyAllocator::Pseudoinverse(PseudoinverseAllocator::new(config)),
             f_max: F_MAX_DEFAULT,
             theta_hat_dot_at: None,
+            robust_at: None,
         }
     }
 
@@ -141,13 +146,29 @@ impl Controller {
             }
         }
         let frozen = !(allocation.wrench_error <= DELIVERY_TOLERANCE * law.tau.norm().max(1.0));
-        Outputs { law, allocation, robust: Some((terms, frozen)) }
+        let out = Outputs { law, allocation, robust: Some((terms, frozen)) };
+        self.robust_at = Some(Box::new((t, *inputs, self.gains, self.theta_hat, self.w_hat, out.clone())));
+        out
+    }
+
+    /// Law 1's outputs at t: the cached ones when computed at this very point (compared bit for
+    /// bit; a NaN never matches), else evaluated.
+    fn robust_outputs_once(&mut self, t: f64, inputs: &Inputs) -> Outputs {
+        match self.robust_at.take() {
+            Some(c) if c.0 == t && c.1 == *inputs && c.2 == self.gains && c.3 == self.theta_hat && c.4 == self.w_hat => c.5,
+            _ => {
+                self.allocator.set_health(&inputs.health);
+                let out = self.robust_outputs(t, inputs);
+                self.robust_at = None;
+                out
+            }
+        }
     }
 
     /// Law 1's step: θ̂ and ŵ integrated (RK4 stages for the built-in path), each sub-step
     /// projected into its box; nothing moves while the command at t does not deliver τ.
     fn advance_robust(&mut self, t: f64, n: usize, dt: f64, inputs: &Inputs) {
-        let out = self.outputs(t, inputs);
+        let out = self.robust_outputs_once(t, inputs);
         if self.allocator.is_stateful() {
             self.allocator.commit(&out.allocation);
         }
@@ -318,5 +339,64 @@ mod held_reference_tests {
         other_gains.advance(0.0, 0.01, &i).unwrap();
         assert_eq!(other_gains.theta_hat, expected);
         assert_ne!(other_gains.theta_hat, reference.theta_hat);
+    }
+}
+
+#[cfg(test)]
+mod law1_cache_tests {
+    use super::*;
+    use crate::law::default_theta_hat_start;
+    use vehicle::Odin;
+
+    fn controller(source: ReferenceSource) -> Controller {
+        Controller::new(Gains { law: LawKind::Robust, ..Gains::default() }, default_theta_hat_start(), source, Odin::default().config)
+    }
+
+    fn inputs(x: f64) -> Inputs {
+        let mut i = Inputs { eta: Vec6::new(1.9 + x, 0.2, -1.0, 0.02, -0.01, 0.3), nu: Vec6::new(0.1, -0.05, 0.02, 0.01, 0.0, -0.02), ..Inputs::default() };
+        i.reference.eta_d = Vec6::new(1.5, 0.0, -1.2, 0.0, 0.0, 0.0);
+        i.reference.eta_d_dot = Vec6::new(0.0, 0.09, 0.0, 0.0, 0.0, 0.0);
+        i
+    }
+
+    #[test]
+    fn a_step_after_a_get_gives_the_bits_of_a_step_alone_and_a_stale_cache_is_not_used() {
+        for source in [ReferenceSource::Inputs, ReferenceSource::Path(ScenarioPath::default())] {
+            let mut alone = controller(source);
+            alone.advance(1.0, 0.01, &inputs(0.0)).unwrap();
+            let mut after_get = controller(source);
+            after_get.outputs(1.0, &inputs(0.0));
+            after_get.advance(1.0, 0.01, &inputs(0.0)).unwrap();
+            assert_eq!((after_get.theta_hat, after_get.w_hat), (alone.theta_hat, alone.w_hat));
+            assert_ne!(alone.theta_hat, default_theta_hat_start(), "the step adapts");
+            // Outputs at other inputs, or at another time, then the step: recomputed, same bits.
+            let mut stale = controller(source);
+            stale.outputs(1.0, &inputs(0.4));
+            stale.advance(1.0, 0.01, &inputs(0.0)).unwrap();
+            assert_eq!((stale.theta_hat, stale.w_hat), (alone.theta_hat, alone.w_hat));
+            let mut other_time = controller(source);
+            other_time.outputs(0.5, &inputs(0.0));
+            other_time.advance(1.0, 0.01, &inputs(0.0)).unwrap();
+            assert_eq!((other_time.theta_hat, other_time.w_hat), (alone.theta_hat, alone.w_hat));
+        }
+    }
+
+    #[test]
+    fn commands_stay_within_f_max_and_adaptation_freezes_when_tau_is_not_delivered() {
+        // Far off the path and fast, with 5 N thrusters: the demand cannot be delivered.
+        let mut c = controller(ReferenceSource::Inputs).with_allocator(AllocatorKind::Pseudoinverse, 5.0).unwrap();
+        let far = Inputs { nu: Vec6::new(1.5, -1.0, 0.5, 0.1, 0.0, 0.2), ..inputs(3.0) };
+        let out = c.outputs(0.0, &far);
+        assert!(out.allocation.forces.amax() <= 5.0, "{}", out.allocation.forces.amax());
+        assert_eq!(out.allocation.status, AllocationStatus::Saturated);
+        assert!(out.robust.unwrap().1, "frozen");
+        let (theta, w) = (c.theta_hat, c.w_hat);
+        c.advance(0.0, 0.01, &far).unwrap();
+        assert_eq!((c.theta_hat, c.w_hat), (theta, w), "no adaptation while tau is not delivered");
+        // With 100 N thrusters the same state is delivered and the estimates move.
+        let mut free = controller(ReferenceSource::Inputs);
+        assert!(!free.outputs(0.0, &far).robust.unwrap().1);
+        free.advance(0.0, 0.01, &far).unwrap();
+        assert_ne!(free.theta_hat, theta);
     }
 }
