@@ -71,6 +71,8 @@ struct Ports {
     f_th: Vec<u32>,
     tau: Vec<u32>,
     theta_hat: Vec<u32>,
+    /// `disturbance_hat[1..3]`, empty for an FMU without it (read as zeros).
+    disturbance_hat: Vec<u32>,
     region_f: u32,
     inside: u32,
     kappa_r: u32,
@@ -94,6 +96,7 @@ impl Ports {
             f_th: md.array("F_th", 8, real)?,
             tau: md.array("tau", 6, real)?,
             theta_hat: md.array("theta_hat", 8, real)?,
+            disturbance_hat: md.array("disturbance_hat", 3, real).unwrap_or_default(),
             region_f: md.scalar("region_f", real)?,
             inside: md.scalar("inside_region", VariableType::Boolean)?,
             kappa_r: md.scalar("kappa_r", real)?,
@@ -117,6 +120,7 @@ struct Command {
     f_th: [f64; 8],
     tau: [f64; 6],
     theta_hat: [f64; 8],
+    disturbance_hat: [f64; 3],
     region_f: f64,
     inside: bool,
 }
@@ -138,10 +142,13 @@ impl Controller {
     }
 
     fn read(&mut self) -> Result<Command> {
-        let mut c = Command { f_th: [0.0; 8], tau: [0.0; 6], theta_hat: [0.0; 8], region_f: 0.0, inside: false };
+        let mut c = Command { f_th: [0.0; 8], tau: [0.0; 6], theta_hat: [0.0; 8], disturbance_hat: [0.0; 3], region_f: 0.0, inside: false };
         self.slave.get_real(&self.ports.f_th, &mut c.f_th)?;
         self.slave.get_real(&self.ports.tau, &mut c.tau)?;
         self.slave.get_real(&self.ports.theta_hat, &mut c.theta_hat)?;
+        if !self.ports.disturbance_hat.is_empty() {
+            self.slave.get_real(&self.ports.disturbance_hat, &mut c.disturbance_hat)?;
+        }
         let mut f = [0.0];
         self.slave.get_real(&[self.ports.region_f], &mut f)?;
         c.region_f = f[0];
@@ -162,6 +169,7 @@ fn sample(t: f64, plant: &RapierPlant, eta_d: [f64; 6], c: &Command, health: &Th
         inside: c.inside,
         theta_hat: c.theta_hat,
         health: (*health).into(),
+        disturbance_hat: c.disturbance_hat,
     }
 }
 

@@ -75,6 +75,7 @@ mod tests {
             inside,
             theta_hat: [0.0; 8],
             health: [1.0; 8],
+            disturbance_hat: [0.0; 3],
         }
     }
 

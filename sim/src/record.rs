@@ -17,6 +17,9 @@ pub struct Sample {
     pub inside: bool,
     pub theta_hat: [f64; 8],
     pub health: [f64; 8],
+    /// The controller's `disturbance_hat[1..3]` (law 1's estimate; 0 with law 0, and 0 for an FMU
+    /// without that output). Kept in memory for the campaign metrics, not written by [`write_csv`].
+    pub disturbance_hat: [f64; 3],
 }
 
 impl Sample {
