@@ -71,7 +71,7 @@ pub struct Controller {
     /// Law 1's last outputs and what they were computed from (time, inputs, gains, θ̂, ŵ): the
     /// step that follows a `get` at the same point uses them once instead of evaluating again.
     /// Taken by that step (a stateful allocator's memory changes when it commits). A cache only.
-    robust_at: Option<Box<(f64, Inputs, Gains, Theta, Vec3, Outputs)>>,
+    robust_at: Option<(f64, Inputs, Gains, Theta, Vec3, Outputs)>,
 }
 
 impl Controller {
@@ -147,7 +147,8 @@ impl Controller {
         }
         let frozen = !(allocation.wrench_error <= DELIVERY_TOLERANCE * law.tau.norm().max(1.0));
         let out = Outputs { law, allocation, robust: Some((terms, frozen)) };
-        self.robust_at = Some(Box::new((t, *inputs, self.gains, self.theta_hat, self.w_hat, out.clone())));
+        // Inline, not boxed: no heap allocation on the hot path.
+        self.robust_at = Some((t, *inputs, self.gains, self.theta_hat, self.w_hat, out.clone()));
         out
     }
 
