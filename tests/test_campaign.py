@@ -112,7 +112,8 @@ def compare_runners(built, tmp_path, text, n_runs):
                 continue
             worst = max(worst, abs(x - y) / max(1.0, abs(x)))
             assert math.isclose(x, y, rel_tol=1e-9, abs_tol=1e-9), (rid, m, x, y)
-        for col in ("faults", "fault_time", "kappa_r", "theta_hat_fraction", "f_max", "allocator", "lost_rank"):
+        for col in ("faults", "fault_time", "kappa_r", "theta_hat_fraction", "f_max", "allocator", "law", "start_offset",
+                    "lost_rank"):
             assert a[col] == b[col]
     # The faults change the runs: a comparison of identical rows would prove nothing.
     assert len({r["total_input_Ns"] for r in rust.values()}) == n_runs
@@ -129,6 +130,46 @@ def test_rust_and_dask_agree_on_every_fault_pair_with_both_controllers(built, tm
     rust = compare_runners(built, tmp_path, FAULT_PAIRS, 74)
     assert {r["kappa_r"] for r in rust.values()} == {"0.25", "0.001"}
     assert sum(r["lost_rank"] == "true" for r in rust.values()) == 2 * 12
+
+
+# Both laws x three start offsets x (no fault, 1+5 at 40 s), 65 s (the after-60 s metrics are
+# numbers), a 0.1 m/s current and 40 N thrusters with the box-constrained allocator: 12 runs.
+LAW_OFFSET = """duration = 65.0
+[faults]
+sets = ["none", "1+5"]
+times = [40.0]
+[parameters]
+law = [0, 1]
+start_offset = ["0", "3m", "yaw90"]
+current_speed = [0.1]
+current_direction_deg = [120.0]
+f_max = [40.0]
+allocator = [3]
+"""
+
+
+def test_rust_and_dask_agree_bit_for_bit_on_both_laws_and_start_offsets(built, tmp_path):
+    rust = compare_runners(built, tmp_path, LAW_OFFSET, 12)
+    dask = {r["id"]: r for r in rows(tmp_path / "dask" / "results.csv")}
+    assert {(r["law"], r["start_offset"]) for r in rust.values()} == {(l, o) for l in "01" for o in ("0", "3m", "yaw90")}
+    metrics = [k for k in next(iter(rust.values())) if k not in ("status", "wall_time_s")]
+    for rid, a in rust.items():
+        # The same text in every column: the same doubles (both print the shortest round trip).
+        assert [a[k] for k in metrics] == [dask[rid][k] for k in metrics], rid
+        assert not math.isnan(float(a["fraction_inside_after_60s"]))
+        law_1 = a["law"] == "1"
+        # Law 1's estimate of the current is read from the FMU in both runners; law 0 has none.
+        assert (float(a["max_abs_disturbance_hat_N"]) > 0) == law_1, (rid, a["max_abs_disturbance_hat_N"])
+        if a["start_offset"] == "3m":
+            assert float(a["first_inside_s"]) > 0, "3 m off: outside at t = 0"
+    # theta_hat is measured against law 1's default bounds, the FMU's theta_min / theta_max starts.
+    import json
+    from fmpy import read_model_description
+    start = {v.name: float(v.start) for v in read_model_description(str(FMU / "OdinRegionController.fmu")).modelVariables
+             if v.name.startswith(("theta_min[", "theta_max["))}
+    run = json.loads((tmp_path / "rust" / "plan.json").read_text())["runs"][0]
+    assert run["theta_min"] == [start[f"theta_min[{i}]"] for i in range(1, 9)]
+    assert run["theta_max"] == [start[f"theta_max[{i}]"] for i in range(1, 9)]
 
 
 RESUME = """# 37 runs of 30 s: long enough to be killed in the middle with one thread

@@ -69,6 +69,14 @@ pub struct ParameterAxes {
     /// weighted (eqs. 30-31), 2 l-infinity minimax (Remark 2), 3 box-constrained least squares.
     #[serde(default = "default_allocator")]
     pub allocator: Vec<Spanned<i64>>,
+    /// The controller FMU's `law`: 0 the paper's law (21)-(22), 1 the robust region law.
+    #[serde(default = "default_law")]
+    pub law: Vec<Spanned<i64>>,
+    /// Start pose relative to the scenario's η(0) = [1.5, 0, -1.2, 0, 0, 0]: "0", "3m" (3 m along
+    /// +x, radially outward from the path's centre), "yaw90" (ψ + 90°), or terms joined by '+'
+    /// ("3m+yaw90").
+    #[serde(default = "default_start_offset")]
+    pub start_offset: Vec<Spanned<String>>,
 }
 
 impl Default for ParameterAxes {
@@ -80,6 +88,8 @@ impl Default for ParameterAxes {
             current_direction_deg: default_zero(),
             f_max: default_f_max(),
             allocator: default_allocator(),
+            law: default_law(),
+            start_offset: default_start_offset(),
         }
     }
 }
@@ -102,9 +112,78 @@ fn default_f_max() -> Vec<Spanned<f64>> {
 fn default_allocator() -> Vec<Spanned<i64>> {
     vec![Spanned::new(0..0, 0)]
 }
+fn default_law() -> Vec<Spanned<i64>> {
+    vec![Spanned::new(0..0, 0)]
+}
+fn default_start_offset() -> Vec<Spanned<String>> {
+    vec![Spanned::new(0..0, "0".into())]
+}
 
 /// The allocators the controller FMU knows (its `allocator` parameter's range).
 pub const ALLOCATORS: std::ops::RangeInclusive<i64> = 0..=3;
+
+/// The control laws the controller FMU knows (its `law` parameter's range).
+pub const LAWS: std::ops::RangeInclusive<i64> = 0..=1;
+
+/// A start offset: `radial_m` along +x (radially outward at the path's start) and `yaw_deg` added
+/// to ψ, relative to the scenario's η(0).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StartOffset {
+    pub radial_m: f64,
+    pub yaw_deg: f64,
+}
+
+impl StartOffset {
+    /// The canonical text: "0", or the non-zero terms joined by '+' ("3m", "yaw90", "3m+yaw90").
+    pub fn canonical(&self) -> String {
+        let mut terms = Vec::new();
+        if self.radial_m != 0.0 {
+            terms.push(format!("{}m", self.radial_m));
+        }
+        if self.yaw_deg != 0.0 {
+            terms.push(format!("yaw{}", self.yaw_deg));
+        }
+        if terms.is_empty() {
+            "0".into()
+        } else {
+            terms.join("+")
+        }
+    }
+}
+
+/// "0", "<metres>m", "yaw<degrees>", or such terms joined by '+'; each kind at most once.
+pub fn parse_start_offset(s: &str) -> Result<StartOffset, String> {
+    let bad = |why: &str| format!("'{s}' is not a start offset ({why}; expected \"0\", \"3m\", \"yaw90\" or terms joined by '+' such as \"3m+yaw90\")");
+    let mut o = StartOffset { radial_m: 0.0, yaw_deg: 0.0 };
+    let (mut radial, mut yaw) = (false, false);
+    for part in s.split('+') {
+        let part = part.trim();
+        let (value, is_yaw) = if let Some(v) = part.strip_prefix("yaw") {
+            (v, true)
+        } else if let Some(v) = part.strip_suffix('m') {
+            (v, false)
+        } else if part.parse::<f64>() == Ok(0.0) {
+            continue;
+        } else {
+            return Err(bad(&format!("'{part}' has no unit: metres end in 'm', yaw starts with 'yaw'")));
+        };
+        let x: f64 = value.trim().parse().map_err(|_| bad(&format!("'{part}' is not a number")))?;
+        if !x.is_finite() {
+            return Err(bad(&format!("'{part}' is not finite")));
+        }
+        let seen = if is_yaw { &mut yaw } else { &mut radial };
+        if *seen {
+            return Err(bad(&format!("'{part}' repeats a term")));
+        }
+        *seen = true;
+        if is_yaw {
+            o.yaw_deg = x;
+        } else {
+            o.radial_m = x;
+        }
+    }
+    Ok(o)
+}
 
 /// A fault set as thruster numbers (1-based, ascending).
 pub type FaultSet = Vec<usize>;
@@ -124,6 +203,8 @@ pub struct Campaign {
     pub current_direction_deg: Vec<f64>,
     pub f_max: Vec<f64>,
     pub allocator: Vec<i32>,
+    pub law: Vec<i32>,
+    pub start_offset: Vec<StartOffset>,
     pub metrics: Vec<String>,
 }
 
@@ -285,6 +366,27 @@ impl Checker<'_> {
             f_max,
             allocator,
             metrics,
+        if p.law.is_empty() {
+            return self.err("parameters.law", 0..0, "needs at least one value".into());
+        }
+        let mut law = Vec::new();
+        for l in &p.law {
+            let v = *l.get_ref();
+            if !LAWS.contains(&v) {
+                return self.err("parameters.law", l.span(), format!("{v} is not a control law (0 the paper's law, 1 the robust region law)"));
+            }
+            law.push(v as i32);
+        }
+        if p.start_offset.is_empty() {
+            return self.err("parameters.start_offset", 0..0, "needs at least one value (\"0\" starts at the scenario's start)".into());
+        }
+        let mut start_offset = Vec::new();
+        for o in &p.start_offset {
+            match parse_start_offset(o.get_ref()) {
+                Ok(v) => start_offset.push(v),
+                Err(m) => return self.err("parameters.start_offset", o.span(), m),
+            }
+        }
         })
     }
 }
@@ -300,6 +402,21 @@ pub fn expand_sets(s: &str) -> Result<Vec<FaultSet>, String> {
                 out.push(cur.clone());
                 return;
             }
+        let fault_runs = fault_sets.iter().map(|s| if s.is_empty() { 1 } else { fault_times.len() }).sum::<usize>();
+        let axes = [
+            ("faults.sets", fault_runs),
+            ("parameters.kappa_r", kappa_r.len()),
+            ("parameters.theta_hat_fraction", theta_hat_fraction.len()),
+            ("parameters.current_speed", current_speed.len()),
+            ("parameters.current_direction_deg", current_direction_deg.len()),
+            ("parameters.f_max", f_max.len()),
+            ("parameters.allocator", allocator.len()),
+            ("parameters.law", law.len()),
+            ("parameters.start_offset", start_offset.len()),
+        ];
+        if let Err((key, message)) = plan_size(&axes) {
+            return self.err(key, 0..0, message);
+        }
             for i in start..=n {
                 cur.push(i);
                 rec(i + 1, n, k, cur, out);
@@ -317,6 +434,8 @@ pub fn expand_sets(s: &str) -> Result<Vec<FaultSet>, String> {
         explicit => {
             let mut set = Vec::new();
             for part in explicit.split('+') {
+            law,
+            start_offset,
                 let t: usize = part.trim().parse().map_err(|_| {
                     format!("'{s}' is not a fault set (none, singles, doubles, triples, or thrusters such as \"1+5\")")
                 })?;
@@ -387,3 +506,37 @@ mod tests {
         assert_eq!(e.key, "faults.times");
     }
 }
+
+    const AXES: &str = "duration = 30\n[faults]\nsets = [\"none\"]\n[parameters]\n";
+
+    #[test]
+    fn law_and_start_offset_are_read_and_default_to_the_old_runs() {
+        let c = parse(GOOD, "t").unwrap();
+        assert_eq!(c.law, vec![0]);
+        assert_eq!(c.start_offset, vec![StartOffset { radial_m: 0.0, yaw_deg: 0.0 }]);
+        let c = parse(&format!("{AXES}law = [0, 1]\nstart_offset = [\"0\", \"3m\", \"10 m\", \"yaw90\", \"3m + yaw-45\"]\n"), "t").unwrap();
+        assert_eq!(c.law, vec![0, 1]);
+        let texts: Vec<String> = c.start_offset.iter().map(|o| o.canonical()).collect();
+        assert_eq!(texts, ["0", "3m", "10m", "yaw90", "3m+yaw-45"]);
+        assert_eq!(c.start_offset[2], StartOffset { radial_m: 10.0, yaw_deg: 0.0 });
+        assert_eq!(c.start_offset[4], StartOffset { radial_m: 3.0, yaw_deg: -45.0 });
+    }
+
+    #[test]
+    fn bad_law_and_start_offset_are_named_with_line_and_key() {
+        let e = parse(&format!("{AXES}law = [0,\n  2]\n"), "t.toml").unwrap_err();
+        assert_eq!((e.line, e.key.as_str()), (Some(6), "parameters.law"), "{e}");
+        assert!(e.to_string().starts_with("t.toml:6: key `parameters.law`: 2 is not a control law"), "{e}");
+        let e = parse(&format!("{AXES}law = []\n"), "t").unwrap_err();
+        assert_eq!(e.key, "parameters.law", "{e}");
+        for (bad, why) in [("3", "no unit"), ("3km", "not a number"), ("yawx", "not a number"), ("3m+4m", "repeats"), ("", "no unit"), ("infm", "not finite")] {
+            let e = parse(&format!("{AXES}start_offset = [\"0\",\n\n  \"{bad}\"]\n"), "t.toml").unwrap_err();
+            assert_eq!((e.line, e.key.as_str()), (Some(7), "parameters.start_offset"), "{bad}: {e}");
+            assert!(e.message.contains(why) && e.message.contains(&format!("'{bad}'")), "{bad}: {e}");
+        }
+        let e = parse(&format!("{AXES}start_offset = []\n"), "t").unwrap_err();
+        assert_eq!(e.key, "parameters.start_offset", "{e}");
+        // A misspelt key is refused by serde with its line.
+        let e = parse(&format!("{AXES}\nstart_ofset = [\"3m\"]\n"), "t").unwrap_err();
+        assert_eq!((e.line, e.key.as_str()), (Some(6), "start_ofset"), "{e}");
+    }

@@ -25,6 +25,16 @@ pub struct Run {
     pub f_max: f64,
     /// The controller's `allocator` (0..=3).
     pub allocator: i32,
+    /// The controller's `law` (0 the paper's law, 1 the robust region law).
+    pub law: i32,
+    /// The start offset as canonical text ("0", "3m", "yaw90", "3m+yaw90"; file.rs).
+    pub start_offset: String,
+    /// The plant's η(0): the scenario's start with the offset added (computed here once).
+    pub eta0: [f64; 6],
+    /// Law 1's default projection bounds of θ̂ (the controller FMU's `theta_min`, `theta_max`
+    /// defaults: 0.5 θ and 1.5 θ), against which both laws' θ̂ are measured (metrics.rs).
+    pub theta_min: [f64; 8],
+    pub theta_max: [f64; 8],
     pub duration: f64,
     pub step: f64,
     /// The healthy thrusters left after the faults no longer span the 6 DOF.
@@ -76,7 +86,7 @@ impl Run {
             None => "none".to_string(),
             Some(t) => self.fault_set.iter().map(|n| format!("{n}@{t}")).collect::<Vec<_>>().join("+"),
         };
-        format!(
+        let mut text = format!(
             "faults={faults};kappa_r={};theta={};current={}@{};f_max={};allocator={};T={};h={}",
             self.kappa_r,
             self.theta_hat_fraction,
@@ -86,12 +96,42 @@ impl Run {
             self.allocator,
             self.duration,
             self.step
-        )
+        );
+        // The axes added later appear only when they differ from the old behaviour, so that
+        // every earlier campaign keeps its run ids.
+        if self.law != 0 {
+            text.push_str(&format!(";law={}", self.law));
+        }
+        if self.start_offset != "0" {
+            text.push_str(&format!(";start={}", self.start_offset));
+        }
+        text
     }
+}
+
+/// Law 1's default projection bounds [0.5 θ, 1.5 θ] (controller-fmu's `RobustGains::default`).
+pub fn theta_bounds() -> ([f64; 8], [f64; 8]) {
+    let theta = vehicle::OdinParams::paper().theta();
+    let (mut lo, mut hi) = ([0.0; 8], [0.0; 8]);
+    for i in 0..8 {
+        lo[i] = theta[i] * 0.5;
+        hi[i] = theta[i] * 1.5;
+    }
+    (lo, hi)
+}
+
+/// The plant's η(0) for a start offset: the scenario's start, `radial_m` added to x (radially
+/// outward: the path starts at (1.5, 0) on a circle about the origin) and `yaw_deg` to ψ.
+pub fn start_pose(o: &crate::file::StartOffset) -> [f64; 6] {
+    let mut eta0: [f64; 6] = plant_rapier::PlantConfig::default().eta0.into();
+    eta0[0] += o.radial_m;
+    eta0[5] += o.yaw_deg.to_radians();
+    eta0
 }
 
 pub fn expand(c: &Campaign) -> Plan {
     let theta = vehicle::OdinParams::paper().theta();
+    let (theta_min, theta_max) = theta_bounds();
     let mut faults: Vec<(FaultSet, Option<f64>)> = Vec::new();
     for set in &c.fault_sets {
         if set.is_empty() {
@@ -115,27 +155,34 @@ pub fn expand(c: &Campaign) -> Plan {
                             for (s, t) in start.iter_mut().zip(theta.iter()) {
                                 *s = t * th;
                             }
-                            let mut run = Run {
-                                id: String::new(),
-                                label: String::new(),
-                                fault_set: set.clone(),
-                                fault_time: *time,
-                                kappa_r: k,
-                                theta_hat_fraction: th,
-                                theta_hat_start: start,
-                                current_speed: speed,
-                                current_direction_deg: dir,
-                                current_ned: [speed * a.cos(), speed * a.sin(), 0.0],
-                                f_max,
-                                allocator,
-                                duration: c.duration,
-                                step: c.step,
-                                lost_rank: lost_rank(set),
-                            };
-                            run.label = run.canonical();
-                            run.id = format!("{:016x}", fnv1a(&run.label));
-                            if seen.insert(run.id.clone()) {
-                                runs.push(run);
+                            for (&law, offset) in c.law.iter().flat_map(|l| c.start_offset.iter().map(move |o| (l, o))) {
+                                let mut run = Run {
+                                    id: String::new(),
+                                    label: String::new(),
+                                    fault_set: set.clone(),
+                                    fault_time: *time,
+                                    kappa_r: k,
+                                    theta_hat_fraction: th,
+                                    theta_hat_start: start,
+                                    current_speed: speed,
+                                    current_direction_deg: dir,
+                                    current_ned: [speed * a.cos(), speed * a.sin(), 0.0],
+                                    f_max,
+                                    allocator,
+                                    law,
+                                    start_offset: offset.canonical(),
+                                    eta0: start_pose(offset),
+                                    theta_min,
+                                    theta_max,
+                                    duration: c.duration,
+                                    step: c.step,
+                                    lost_rank: lost_rank(set),
+                                };
+                                run.label = run.canonical();
+                                run.id = format!("{:016x}", fnv1a(&run.label));
+                                if seen.insert(run.id.clone()) {
+                                    runs.push(run);
+                                }
                             }
                         }
                     }
@@ -168,6 +215,7 @@ impl Run {
         let plant = plant_rapier::PlantConfig {
             f_max: self.f_max,
             current_ned: self.current_ned.into(),
+            eta0: self.eta0.into(),
             ..plant_rapier::PlantConfig::default()
         };
         let faults = match self.fault_time {
@@ -189,6 +237,7 @@ impl Run {
             allocator: self.allocator,
             // The allocators are told the plant's true limit.
             controller_f_max: Some(self.f_max),
+            law: self.law,
         }
     }
 }
@@ -220,6 +269,31 @@ mod tests {
         assert_eq!((spec.allocator, spec.controller_f_max, spec.plant.f_max), (2, Some(5.0), 5.0));
         let ids: HashSet<_> = p.runs.iter().map(|r| r.id.clone()).collect();
         assert_eq!(ids.len(), 4, "the allocator is part of the id");
+    }
+
+    #[test]
+    fn law_and_start_offset_reach_the_run_spec_and_old_ids_stay() {
+        let old = plan("duration = 10\n[faults]\nsets = [\"none\"]\n");
+        // The id of the default run is the one earlier versions gave it (no law, no offset in
+        // its text), so that existing results folders keep their ids.
+        assert_eq!(old.runs[0].label, "faults=none;kappa_r=0.25;theta=0.85;current=0@0;f_max=100;allocator=0;T=10;h=0.01");
+        let p = plan("duration = 10\n[faults]\nsets = [\"none\"]\n[parameters]\nlaw = [0, 1]\nstart_offset = [\"0\", \"3m\", \"yaw90\", \"3.0m\"]\n");
+        // "3.0m" is "3m": 2 laws x 3 offsets.
+        assert_eq!(p.runs.len(), 6);
+        assert_eq!(p.runs[0].id, old.runs[0].id);
+        let r = p.runs.iter().find(|r| r.law == 1 && r.start_offset == "3m").unwrap();
+        assert!(r.label.ends_with(";law=1;start=3m"), "{}", r.label);
+        let spec = r.spec();
+        assert_eq!(spec.law, 1);
+        assert_eq!(spec.plant.eta0.as_slice(), &[4.5, 0.0, -1.2, 0.0, 0.0, 0.0]);
+        let y = p.runs.iter().find(|r| r.law == 0 && r.start_offset == "yaw90").unwrap();
+        assert_eq!(y.eta0, [1.5, 0.0, -1.2, 0.0, 0.0, std::f64::consts::FRAC_PI_2]);
+        assert_eq!(y.spec().law, 0);
+        let ids: HashSet<_> = p.runs.iter().map(|r| r.id.clone()).collect();
+        assert_eq!(ids.len(), 6);
+        // θ̂ is measured against [0.5 θ, 1.5 θ].
+        let theta = vehicle::OdinParams::paper().theta();
+        assert_eq!((r.theta_min[0], r.theta_max[7]), (0.5 * theta[0], 1.5 * theta[7]));
     }
 
     #[test]

@@ -13,7 +13,7 @@ pub const PLAN: &str = "plan.json";
 
 /// The columns: what the run was, then the chosen metrics, then how it went.
 pub fn header(plan: &Plan) -> Vec<String> {
-    let mut h: Vec<String> = ["id", "faults", "fault_time", "kappa_r", "theta_hat_fraction", "current_speed", "current_direction_deg", "f_max", "allocator", "lost_rank"]
+    let mut h: Vec<String> = ["id", "faults", "fault_time", "kappa_r", "theta_hat_fraction", "current_speed", "current_direction_deg", "f_max", "allocator", "law", "start_offset", "lost_rank"]
         .iter()
         .map(|s| s.to_string())
         .collect();
@@ -36,6 +36,8 @@ pub fn row(run: &Run, metrics: Result<&[f64], &str>, n_metrics: usize, wall: f64
         run.current_direction_deg.to_string(),
         run.f_max.to_string(),
         run.allocator.to_string(),
+        run.law.to_string(),
+        run.start_offset.clone(),
         run.lost_rank.to_string(),
     ];
     match metrics {

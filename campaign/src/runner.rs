@@ -60,7 +60,7 @@ pub fn execute(plan: &Plan, o: &Options) -> Result<Outcome> {
                 let wall = t0.elapsed().as_secs_f64();
                 let (row, ok) = match result {
                     Ok(r) => {
-                        let all = compute(&r.samples, run.step, run.fault_time);
+                        let all = compute(&r.samples, run.step, run.fault_time, &run.theta_min, &run.theta_max);
                         let values: Vec<f64> = pick.iter().map(|&i| all[i]).collect();
                         (results::row(run, Ok(&values), pick.len(), wall), true)
                     }

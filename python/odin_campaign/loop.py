@@ -1,10 +1,12 @@
 """One campaign run through the two FMUs with fmpy's low-level API, call for call as
 `sim::master::run` with `Coupling::Sequential` and `ReferenceMode::Inputs`:
 
-  init:  controller setupExperiment, enterInitializationMode, kappa_r, theta_hat_start,
-         reference = 0, eta/nu/health/eta_d at t = 0, exitInitializationMode
+  init:  plant F_max, current, eta_start (the run's eta0);
+         controller setupExperiment, enterInitializationMode, kappa_r, theta_hat_start,
+         reference = 0, allocator, F_max, law (when not 0), eta/nu/health/eta_d at t = 0,
+         exitInitializationMode
   step k (t = k*h): health(t) -> controller eta, nu, health, eta_d*(t) -> read F_th, region_f,
-         inside -> record -> plant health, F_th -> plant doStep(t, h) -> controller doStep(t, h)
+         theta_hat, disturbance_hat, inside -> record -> plant health, F_th -> plant doStep(t, h) -> controller doStep(t, h)
 
 The plant FMU holds the same rapier plant the Rust master steps directly (docs/plant.md)."""
 import math
@@ -73,7 +75,11 @@ def simulate(run, plant_path, controller_path):
     p_in = plant.refs(names("thruster_health", 8), names("F_th", 8))
     c_state = ctrl.refs(names("eta", 6), names("nu", 6), names("thruster_health", 8))
     c_ref = ctrl.refs(names("eta_d", 6), names("eta_d_dot", 6), names("eta_d_ddot", 6))
-    c_out = ctrl.refs(names("F_th", 8), ["region_f"])
+    # One getReal: F_th, region_f, theta_hat, then disturbance_hat where the FMU has it (as the
+    # Rust master reads it: zeros otherwise).
+    d_names = names("disturbance_hat", 3)
+    has_d = all(n in ctrl.vr for n in d_names)
+    c_out = ctrl.refs(names("F_th", 8), ["region_f"], names("theta_hat", 8), d_names if has_d else [])
     c_inside = [ctrl.vr["inside_region"]]
     step, duration = run["step"], run["duration"]
     steps = round(duration / step)
@@ -86,6 +92,7 @@ def simulate(run, plant_path, controller_path):
             ps.enterInitializationMode()
             ps.setReal([plant.vr["F_max"]], [run["f_max"]])
             ps.setReal(plant.refs(names("current", 3)), list(run["current_ned"]))
+            ps.setReal(plant.refs(names("eta_start", 6)), list(run["eta0"]))
             ps.exitInitializationMode()
 
             def set_controller(t, health):
@@ -102,10 +109,12 @@ def simulate(run, plant_path, controller_path):
             cs.setInteger([ctrl.vr["reference"]], [0])
             cs.setInteger([ctrl.vr["allocator"]], [run["allocator"]])
             cs.setReal([ctrl.vr["F_max"]], [run["f_max"]])
+            if run["law"] != 0:
+                cs.setInteger([ctrl.vr["law"]], [run["law"]])
             set_controller(0.0, health_at(run, 0.0))
             cs.exitInitializationMode()
 
-            acc = Accumulator(step, run["fault_time"])
+            acc = Accumulator(step, run["fault_time"], run["theta_min"], run["theta_max"])
             for k in range(steps + 1):
                 t = k * step
                 health = health_at(run, t)
@@ -113,7 +122,8 @@ def simulate(run, plant_path, controller_path):
                 out = cs.getReal(c_out)
                 inside = bool(cs.getBoolean(c_inside)[0])
                 f_th = list(out[:8])
-                acc.add(t, eta, eta_d, f_th, out[8], inside)
+                d_hat = list(out[17:20]) if has_d else [0.0, 0.0, 0.0]
+                acc.add(t, eta, eta_d, f_th, out[8], inside, out[9:17], d_hat)
                 if k == steps:
                     break
                 ps.setReal(p_in, health + f_th)

@@ -4,13 +4,22 @@ import math
 
 METRICS = ("total_input_Ns", "total_input_horizontal_Ns", "total_input_vertical_Ns", "max_region_f",
            "max_error_m", "rms_error_m", "final_error_m", "fraction_outside", "max_abs_force_N",
-           "max_region_f_after_fault", "fraction_outside_after_fault")
+           "max_region_f_after_fault", "fraction_outside_after_fault", "fraction_inside_after_60s",
+           "first_inside_s", "theta_hat_rel_min", "theta_hat_rel_max", "max_abs_disturbance_hat_N")
+
+SETTLED_AFTER_S = 60.0
 
 
 class Accumulator:
-    def __init__(self, step, fault_time=None):
+    def __init__(self, step, fault_time=None, theta_min=(0.0,) * 8, theta_max=(1.0,) * 8):
         self.step = step
         self.fault_time = fault_time
+        self.theta_min = list(theta_min)
+        self.width = [hi - lo for lo, hi in zip(theta_min, theta_max)]
+        self.rel_min, self.rel_max = math.inf, -math.inf
+        self.d_hat = 0.0
+        self.first_inside = math.nan
+        self.inside_late = self.n_late = 0
         self.max_f_after = -math.inf
         self.outside_after = self.n_after = 0
         self.h = self.v = 0.0
@@ -19,7 +28,7 @@ class Accumulator:
         self.last_e = math.nan
         self.outside = self.n = 0
 
-    def add(self, t, eta, eta_d, f_th, region_f, inside):
+    def add(self, t, eta, eta_d, f_th, region_f, inside, theta_hat=(0.0,) * 8, d_hat=(0.0,) * 3):
         h = 0.0
         for i in (0, 1, 2, 3):
             h += f_th[i] * f_th[i]
@@ -45,6 +54,17 @@ class Accumulator:
             self.max_f_after = max(self.max_f_after, region_f)
             self.outside_after += not inside
             self.n_after += 1
+        if t >= SETTLED_AFTER_S:
+            self.inside_late += inside
+            self.n_late += 1
+        if inside and math.isnan(self.first_inside):
+            self.first_inside = t
+        for i in range(8):
+            r = (theta_hat[i] - self.theta_min[i]) / self.width[i]
+            self.rel_min = min(self.rel_min, r)
+            self.rel_max = max(self.rel_max, r)
+        for d in d_hat:
+            self.d_hat = max(self.d_hat, abs(d))
 
     def values(self):
         n = max(self.n, 1)
@@ -61,4 +81,9 @@ class Accumulator:
             "max_region_f_after_fault": math.nan if self.fault_time is None else self.max_f_after,
             "fraction_outside_after_fault":
                 math.nan if self.fault_time is None else self.outside_after / max(self.n_after, 1),
+            "fraction_inside_after_60s": self.inside_late / self.n_late if self.n_late else math.nan,
+            "first_inside_s": self.first_inside,
+            "theta_hat_rel_min": self.rel_min,
+            "theta_hat_rel_max": self.rel_max,
+            "max_abs_disturbance_hat_N": self.d_hat,
         }

@@ -8,7 +8,7 @@ import pathlib
 
 RESULTS, PLAN = "results.csv", "plan.json"
 DESCRIPTION = ("id", "faults", "fault_time", "kappa_r", "theta_hat_fraction", "current_speed",
-               "current_direction_deg", "f_max", "allocator", "lost_rank")
+               "current_direction_deg", "f_max", "allocator", "law", "start_offset", "lost_rank")
 
 
 def header(plan):
@@ -30,7 +30,7 @@ def row(run, metrics, values, wall, error=None):
     faults = "+".join(str(n) for n in run["fault_set"]) or "none"
     r = [run["id"], faults, "" if run["fault_time"] is None else _num(run["fault_time"]), _num(run["kappa_r"]),
          _num(run["theta_hat_fraction"]), _num(run["current_speed"]), _num(run["current_direction_deg"]),
-         _num(run["f_max"]), str(run["allocator"]), "true" if run["lost_rank"] else "false"]
+         _num(run["f_max"]), str(run["allocator"]), str(run["law"]), run["start_offset"], "true" if run["lost_rank"] else "false"]
     if error is None:
         r += [_metric(values[m]) for m in metrics] + ["ok"]
     else:

@@ -1,0 +1,80 @@
+//! A small subset of `campaigns/robustness.toml` through the real controller FMU (built by
+//! `cargo xtask fmu`) and the rapier plant, with the campaign's own plan and metrics: the
+//! properties issue 16 asks of law 1 with the box-constrained allocator (3).
+
+use campaign::{file, metrics, plan};
+use std::path::PathBuf;
+use std::sync::Arc;
+
+fn fmu() -> Arc<sim::fmi2::Fmu> {
+    let p = std::env::var_os("ODIN_CONTROLLER_FMU")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../target/fmu/OdinRegionController.fmu")));
+    assert!(p.exists(), "{} is missing: run `cargo xtask fmu` first", p.display());
+    Arc::new(sim::fmi2::Fmu::load(&p).unwrap())
+}
+
+fn metric(values: &[f64], name: &str) -> f64 {
+    values[metrics::METRICS.iter().position(|m| *m == name).unwrap()]
+}
+
+/// Runs every run of `text` and checks law 1's per-sample properties on each; returns the runs
+/// with their metrics.
+fn run_checked(text: &str) -> Vec<(plan::Run, Vec<f64>)> {
+    let fmu = fmu();
+    let p = plan::expand(&file::parse(text, "robustness-subset.toml").unwrap());
+    let mut out = Vec::new();
+    for run in &p.runs {
+        assert_eq!((run.law, run.allocator), (1, 3));
+        let r = sim::master::run(fmu.clone(), &run.spec(), |_, _| {}).unwrap();
+        let name = &run.label;
+        for s in &r.samples {
+            for (i, f) in s.f_th.iter().enumerate() {
+                assert!(f.abs() <= run.f_max, "{name}: F_th[{}] = {f} N above F_max = {} N at t = {}", i + 1, run.f_max, s.t);
+            }
+            for i in 0..8 {
+                let th = s.theta_hat[i];
+                assert!(
+                    (run.theta_min[i]..=run.theta_max[i]).contains(&th),
+                    "{name}: theta_hat[{}] = {th} outside [{}, {}] at t = {}",
+                    i + 1,
+                    run.theta_min[i],
+                    run.theta_max[i],
+                    s.t
+                );
+            }
+        }
+        let m = metrics::compute(&r.samples, run.step, run.fault_time, &run.theta_min, &run.theta_max).to_vec();
+        // The same properties through the campaign's metrics (what results.csv records).
+        assert!(metric(&m, "max_abs_force_N") <= run.f_max, "{name}: {m:?}");
+        assert!(metric(&m, "theta_hat_rel_min") >= 0.0 && metric(&m, "theta_hat_rel_max") <= 1.0, "{name}: {m:?}");
+        out.push((run.clone(), m));
+    }
+    out
+}
+
+#[test]
+fn law_1_holds_its_region_in_a_current_within_f_max_and_bounds() {
+    // 0.1 m/s from two directions, 40 N thrusters, with and without thrusters 1 and 5 failing.
+    let runs = run_checked(
+        "duration = 120.0\n[faults]\nsets = [\"none\", \"1+5\"]\ntimes = [70.0]\n[parameters]\nlaw = [1]\nallocator = [3]\nf_max = [40.0]\n\
+         current_speed = [0.1]\ncurrent_direction_deg = [0.0, 240.0]\n",
+    );
+    assert_eq!(runs.len(), 4);
+    for (run, m) in &runs {
+        let inside = metric(m, "fraction_inside_after_60s");
+        assert!(inside >= 0.99, "{}: inside {:.4} of the samples after 60 s", run.label, inside);
+        // The disturbance estimate is at work (a 0.1 m/s current drags a few newtons).
+        assert!(metric(m, "max_abs_disturbance_hat_N") > 0.5, "{}: {m:?}", run.label);
+    }
+}
+
+#[test]
+fn law_1_reaches_its_region_from_3_m_off_within_60_s() {
+    let runs = run_checked("duration = 70.0\n[faults]\nsets = [\"none\"]\n[parameters]\nlaw = [1]\nallocator = [3]\nf_max = [40.0]\nstart_offset = [\"3m\"]\n");
+    let (run, m) = &runs[0];
+    assert_eq!(run.eta0[0], 4.5);
+    let t = metric(m, "first_inside_s");
+    // Starting 3 m outside, it cannot be inside at once; it must arrive within 60 s.
+    assert!(t > 0.0 && t <= 60.0, "{}: first inside at {t} s", run.label);
+}
