@@ -240,13 +240,43 @@ pub fn parse(text: &str, name: &str) -> Result<Campaign, FileError> {
         let line = e.span().map(|s| line_of(text, s.start));
         // toml's message already quotes the line; keep its last line (the reason, with the key).
         let message = e.message().trim().to_string();
-        FileError { path: name.into(), line, key: key_in(&message).unwrap_or_else(|| "?".into()), message }
+        // serde names the key in "unknown field `x`" / "missing field `y`"; any other message
+        // quotes the value (`1.5`), so the key is read from the file at the error's position.
+        let named = if message.starts_with("unknown field") || message.starts_with("missing field") { key_in(&message) } else { None };
+        let key = named.or_else(|| e.span().and_then(|s| key_at(text, s.start))).unwrap_or_else(|| "?".into());
+        FileError { path: name.into(), line, key, message }
     })?;
     Checker { text, name }.check(raw)
 }
 
 fn line_of(text: &str, offset: usize) -> usize {
     text[..offset.min(text.len())].matches('\n').count() + 1
+}
+
+/// The dotted key (`parameters.allocator`) whose value is at `offset`: the last `key =` at or
+/// before it, inside the last `[table]` header before that.
+fn key_at(text: &str, offset: usize) -> Option<String> {
+    let before = &text[..offset.min(text.len())];
+    let mut key = None;
+    let mut table = None;
+    for line in before.lines().rev() {
+        let line = line.trim();
+        if key.is_none() {
+            if let Some((k, _)) = line.split_once('=') {
+                if !k.contains('"') && !k.trim().is_empty() && !k.trim_start().starts_with('#') {
+                    key = Some(k.trim().to_string());
+                }
+            }
+        } else if line.starts_with('[') && !line.starts_with("[[") {
+            table = Some(line.trim_matches(|c| c == '[' || c == ']').trim().to_string());
+            break;
+        }
+    }
+    let key = key?;
+    Some(match table {
+        Some(t) if !t.is_empty() => format!("{t}.{key}"),
+        _ => key,
+    })
 }
 
 /// The key serde names in its message (`unknown field `x``, `missing field `y``).
@@ -287,8 +317,11 @@ impl Checker<'_> {
         let positive = |x: f64| x > 0.0;
         let duration = self.reals("duration", std::slice::from_ref(&raw.duration), positive, "a positive time")?[0];
         let step = self.reals("step", std::slice::from_ref(&raw.step), positive, "a positive step")?[0];
-        if duration < step {
-            return self.err("duration", raw.duration.span(), format!("{duration} s is shorter than one step ({step} s)"));
+        // Shorter than a step, not a whole number of steps, or more samples than a run may keep
+        // in memory: refused here, before any run is planned (odin-sim says the same).
+        if let Err((key, message)) = sim::master::step_count(duration, step) {
+            let span = if key == "step" { raw.step.span() } else { raw.duration.span() };
+            return self.err(key, span, message);
         }
         let mut fault_sets = Vec::new();
         for s in &raw.faults.sets {

@@ -93,6 +93,9 @@ impl ScenarioFile {
         };
         plant.validate().context("plant parameters of the scenario")?;
         let faults = self.fault_list()?;
+        // The same checks and words as a campaign file's (sim::master::step_count).
+        crate::master::step_count(self.duration, self.step).map_err(|(key, m)| anyhow::anyhow!("key `{key}`: {m}"))?;
+        crate::master::check_fault_times(&faults, self.duration).map_err(|(key, m)| anyhow::anyhow!("key `{key}`: {m}"))?;
         let mut runs = Vec::new();
         for case in [Case::NoFault, Case::Fault] {
             for kind in [ControllerKind::Region, ControllerKind::Conventional] {

@@ -173,6 +173,43 @@ fn sample(t: f64, plant: &RapierPlant, eta_d: [f64; 6], c: &Command, health: &Th
     }
 }
 
+/// Most samples one run keeps in memory: a [`Sample`] is about 430 bytes, so 1e6 samples are
+/// about 0.4 GB (300 s at 0.3 ms). Checked before anything is allocated.
+pub const MAX_SAMPLES: usize = 1_000_000;
+
+/// The number of communication steps of a run of `duration` s at `step` s: the duration must be
+/// at least one step and a whole number of steps (within 1e-9 relative; a run ends exactly at
+/// `duration`), and the run at most [`MAX_SAMPLES`] samples. The error is `(key, message)`, the
+/// key being `duration` or `step`; odin-sim and the campaign files report it with the same words.
+pub fn step_count(duration: f64, step: f64) -> std::result::Result<usize, (&'static str, String)> {
+    if !(step.is_finite() && step > 0.0) {
+        return Err(("step", format!("{step} is not a positive step")));
+    }
+    if !(duration.is_finite() && duration > 0.0) {
+        return Err(("duration", format!("{duration} is not a positive time")));
+    }
+    if duration < step {
+        return Err(("duration", format!("{duration} s is shorter than one step ({step} s)")));
+    }
+    let ratio = duration / step;
+    if !(ratio < MAX_SAMPLES as f64) {
+        return Err(("duration", format!("{duration} s at {step} s is {ratio:.3e} samples, more than the {MAX_SAMPLES} a run may keep in memory (about 0.4 GB)")));
+    }
+    let n = ratio.round();
+    if (ratio - n).abs() > 1e-9 * n {
+        return Err(("duration", format!("{duration} s is not a whole number of steps of {step} s ({ratio} steps): the run would end at {} s", n * step)));
+    }
+    Ok(n as usize)
+}
+
+/// A fault after the end of the run never happens: refused, with the campaign file's message.
+pub fn check_fault_times(faults: &[Fault], duration: f64) -> std::result::Result<(), (&'static str, String)> {
+    match faults.iter().find(|f| f.time > duration) {
+        Some(f) => Err(("faults", format!("{} s is after the end of the run ({duration} s)", f.time))),
+        None => Ok(()),
+    }
+}
+
 /// Runs one case; `progress(k, n)` is called every few hundred steps.
 pub fn run(fmu: Arc<Fmu>, spec: &RunSpec, mut progress: impl FnMut(usize, usize)) -> Result<RunResult> {
     let started = Instant::now();
@@ -181,7 +218,9 @@ pub fn run(fmu: Arc<Fmu>, spec: &RunSpec, mut progress: impl FnMut(usize, usize)
     let slave = Slave::instantiate(fmu, &label)?;
     let mut ctrl = Controller { slave, ports, path: ScenarioPath::default(), reference: spec.reference };
     let mut plant = RapierPlant::new(spec.plant).context("plant configuration")?;
-    let steps = (spec.duration / spec.step).round() as usize;
+    // Before anything is allocated: a run that cannot be done is an error, not an abort.
+    let steps = step_count(spec.duration, spec.step).map_err(|(key, m)| anyhow::anyhow!("{key}: {m}"))?;
+    check_fault_times(&spec.faults, spec.duration).map_err(|(key, m)| anyhow::anyhow!("{key}: {m}"))?;
     let time = |k: usize| k as f64 * spec.step;
 
     ctrl.slave.setup_experiment(0.0, Some(spec.duration))?;
@@ -229,7 +268,8 @@ pub fn run(fmu: Arc<Fmu>, spec: &RunSpec, mut progress: impl FnMut(usize, usize)
         }
         plant.set_health(&health);
         plant.set_thrust_command(&Thrust::from(command.f_th));
-        plant.step(spec.step);
+        // A plant whose state left its physical bounds fails the run (it used to freeze and say OK).
+        plant.try_step(spec.step).with_context(|| format!("plant step from t = {t} s"))?;
         ctrl.slave.do_step(t, spec.step)?;
         if spec.coupling == Coupling::Jacobi {
             applied = ctrl.read()?;
