@@ -38,6 +38,8 @@ pub struct ScenarioFile {
     pub allocator: i32,
     /// The controller's thruster limit F_max (N) for allocators 1–3; unset keeps the FMU default.
     pub controller_f_max: Option<f64>,
+    /// The control law of every run: 0 the paper's (21)–(22), 1 the robust region law.
+    pub law: i32,
 }
 
 impl Default for ScenarioFile {
@@ -55,6 +57,7 @@ impl Default for ScenarioFile {
             l_d_scale: 1.0,
             allocator: 0,
             controller_f_max: None,
+            law: 0,
         }
     }
 }
@@ -78,6 +81,9 @@ impl ScenarioFile {
 
     /// The four runs with a chosen call order and reference source (to compare with engines).
     pub fn runs_with(&self, coupling: Coupling, reference: ReferenceMode) -> Result<Vec<RunSpec>> {
+        if !(0..=1).contains(&self.law) {
+            bail!("law must be 0 (the paper's law) or 1 (the robust region law), got {}", self.law);
+        }
         if !(self.l_d_scale > 0.0 && self.l_d_scale.is_finite()) {
             bail!("l_d_scale must be positive, got {}", self.l_d_scale);
         }
@@ -113,6 +119,7 @@ impl ScenarioFile {
                     theta_hat_fraction: None,
                     allocator: self.allocator,
                     controller_f_max: self.controller_f_max,
+                    law: self.law,
                 });
             }
         }
@@ -127,6 +134,9 @@ pub struct RunSummary {
     pub case: String,
     pub controller: String,
     pub kappa_r: f64,
+    /// Written only for law 1, so that the paper's summary.json stays as it was.
+    #[serde(skip_serializing_if = "is_paper_law")]
+    pub law: i32,
     pub faults: Vec<String>,
     pub total_input_horizontal_Ns: f64,
     pub total_input_vertical_Ns: f64,
@@ -144,6 +154,10 @@ pub struct RunSummary {
     pub csv: String,
 }
 
+fn is_paper_law(law: &i32) -> bool {
+    *law == 0
+}
+
 fn summarize(r: &RunResult, csv: &str) -> RunSummary {
     let t: TotalInput = total_input(&r.samples, r.spec.step);
     let tr: Tracking = tracking(&r.samples, 60.0);
@@ -151,6 +165,7 @@ fn summarize(r: &RunResult, csv: &str) -> RunSummary {
         case: r.spec.case.clone(),
         controller: r.spec.controller.clone(),
         kappa_r: r.spec.kappa_r,
+        law: r.spec.law,
         faults: r.spec.faults.iter().map(|f| f.to_string()).collect(),
         total_input_horizontal_Ns: t.horizontal_ns,
         total_input_vertical_Ns: t.vertical_ns,

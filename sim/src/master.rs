@@ -53,6 +53,8 @@ pub struct RunSpec {
     pub allocator: i32,
     /// The controller FMU's `F_max` (the allocators' thruster limit); None keeps its default.
     pub controller_f_max: Option<f64>,
+    /// The controller FMU's `law` (0 = the paper's law, 1 = the robust region law).
+    pub law: i32,
 }
 
 pub struct RunResult {
@@ -229,6 +231,10 @@ pub fn run(fmu: Arc<Fmu>, spec: &RunSpec, mut progress: impl FnMut(usize, usize)
     if spec.allocator != 0 {
         let vr = ctrl.slave.fmu().description.scalar("allocator", VariableType::Integer)?;
         ctrl.slave.set_integer(&[vr], &[spec.allocator])?;
+    }
+    if spec.law != 0 {
+        let vr = ctrl.slave.fmu().description.scalar("law", VariableType::Integer)?;
+        ctrl.slave.set_integer(&[vr], &[spec.law])?;
     }
     if let Some(f_max) = spec.controller_f_max {
         let vr = ctrl.slave.fmu().description.scalar("F_max", VariableType::Real)?;

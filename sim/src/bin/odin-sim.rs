@@ -35,7 +35,7 @@ enum Command {
 
 #[derive(Args, Clone)]
 struct RunArgs {
-    /// Scenario file (TOML; keys: duration, step, kappa_region, kappa_conventional, faults, eta0, f_max, thruster_time_constant, current).
+    /// Scenario file (TOML; keys: duration, step, kappa_region, kappa_conventional, faults, eta0, f_max, thruster_time_constant, current, l_d_scale, allocator, controller_f_max, law).
     #[arg(long)]
     scenario: Option<PathBuf>,
     /// Duration of each run (s).
@@ -59,6 +59,9 @@ struct RunArgs {
     /// The controller's thruster limit F_max (N) used by allocators 1-3 (the plant's is the scenario's f_max).
     #[arg(long)]
     controller_f_max: Option<f64>,
+    /// Control law of every run: 0 the paper's (21)-(22), 1 the robust region law (docs/controller.md).
+    #[arg(long)]
+    law: Option<i32>,
     /// Output folder.
     #[arg(long, default_value = "out")]
     out: PathBuf,
@@ -109,6 +112,9 @@ fn run(args: &RunArgs) -> Result<ExitCode> {
     }
     if let Some(f) = args.controller_f_max {
         scenario.controller_f_max = Some(f);
+    }
+    if let Some(l) = args.law {
+        scenario.law = l;
     }
     if let Some(k) = args.kappa_r {
         scenario.kappa_region = k;
