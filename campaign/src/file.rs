@@ -366,6 +366,27 @@ impl Checker<'_> {
             }
             allocator.push(v as i32);
         }
+        if p.law.is_empty() {
+            return self.err("parameters.law", 0..0, "needs at least one value".into());
+        }
+        let mut law = Vec::new();
+        for l in &p.law {
+            let v = *l.get_ref();
+            if !LAWS.contains(&v) {
+                return self.err("parameters.law", l.span(), format!("{v} is not a control law (0 the paper's law, 1 the robust region law)"));
+            }
+            law.push(v as i32);
+        }
+        if p.start_offset.is_empty() {
+            return self.err("parameters.start_offset", 0..0, "needs at least one value (\"0\" starts at the scenario's start)".into());
+        }
+        let mut start_offset = Vec::new();
+        for o in &p.start_offset {
+            match parse_start_offset(o.get_ref()) {
+                Ok(v) => start_offset.push(v),
+                Err(m) => return self.err("parameters.start_offset", o.span(), m),
+            }
+        }
         let metrics = match &raw.metrics {
             None => METRICS.iter().map(|m| m.to_string()).collect(),
             Some(list) => {
@@ -398,28 +419,9 @@ impl Checker<'_> {
             current_direction_deg,
             f_max,
             allocator,
+            law,
+            start_offset,
             metrics,
-        if p.law.is_empty() {
-            return self.err("parameters.law", 0..0, "needs at least one value".into());
-        }
-        let mut law = Vec::new();
-        for l in &p.law {
-            let v = *l.get_ref();
-            if !LAWS.contains(&v) {
-                return self.err("parameters.law", l.span(), format!("{v} is not a control law (0 the paper's law, 1 the robust region law)"));
-            }
-            law.push(v as i32);
-        }
-        if p.start_offset.is_empty() {
-            return self.err("parameters.start_offset", 0..0, "needs at least one value (\"0\" starts at the scenario's start)".into());
-        }
-        let mut start_offset = Vec::new();
-        for o in &p.start_offset {
-            match parse_start_offset(o.get_ref()) {
-                Ok(v) => start_offset.push(v),
-                Err(m) => return self.err("parameters.start_offset", o.span(), m),
-            }
-        }
         })
     }
 }
@@ -435,21 +437,6 @@ pub fn expand_sets(s: &str) -> Result<Vec<FaultSet>, String> {
                 out.push(cur.clone());
                 return;
             }
-        let fault_runs = fault_sets.iter().map(|s| if s.is_empty() { 1 } else { fault_times.len() }).sum::<usize>();
-        let axes = [
-            ("faults.sets", fault_runs),
-            ("parameters.kappa_r", kappa_r.len()),
-            ("parameters.theta_hat_fraction", theta_hat_fraction.len()),
-            ("parameters.current_speed", current_speed.len()),
-            ("parameters.current_direction_deg", current_direction_deg.len()),
-            ("parameters.f_max", f_max.len()),
-            ("parameters.allocator", allocator.len()),
-            ("parameters.law", law.len()),
-            ("parameters.start_offset", start_offset.len()),
-        ];
-        if let Err((key, message)) = plan_size(&axes) {
-            return self.err(key, 0..0, message);
-        }
             for i in start..=n {
                 cur.push(i);
                 rec(i + 1, n, k, cur, out);
@@ -467,8 +454,6 @@ pub fn expand_sets(s: &str) -> Result<Vec<FaultSet>, String> {
         explicit => {
             let mut set = Vec::new();
             for part in explicit.split('+') {
-            law,
-            start_offset,
                 let t: usize = part.trim().parse().map_err(|_| {
                     format!("'{s}' is not a fault set (none, singles, doubles, triples, or thrusters such as \"1+5\")")
                 })?;
@@ -538,7 +523,6 @@ mod tests {
         let e = parse("duration = 30\n[faults]\nsets = [\"2\"]\n", "t").unwrap_err();
         assert_eq!(e.key, "faults.times");
     }
-}
 
     const AXES: &str = "duration = 30\n[faults]\nsets = [\"none\"]\n[parameters]\n";
 
@@ -573,3 +557,4 @@ mod tests {
         let e = parse(&format!("{AXES}\nstart_ofset = [\"3m\"]\n"), "t").unwrap_err();
         assert_eq!((e.line, e.key.as_str()), (Some(6), "start_ofset"), "{e}");
     }
+}
