@@ -211,9 +211,21 @@ pub fn run_all(fmu_path: &Path, specs: &[RunSpec], progress: bool) -> Result<Vec
         .collect()
 }
 
-/// Writes `<case>_<controller>.csv` and summary.json; returns the summaries.
+/// Writes `<case>_<controller>.csv` and summary.json; returns the summaries. The folder is marked
+/// incomplete first (manifest.json `complete: false`, the old summary.json removed), every file is
+/// written under a temporary name and renamed into place, and the complete manifest (files and
+/// sizes) comes last: a folder is either consistent or visibly incomplete ([`crate::atomic`]).
 pub fn write_outputs(out: &Path, results: &[RunResult]) -> Result<Vec<RunSummary>> {
+    use crate::atomic::{self, Manifest};
     std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
+    atomic::remove_stale_temps(out);
+    Manifest::begin(out, "odin-sim")?;
+    let summary_path = out.join("summary.json");
+    match std::fs::remove_file(&summary_path) {
+        Ok(()) => {}
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => {}
+        Err(e) => return Err(e).with_context(|| format!("cannot remove the old {}", summary_path.display())),
+    }
     // A 300 s run is a 23 MB CSV: formatting them one after another was a third of the wall time.
     let summaries = results
         .par_iter()
@@ -224,7 +236,10 @@ pub fn write_outputs(out: &Path, results: &[RunResult]) -> Result<Vec<RunSummary
         })
         .collect::<Result<Vec<_>>>()?;
     let json = serde_json::to_string_pretty(&summaries)?;
-    std::fs::write(out.join("summary.json"), json + "\n")?;
+    atomic::write(&summary_path, (json + "\n").as_bytes())?;
+    let mut names: Vec<String> = summaries.iter().map(|s| s.csv.clone()).collect();
+    names.push("summary.json".into());
+    Manifest::finish(out, "odin-sim", &names)?;
     Ok(summaries)
 }
 

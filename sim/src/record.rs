@@ -42,9 +42,15 @@ fn header() -> Vec<String> {
     h
 }
 
-/// Writes the samples with the header the renderer and the docs expect (`t,eta_1,...`).
+/// Writes the samples with the header the renderer and the docs expect (`t,eta_1,...`), to a
+/// temporary name renamed into place ([`crate::atomic`]); an error names `path`.
 pub fn write_csv(path: &Path, samples: &[Sample]) -> Result<()> {
-    let mut w = csv::Writer::from_path(path)?;
+    crate::atomic::write_with(path, |out| write_samples(out, samples))
+}
+
+/// The CSV text of [`write_csv`] into any writer.
+pub fn write_samples(out: impl std::io::Write, samples: &[Sample]) -> Result<()> {
+    let mut w = csv::Writer::from_writer(out);
     w.write_record(header())?;
     let mut row: Vec<String> = Vec::with_capacity(63);
     for s in samples {

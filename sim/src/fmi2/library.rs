@@ -48,6 +48,25 @@ const ALL_FUNCTIONS: [&str; 34] = [
     "fmi2GetRealStatus", "fmi2GetIntegerStatus", "fmi2GetBooleanStatus", "fmi2GetStringStatus",
 ];
 
+/// The unpacked FMUs live in `$TMPDIR/odin-sim-fmu-PID-XXXXXX`, removed when the [`Fmu`] is
+/// dropped; a process killed with -9 cannot, so every load removes the folders of dead PIDs.
+pub const UNPACK_PREFIX: &str = "odin-sim-fmu-";
+
+/// Removes the `odin-sim-fmu-PID-*` folders in `tmp` whose process is no longer alive (folders
+/// of live processes, and any without a PID in the name, stay). Returns how many were removed.
+pub fn remove_stale_unpacked(tmp: &Path) -> usize {
+    let Ok(entries) = std::fs::read_dir(tmp) else { return 0 };
+    let mut n = 0;
+    for e in entries.flatten() {
+        let name = e.file_name().to_string_lossy().into_owned();
+        let Some(pid) = name.strip_prefix(UNPACK_PREFIX).and_then(|s| s.split_once('-')).and_then(|(p, _)| p.parse::<u32>().ok()) else { continue };
+        if !crate::atomic::pid_alive(pid) && e.file_type().is_ok_and(|t| t.is_dir()) && std::fs::remove_dir_all(e.path()).is_ok() {
+            n += 1;
+        }
+    }
+    n
+}
+
 /// A loaded FMU. Instances ([`super::Slave`]) borrow it through an `Arc`; the library and the
 /// unpacked folder live as long as the last instance.
 pub struct Fmu {
@@ -62,7 +81,9 @@ impl Fmu {
     pub fn load(path: &Path) -> Result<Self> {
         let file = std::fs::File::open(path).with_context(|| format!("cannot open FMU {}", path.display()))?;
         let mut archive = zip::ZipArchive::new(file).with_context(|| format!("{} is not a zip archive", path.display()))?;
-        let dir = tempfile::Builder::new().prefix("odin-sim-fmu-").tempdir()?;
+        remove_stale_unpacked(&std::env::temp_dir());
+        let prefix = format!("{UNPACK_PREFIX}{}-", std::process::id());
+        let dir = tempfile::Builder::new().prefix(&prefix).tempdir().with_context(|| format!("cannot create a folder {}* in {}", prefix, std::env::temp_dir().display()))?;
         archive.extract(dir.path()).with_context(|| format!("cannot unpack {}", path.display()))?;
         let xml = std::fs::read_to_string(dir.path().join("modelDescription.xml")).context("the FMU has no modelDescription.xml")?;
         let description = ModelDescription::parse(&xml)?;
