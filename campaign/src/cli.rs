@@ -1,4 +1,5 @@
-//! `odin-sim campaign FILE --out DIR [--resume] [--threads N]` (and `--plan` for the Dask runner).
+//! `odin-sim campaign FILE --out DIR [--resume [--skip-failed]] [--threads N]` (and `--plan` for the
+//! Dask runner). Exit status: 0 every run of the plan ok, 2 some run failed, 1 an error.
 
 use crate::{file, plan, runner};
 use anyhow::Result;
@@ -13,9 +14,12 @@ pub struct CampaignArgs {
     /// Output folder: results.csv (one row per run) and plan.json.
     #[arg(long, default_value = "out/campaign")]
     pub out: PathBuf,
-    /// Continue a campaign in --out: skip the runs already in results.csv.
+    /// Continue a campaign in --out: skip the runs finished in results.csv and run the failed ones again.
     #[arg(long)]
     pub resume: bool,
+    /// With --resume: keep the failed runs of results.csv as they are instead of running them again.
+    #[arg(long, requires = "resume")]
+    pub skip_failed: bool,
     /// Worker threads (default: one per core).
     #[arg(long)]
     pub threads: Option<usize>,
@@ -50,11 +54,17 @@ pub fn run(a: &CampaignArgs) -> Result<ExitCode> {
     if !a.fmu.exists() {
         anyhow::bail!("{} not found: build it with `cargo xtask fmu`", a.fmu.display());
     }
-    let o = runner::Options { fmu: &a.fmu, out: &a.out, resume: a.resume, threads: a.threads, progress: !a.quiet };
+    let o = runner::Options { fmu: &a.fmu, out: &a.out, resume: a.resume, retry_failed: !a.skip_failed, threads: a.threads, progress: !a.quiet };
     let r = runner::execute(&plan, &o)?;
     let rate = r.ran as f64 / r.wall_s;
+    let retried = if r.retried > 0 { format!(", {} of them failed before", r.retried) } else { String::new() };
+    let kept = if r.kept_failed > 0 { format!(" ({} failed, kept by --skip-failed)", r.kept_failed) } else { String::new() };
+    let verdict = match r.failed_total() {
+        0 => "every run ok".to_string(),
+        n => format!("{n} of {} runs failed: exit status 2", r.total),
+    };
     println!(
-        "{} runs: {} ran ({} failed), {} already done; {:.1} s, {rate:.2} runs/s; wrote {}",
+        "{} runs: {} ran ({} failed{retried}), {} already done{kept}; {:.1} s, {rate:.2} runs/s; wrote {}; {verdict}",
         r.total,
         r.ran,
         r.failed,
@@ -62,5 +72,5 @@ pub fn run(a: &CampaignArgs) -> Result<ExitCode> {
         r.wall_s,
         a.out.join(crate::results::RESULTS).display()
     );
-    Ok(if r.failed > 0 { ExitCode::from(2) } else { ExitCode::SUCCESS })
+    Ok(if r.failed_total() > 0 { ExitCode::from(2) } else { ExitCode::SUCCESS })
 }

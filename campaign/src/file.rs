@@ -125,6 +125,10 @@ pub const ALLOCATORS: std::ops::RangeInclusive<i64> = 0..=3;
 /// The control laws the controller FMU knows (its `law` parameter's range).
 pub const LAWS: std::ops::RangeInclusive<i64> = 0..=1;
 
+/// The most runs a campaign may have: the product of its axes' lengths is checked against it
+/// before anything is built (a plan of 1e6 runs is about 1 GB of JSON for the Dask runner).
+pub const MAX_RUNS: u64 = 1_000_000;
+
 /// A start offset: `radial_m` along +x (radially outward at the path's start) and `yaw_deg` added
 /// to ψ, relative to the scenario's η(0).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -402,6 +406,31 @@ impl Checker<'_> {
                 names
             }
         };
+        // The cross product's size, from the axes' lengths alone (checked multiplication), before
+        // a single run is built: a few long lists must not ask for gigabytes.
+        let fault_runs: u64 = fault_sets.iter().map(|s| if s.is_empty() { 1 } else { fault_times.len() as u64 }).sum();
+        let axes: [(&str, u64, Option<std::ops::Range<usize>>); 9] = [
+            ("faults.sets x faults.times", fault_runs, raw.faults.sets.first().map(|s| s.span())),
+            ("parameters.theta_hat_fraction", theta_hat_fraction.len() as u64, p.theta_hat_fraction.first().map(|s| s.span())),
+            ("parameters.kappa_r", kappa_r.len() as u64, p.kappa_r.first().map(|s| s.span())),
+            ("parameters.current_speed", current_speed.len() as u64, p.current_speed.first().map(|s| s.span())),
+            ("parameters.current_direction_deg", current_direction_deg.len() as u64, p.current_direction_deg.first().map(|s| s.span())),
+            ("parameters.f_max", f_max.len() as u64, p.f_max.first().map(|s| s.span())),
+            ("parameters.allocator", allocator.len() as u64, p.allocator.first().map(|s| s.span())),
+            ("parameters.law", law.len() as u64, p.law.first().map(|s| s.span())),
+            ("parameters.start_offset", start_offset.len() as u64, p.start_offset.first().map(|s| s.span())),
+        ];
+        let total = axes.iter().try_fold(1u64, |n, a| n.checked_mul(a.1));
+        if total.is_none_or(|n| n > MAX_RUNS) {
+            let (key, _, span) = axes.iter().max_by_key(|a| a.1).expect("axes");
+            let sizes = axes.iter().map(|a| format!("{} {}", a.0, a.1)).collect::<Vec<_>>().join(" x ");
+            let total = total.map_or("more than 2^64".to_string(), |n| n.to_string());
+            return self.err(
+                key,
+                span.clone().unwrap_or(0..0),
+                format!("the cross product is {total} runs ({sizes}), more than the {MAX_RUNS} a campaign may have: split it into several files"),
+            );
+        }
         let sample = match &raw.sample {
             Some(s) if *s.get_ref() == 0 => return self.err("sample", s.span(), "must be at least 1 (leave it out to run every combination)".into()),
             s => s.as_ref().map(|s| *s.get_ref()),
@@ -485,6 +514,40 @@ mod tests {
         assert_eq!(expand_sets("triples").unwrap().len(), 56);
         assert_eq!(c.fault_sets.last().unwrap(), &vec![1, 2, 5]);
         assert_eq!(c.step, 0.01);
+    }
+
+    /// `n` values 0.1, 0.2, ... for a list key.
+    fn list(n: usize) -> String {
+        (1..=n).map(|i| format!("{}.0", i)).collect::<Vec<_>>().join(", ")
+    }
+
+    #[test]
+    fn a_huge_cross_product_is_refused_before_it_is_built() {
+        // 37 fault sets x 5 lists of 10 (direction: 12) x 4 allocators: 1.8e7 runs, refused at once.
+        let text = format!(
+            "duration = 30\n[faults]\nsets = [\"none\", \"singles\", \"doubles\"]\ntimes = [1]\n[parameters]\ntheta_hat_fraction = [{l}]\nkappa_r = [{l}]\ncurrent_speed = [{l}]\ncurrent_direction_deg = [{d}]\nf_max = [{l}]\nallocator = [0, 1, 2, 3]\n",
+            l = list(10),
+            d = list(12)
+        );
+        let t0 = std::time::Instant::now();
+        let e = parse(&text, "t.toml").unwrap_err();
+        assert!(t0.elapsed().as_secs_f64() < 1.0);
+        assert_eq!((e.line, e.key.as_str()), (Some(3), "faults.sets x faults.times"), "{e}");
+        assert!(e.message.contains("17760000 runs"), "{e}");
+        assert!(e.message.contains("parameters.kappa_r 10") && e.message.contains("parameters.current_direction_deg 12"), "{e}");
+        assert!(e.message.contains(&MAX_RUNS.to_string()), "{e}");
+        // Lists long enough to overflow u64 are refused the same way.
+        let long = format!("duration = 30\n[faults]\nsets = [\"none\"]\n[parameters]\nkappa_r = [{l}]\ntheta_hat_fraction = [{l}]\nf_max = [{l}]\ncurrent_speed = [{l}]\ncurrent_direction_deg = [{l}]\n", l = list(9000));
+        let e = parse(&long, "t.toml").unwrap_err();
+        assert!(e.message.contains("more than 2^64 runs"), "{e}");
+        assert!(e.key.starts_with("parameters."), "{e}");
+    }
+
+    #[test]
+    fn a_cross_product_at_the_limit_is_accepted() {
+        // 1 x 1000 x 1000 = MAX_RUNS exactly.
+        let text = format!("duration = 30\n[faults]\nsets = [\"none\"]\n[parameters]\nkappa_r = [{l}]\nf_max = [{l}]\n", l = list(1000));
+        assert!(parse(&text, "t.toml").is_ok());
     }
 
     #[test]

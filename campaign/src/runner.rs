@@ -17,6 +17,8 @@ pub struct Options<'a> {
     pub fmu: &'a Path,
     pub out: &'a Path,
     pub resume: bool,
+    /// With `resume`: run the failed runs of results.csv again (else they are kept as they are).
+    pub retry_failed: bool,
     pub threads: Option<usize>,
     pub progress: bool,
 }
@@ -27,12 +29,26 @@ pub struct Outcome {
     pub skipped: usize,
     pub ran: usize,
     pub failed: usize,
+    /// Failed runs of an earlier process kept as they are (`retry_failed` false).
+    pub kept_failed: usize,
+    /// Failed runs of an earlier process run again (part of `ran`).
+    pub retried: usize,
     pub wall_s: f64,
+}
+
+impl Outcome {
+    /// Runs of the plan whose row in results.csv is a failure, after this process.
+    pub fn failed_total(&self) -> usize {
+        self.failed + self.kept_failed
+    }
 }
 
 pub fn execute(plan: &Plan, o: &Options) -> Result<Outcome> {
     let started = Instant::now();
-    let (writer, done) = results::open(o.out, plan, o.resume)?;
+    // The folder's lock first: a second process on it fails here and writes nothing.
+    let _lock = results::lock(o.out)?;
+    let (writer, resumed) = results::open(o.out, plan, o.resume, o.retry_failed)?;
+    let done = &resumed.done;
     let todo: Vec<_> = plan.runs.iter().filter(|r| !done.contains(&r.id)).collect();
     let skipped = plan.runs.len() - todo.len();
     let fmu = Arc::new(Fmu::load(o.fmu).with_context(|| format!("loading {}", o.fmu.display()))?);
@@ -74,5 +90,13 @@ pub fn execute(plan: &Plan, o: &Options) -> Result<Outcome> {
             .try_reduce(|| 0, |a, b| Ok(a + b))
     })?;
     bar.finish_and_clear();
-    Ok(Outcome { total: plan.runs.len(), skipped, ran: todo.len(), failed, wall_s: started.elapsed().as_secs_f64() })
+    Ok(Outcome {
+        total: plan.runs.len(),
+        skipped,
+        ran: todo.len(),
+        failed,
+        kept_failed: resumed.kept_failed,
+        retried: resumed.retried,
+        wall_s: started.elapsed().as_secs_f64(),
+    })
 }

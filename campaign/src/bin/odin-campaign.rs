@@ -1,4 +1,4 @@
-//! `odin-campaign FILE --out DIR [--resume] [--threads N]`; `odin-sim campaign` forwards here.
+//! `odin-campaign FILE --out DIR [--resume [--skip-failed]] [--threads N]`; `odin-sim campaign` forwards here.
 
 use clap::Parser;
 use std::process::ExitCode;
