@@ -67,7 +67,7 @@ fn variables() -> Vec<Variable> {
     }));
     debug_assert_eq!(vr, VR_CURRENT);
     let vr = t.reals("eta", Output, Continuous, (0..6).map(|i| {
-        el(None, Some(ETA_UNITS[i]), format!("pose, NED, ZYX Euler: {} (angles unwrapped, continuous)", ETA_NAMES[i]))
+        el(None, Some(ETA_UNITS[i]), format!("pose, NED, ZYX Euler: {} (angles continued without jumps: phi, psi unwrapped past +-pi, theta goes on past +-pi/2 where the vehicle pitches over)", ETA_NAMES[i]))
     }));
     debug_assert_eq!(vr, VR_ETA);
     let vr = t.reals("nu", Output, Continuous, (0..6).map(|i| {

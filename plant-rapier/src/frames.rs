@@ -27,6 +27,28 @@ pub fn unwrap_near(angle: f64, previous: f64) -> f64 {
     angle + TAU * ((previous - angle + PI) / TAU).floor()
 }
 
+/// ZYX Euler angles of `r` that continue `previous` = (φ, θ, ψ) without jumps, for a body that
+/// turns through any attitude. Every rotation has two ZYX triples, (φ, θ, ψ) and
+/// (φ + π, π − θ, ψ + π); [`euler_from_rotation`] always returns the one with θ in [−π/2, π/2],
+/// so a body pitching over ±90° would see φ and ψ jump by π (and θ turn back). Of the two
+/// triples, each unwrapped to the nearest multiple of 2π, this returns the one nearest to
+/// `previous`: θ then leaves [−π/2, π/2] continuously and φ, ψ stay put. Away from the pitch
+/// singularity the first triple is always the nearer, and its angles are those of
+/// `euler_from_rotation` unwrapped by [`unwrap_near`] (θ untouched while within π of the
+/// previous value), so nothing changes there, to the bit.
+pub fn euler_continuous(r: &Mat3, previous: (f64, f64, f64)) -> (f64, f64, f64) {
+    let (phi, theta, psi) = euler_from_rotation(r);
+    let near = |a: f64, p: f64| if (a - p).abs() <= PI { a } else { unwrap_near(a, p) };
+    let first = (unwrap_near(phi, previous.0), near(theta, previous.1), unwrap_near(psi, previous.2));
+    let second = (unwrap_near(phi + PI, previous.0), unwrap_near(PI - theta, previous.1), unwrap_near(psi + PI, previous.2));
+    let distance = |e: (f64, f64, f64)| (e.0 - previous.0).abs() + (e.1 - previous.1).abs() + (e.2 - previous.2).abs();
+    if distance(second) < distance(first) {
+        second
+    } else {
+        first
+    }
+}
+
 /// ν of the body origin from rapier's velocities. `r` is body → world, `r_c` the centre of mass
 /// in the body frame, `v_com` and `omega` world-frame.
 pub fn nu_from_rapier(r: &Mat3, r_c: &Vec3, v_com: &Vec3, omega: &Vec3) -> Vec6 {
@@ -66,6 +88,40 @@ mod tests {
         assert!((unwrap_near(3.1, -3.1) - (3.1 - TAU)).abs() < 1e-15);
         assert!((unwrap_near(0.2, 4.0 * PI + 0.1) - (4.0 * PI + 0.2)).abs() < 1e-12);
         assert_eq!(unwrap_near(0.5, 0.4), 0.5);
+    }
+
+    #[test]
+    fn euler_angles_stay_continuous_through_a_loop_in_pitch() {
+        // A body pitching once around (θ from 0 to 2π at φ = 0.3, ψ = −0.5), sampled finely: the
+        // continued angles must follow the loop (θ past ±90°), φ and ψ never jump, and every
+        // triple must give back the rotation it came from.
+        let (phi, psi) = (0.3, -0.5);
+        let mut previous = (phi, 0.0, psi);
+        let n = 2000;
+        for k in 1..=n {
+            let theta = TAU * k as f64 / n as f64;
+            let r = rotation(phi, theta, psi);
+            let e = euler_continuous(&r, previous);
+            assert!((e.0 - phi).abs() < 1e-6 && (e.2 - psi).abs() < 1e-6, "φ, ψ jumped at θ = {theta}: {e:?}");
+            assert!((e.1 - theta).abs() < 1e-6, "θ = {theta} continued as {}", e.1);
+            assert!((rotation(e.0, e.1, e.2) - r).norm() < 1e-12);
+            previous = e;
+        }
+        // The plain decomposition is what jumps: at θ = 100° it reports φ + π, 80°, ψ + π.
+        let (a, b, c) = euler_from_rotation(&rotation(phi, 100f64.to_radians(), psi));
+        assert!((b - 80f64.to_radians()).abs() < 1e-12 && (unwrap_near(a, phi) - phi).abs() > 3.0 && (unwrap_near(c, psi) - psi).abs() > 3.0);
+    }
+
+    #[test]
+    fn away_from_the_pitch_singularity_the_continued_angles_are_the_unwrapped_decomposition() {
+        for &(phi, theta, psi, prev) in &[(0.1, 0.2, 3.1, (0.1, 0.2, -3.1)), (-0.0, -0.0, 0.0, (0.0, 0.0, 0.0)), (2.0, -1.2, -2.5, (2.0, -1.2, -2.5))] {
+            let r = rotation(phi, theta, psi);
+            let (a, b, c) = euler_from_rotation(&r);
+            let e = euler_continuous(&r, prev);
+            assert_eq!(e.0.to_bits(), unwrap_near(a, prev.0).to_bits());
+            assert_eq!(e.1.to_bits(), b.to_bits());
+            assert_eq!(e.2.to_bits(), unwrap_near(c, prev.2).to_bits());
+        }
     }
 
     #[test]

@@ -7,7 +7,7 @@
 //! of mass and one torque, set afresh every rapier step.
 
 use crate::config::{PlantConfig, PlantError};
-use crate::frames::{euler_from_rotation, nu_from_rapier, quaternion_from_euler, rapier_from_nu, unwrap_near};
+use crate::frames::{euler_continuous, nu_from_rapier, quaternion_from_euler, rapier_from_nu};
 use crate::thrusters::ThrusterBank;
 use nalgebra::UnitQuaternion;
 use rapier3d_f64::math::{Pose, Vector};
@@ -42,7 +42,7 @@ pub struct RapierPlant {
     thrusters: ThrusterBank,
     current: Vec3,
     time: f64,
-    /// η and ν at `time`; φ and ψ unwrapped (continuous), see [`crate::frames::unwrap_near`].
+    /// η and ν at `time`; the Euler angles continued without jumps (θ may leave ±90°), see [`crate::frames::euler_continuous`].
     eta: Vec6,
     nu: Vec6,
 }
@@ -243,15 +243,8 @@ impl RapierPlant {
         let v_com: Vec3 = rb.linvel().into();
         let omega: Vec3 = rb.angvel().into();
         let r = self.rotation_matrix();
-        let (phi, theta, psi) = euler_from_rotation(&r);
-        self.eta = Vec6::new(
-            position.x,
-            position.y,
-            position.z,
-            unwrap_near(phi, self.eta[3]),
-            theta,
-            unwrap_near(psi, self.eta[5]),
-        );
+        let (phi, theta, psi) = euler_continuous(&r, (self.eta[3], self.eta[4], self.eta[5]));
+        self.eta = Vec6::new(position.x, position.y, position.z, phi, theta, psi);
         self.nu = nu_from_rapier(&r, &self.r_c, &v_com, &omega);
     }
 

@@ -196,3 +196,30 @@ fn step_splits_into_substeps_no_longer_than_max_substep() {
     assert!((one.eta() - ten.eta()).norm() < 1e-15);
     assert!((one.time() - ten.time()).abs() < 1e-15);
 }
+
+#[test]
+fn pitching_over_keeps_the_euler_angles_continuous_and_true_to_the_attitude() {
+    // Started nearly upside down in pitch (θ = 150°, at rest), the righting moment swings the
+    // vehicle back through θ = 90° towards level. Its attitude stays in the x–z plane by
+    // symmetry, so the honest Euler angles are φ = ψ = 0 with θ falling through 90°; the plain
+    // decomposition reports φ = ψ = π and θ = 30° at the start. Each output must also give back
+    // rapier's own quaternion, and θ may only move as fast as the pitch rate q allows.
+    let eta0 = Vec6::new(0.0, 0.0, 5.0, 0.0, 150f64.to_radians(), 0.0);
+    let mut plant = RapierPlant::new(PlantConfig { eta0, ..Default::default() }).unwrap();
+    let (mut previous, mut q_previous) = (plant.eta(), 0.0f64);
+    let mut theta_min = previous[4];
+    for _ in 0..1000 {
+        plant.step(COMM_STEP);
+        let (eta, q) = (plant.eta(), plant.nu()[4]);
+        assert!(eta[3].abs() < 1e-6 && eta[5].abs() < 1e-6, "φ or ψ jumped at t = {}: {eta:?}", plant.time());
+        let allowed = COMM_STEP * q.abs().max(q_previous.abs()) * 1.5 + 1e-6;
+        assert!((eta[4] - previous[4]).abs() <= allowed, "θ jumped from {} to {} (q = {q})", previous[4], eta[4]);
+        let s = plant.snapshot();
+        let rapier = nalgebra::UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(s[6], s[3], s[4], s[5]));
+        let from_eta = vehicle::kinematics::rotation(eta[3], eta[4], eta[5]);
+        assert!((rapier.to_rotation_matrix().matrix() - from_eta).norm() < 1e-9, "η does not give back the attitude at t = {}", plant.time());
+        theta_min = theta_min.min(eta[4]);
+        (previous, q_previous) = (eta, q);
+    }
+    assert!(theta_min < 1.0, "the test needs the vehicle to swing back through 90°: θ only fell to {theta_min}");
+}
