@@ -3,7 +3,7 @@ in parallel with rayon), three ways, each with hyperfine (or a plain loop when i
 
   parallel    the default: rayon's pool, one thread per core;
   sequential  RAYON_NUM_THREADS=1: the four runs one after another, each with a core to itself;
-  short       --duration 30, parallel: the part of the wall time that does not scale with duration.
+  short       --duration 30 (faults 1 and 5 at 10 s, inside the run), parallel: the part of the wall time that does not scale with duration.
 
 For each it reports the process wall time and CPU time, the per-run `wall_time_s` that odin-sim puts
 in summary.json (the simulation loop alone: FMU instance, plant, recorder; not the CSV writing), the
@@ -80,7 +80,7 @@ def main():
         results = {
             "parallel": measure("parallel", [], {}, args.runs, work),
             "sequential": measure("sequential", [], {"RAYON_NUM_THREADS": "1"}, args.runs, work),
-            "short": measure("short", ["--duration", "30"], {}, args.runs, work),
+            "short": measure("short", ["--duration", "30", "--fault", "1@10", "--fault", "5@10"], {}, args.runs, work),
         }
     load_after = os.getloadavg()
     results["parallel_speedup"] = results["sequential"]["mean_s"] / results["parallel"]["mean_s"]

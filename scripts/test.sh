@@ -23,4 +23,5 @@ fi
 cargo xtask fmu --debug
 
 cargo test --workspace
-.venv/bin/python -m pytest -q tests
+# --durations: the slowest tests in every log, to keep the suite inside its time budget.
+.venv/bin/python -m pytest -q --durations=25 tests

@@ -161,7 +161,14 @@ def test_rust_and_dask_agree_bit_for_bit_on_both_laws_and_start_offsets(built, t
         # Law 1's estimate of the current is read from the FMU in both runners; law 0 has none.
         assert (float(a["max_abs_disturbance_hat_N"]) > 0) == law_1, (rid, a["max_abs_disturbance_hat_N"])
         if a["start_offset"] == "3m":
-            assert float(a["first_inside_s"]) > 0, "3 m off: outside at t = 0"
+            # 3 m off, a run starts outside its region: first_inside_s is never 0. Law 1 gets in
+            # (a finite time); the paper's law diverges from there and never does (nan).
+            first = float(a["first_inside_s"])
+            assert first != 0.0, (rid, "3 m off yet inside at t = 0")
+            if law_1:
+                assert 0.0 < first < 65.0, (rid, first)
+            else:
+                assert math.isnan(first) or first > 0.0, (rid, first)
     # theta_hat is measured against law 1's default bounds, the FMU's theta_min / theta_max starts.
     import json
     from fmpy import read_model_description
