@@ -8,6 +8,11 @@ import subprocess
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 
 
+# The most runs a campaign may have (campaign/src/file.rs, MAX_RUNS): the Rust expander refuses
+# a larger cross product from the axes' lengths, before building it, with the file and key.
+MAX_RUNS = 1_000_000
+
+
 class PlanError(Exception):
     pass
 
@@ -28,4 +33,7 @@ def load(campaign_file):
     r = subprocess.run([str(expander()), str(campaign_file), "--plan"], capture_output=True, text=True)
     if r.returncode != 0:
         raise PlanError(r.stderr.strip() or f"odin-campaign exited with {r.returncode}")
-    return json.loads(r.stdout)
+    plan = json.loads(r.stdout)
+    if len(plan["runs"]) > MAX_RUNS:
+        raise PlanError(f"{campaign_file}: {len(plan['runs'])} runs, more than the {MAX_RUNS} a campaign may have")
+    return plan

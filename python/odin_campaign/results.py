@@ -1,12 +1,51 @@
 """results.csv, as `campaign/src/results.rs` writes it: the same columns, one flushed row per
-run, keyed by run id; a folder holds one plan (its fingerprint is checked on resume)."""
+run, keyed by run id; a folder holds one plan (its fingerprint is checked on resume) and is used
+by one campaign process at a time (the same `campaign.lock` flock as the Rust runner's)."""
 import csv
+import fcntl
+import io
 import json
 import math
 import os
 import pathlib
 
-RESULTS, PLAN = "results.csv", "plan.json"
+RESULTS, PLAN, LOCK = "results.csv", "plan.json", "campaign.lock"
+
+
+class FolderError(Exception):
+    """An output folder that cannot be used: locked by another process, or not resumable."""
+
+
+class PlanMissing(FolderError):
+    """--resume on a folder with results.csv but no plan.json."""
+
+
+def atomic_write(path, data):
+    """Writes `data` (str or bytes) to `path` through a temporary name in the same folder, flushed
+    to disk and renamed into place: `path` is the old file or the complete new one, never torn."""
+    path = pathlib.Path(path)
+    tmp = path.with_name(f".{path.name}.tmp-{os.getpid()}")
+    try:
+        with open(tmp, "wb") as f:
+            f.write(data.encode() if isinstance(data, str) else data)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, path)
+    except OSError as e:
+        tmp.unlink(missing_ok=True)
+        raise OSError(e.errno, f"cannot write {path}: {e.strerror}") from e
+
+
+def lock(out):
+    """The exclusive flock of `out/campaign.lock`, held as long as the returned file is open."""
+    f = open(pathlib.Path(out) / LOCK, "a")
+    try:
+        fcntl.flock(f, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except BlockingIOError:
+        f.close()
+        raise FolderError(f"{out} is in use by another campaign process (it holds {pathlib.Path(out) / LOCK}): "
+                          "wait for it to end, or choose another --out") from None
+    return f
 DESCRIPTION = ("id", "faults", "fault_time", "kappa_r", "theta_hat_fraction", "current_speed",
                "current_direction_deg", "f_max", "allocator", "law", "start_offset", "lost_rank")
 
@@ -39,29 +78,54 @@ def row(run, metrics, values, wall, error=None):
 
 
 class Writer:
-    """Appends rows; refuses to mix two plans or to start over a folder without `resume`."""
+    """Appends rows; refuses to mix two plans or to start over a folder without `resume`. On
+    resume, failed rows are removed to be run again (`retry_failed`), or kept and counted."""
 
-    def __init__(self, out, plan, resume):
+    def __init__(self, out, plan, resume, retry_failed=True):
         out = pathlib.Path(out)
         out.mkdir(parents=True, exist_ok=True)
+        self.lock = lock(out)
+        try:
+            self._open(out, plan, resume, retry_failed)
+        except BaseException:
+            self.lock.close()
+            raise
+
+    def _open(self, out, plan, resume, retry_failed):
         path, plan_path = out / RESULTS, out / PLAN
         exists = path.exists()
         if exists and not resume:
             raise FileExistsError(f"{path} exists: pass --resume to continue that campaign, or choose another --out")
         if exists:
+            if not plan_path.is_file():
+                raise PlanMissing(f"{plan_path} not found: {out} cannot be resumed without the plan its results "
+                                  "belong to (start it again in a new --out)")
             old = json.loads(plan_path.read_text())
             if old.get("fingerprint") != plan["fingerprint"]:
                 raise ValueError(f"{out} holds the results of another campaign")
         else:
-            plan_path.write_text(json.dumps(plan, indent=2) + "\n")
-        self.done = set()
+            atomic_write(plan_path, json.dumps(plan, indent=2) + "\n")
+        self.done, self.kept_failed, self.retried = set(), 0, 0
         if exists:
             _cut_torn_line(path)
             with open(path, newline="") as f:
                 rows = csv.reader(f)
                 if next(rows, None) != header(plan):
                     raise ValueError(f"{path} has other columns than this campaign records")
-                self.done = {r[0] for r in rows if r}
+                rows = [r for r in rows if r]
+            status = header(plan).index("status")
+            failed = [r for r in rows if r[status] != "ok"]
+            if failed and retry_failed:
+                text = io.StringIO()
+                w = csv.writer(text, lineterminator="\n")
+                w.writerow(header(plan))
+                w.writerows(r for r in rows if r[status] == "ok")
+                atomic_write(path, text.getvalue())
+                rows = [r for r in rows if r[status] == "ok"]
+                self.retried = len(failed)
+            else:
+                self.kept_failed = len(failed)
+            self.done = {r[0] for r in rows}
         self.file = open(path, "a", newline="")
         self.csv = csv.writer(self.file, lineterminator="\n")
         if not exists:
@@ -74,6 +138,7 @@ class Writer:
 
     def close(self):
         self.file.close()
+        self.lock.close()
 
 
 def _cut_torn_line(path):

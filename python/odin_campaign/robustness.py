@@ -14,6 +14,8 @@ import pathlib
 import statistics
 import sys
 
+from .results import atomic_write
+
 REGION, CONVENTIONAL = "0.25", "0.001"
 MATCH = ("faults", "fault_time", "start_offset", "current_speed", "current_direction_deg", "f_max", "allocator",
          "theta_hat_fraction")
@@ -154,7 +156,7 @@ def write(out):
               f"{_g(_f(r, 'theta_hat_rel_max'), '{:.3f}')}] | {_g(_f(r, 'max_abs_disturbance_hat_N'))} | "
               f"{_g(_f(r, 'first_inside_s'), '{:.2f}')} | {_g(_f(r, 'total_input_Ns'))} | {_g(r['ratio'], '{:.3f}')} |"
               for r in rows]
-    (out / "robustness.md").write_text("\n".join(lines) + "\n")
+    atomic_write(out / "robustness.md", "\n".join(lines) + "\n")
     return aggs, bad
 
 

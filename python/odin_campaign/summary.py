@@ -7,11 +7,14 @@ Every run leaves the region in its first seconds (it starts at rest on a moving 
 excursion and the "left the region" test use the `_after_fault` metrics; a campaign that did not
 record them falls back to the whole-run `max_region_f` / `fraction_outside`."""
 import csv
+import io
 import math
 import pathlib
 import sys
 
 import numpy as np
+
+from .results import atomic_write
 
 EXCURSION = ("max_region_f_after_fault", "max_region_f")
 OUTSIDE = ("fraction_outside_after_fault", "fraction_outside")
@@ -87,7 +90,7 @@ def write(out):
               f"{r['f_max']} | {r['theta_hat_fraction']} | {r['current_speed']}@{r['current_direction_deg']} | "
               f"{r[outside]} | {r['lost_rank']} |"
               for r in bad]
-    (out / "summary.md").write_text("\n".join(lines) + "\n")
+    atomic_write(out / "summary.md", "\n".join(lines) + "\n")
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -107,7 +110,9 @@ def write(out):
             fig.colorbar(im, ax=ax, shrink=0.85)
     fig.suptitle("per fault pair (diagonal: single faults)")
     fig.tight_layout()
-    fig.savefig(out / "summary.png", dpi=110)
+    png = io.BytesIO()
+    fig.savefig(png, format="png", dpi=110)
+    atomic_write(out / "summary.png", png.getvalue())
     plt.close(fig)
     return matrices, bad
 
