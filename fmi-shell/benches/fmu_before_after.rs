@@ -61,7 +61,10 @@ impl Instance {
         // SAFETY: our own FMU binaries; the signatures are those of the official FMI 2.0 headers.
         unsafe {
             let lib = libloading::Library::new(&so).unwrap();
-            std::fs::remove_file(&so).ok();
+            // KEEP_UNPACKED=1 leaves the library on disk, for a profiler to read its symbols.
+            if std::env::var_os("KEEP_UNPACKED").is_none() {
+                std::fs::remove_file(&so).ok();
+            }
             type Inst = unsafe extern "C" fn(fmi2String, fmi2Type, fmi2String, fmi2String, *const fmi2CallbackFunctions, fmi2Boolean, fmi2Boolean) -> fmi2Component;
             let inst: Inst = *lib.get(b"fmi2Instantiate\0").unwrap();
             let setup: unsafe extern "C" fn(fmi2Component, fmi2Boolean, f64, f64, fmi2Boolean, f64) -> fmi2Status = *lib.get(b"fmi2SetupExperiment\0").unwrap();

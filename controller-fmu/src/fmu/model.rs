@@ -153,6 +153,11 @@ impl ControllerModel {
     }
 
     fn check_input(vr: u32, value: f64) -> ModelResult<()> {
+        // η, ν and η_d with its derivatives (the 30 values a master sets every step) may be any
+        // finite number, which the shell has checked: skip the tests below for them.
+        if vr < vr::REGION_SCALE {
+            return Ok(());
+        }
         let in_block = |start: u32, n: u32| (start..start + n).contains(&vr);
         if in_block(vr::REGION_SCALE, 6) && value <= 0.0 {
             return Err(ModelError::error(format!("region_scale[{}] must be > 0 (B is nonsingular), got {value}", vr - vr::REGION_SCALE + 1)));

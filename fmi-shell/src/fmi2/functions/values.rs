@@ -2,6 +2,7 @@
 //! checked against `M::variables()` before the model sees any of them, and a Set call is
 //! validated in full before its first element is applied.
 
+use std::mem::MaybeUninit;
 use super::{read_slice, with_instance, write_slice};
 use crate::fmi2::instance::{CallResult, Instance, Refusal};
 use crate::fmi2::state::{Call, State};
@@ -80,16 +81,27 @@ unsafe fn set_values<M: Model, T: Copy, C: Copy>(
         inst.check_state(Call::Set)?;
         let vrs = read_slice(vr, nvr, "vr")?;
         let vals = read_slice(value, nvr, "value")?;
-        // Two passes instead of a buffer of checked values: the hot path allocates nothing,
-        // and nothing is applied unless every element passed (a refused call changes nothing).
-        for (&r, &x) in vrs.iter().zip(vals) {
+        // Two passes: nothing is applied unless every element passed (a refused call changes
+        // nothing). The first keeps the checked values, on the stack (not even zeroed) for the
+        // calls a master makes every step, so the second only applies them.
+        const STACK: usize = 64;
+        let mut stack = [const { MaybeUninit::<T>::uninit() }; STACK];
+        let mut heap: Vec<T> = Vec::new();
+        for (i, (&r, &x)) in vrs.iter().zip(vals).enumerate() {
             let v = lookup::<M>(r, t)?;
             may_set(v, inst.core.state)?;
-            check(&inst.core.model, r, from_c(v, x)?)?;
+            let value = from_c(v, x)?;
+            check(&inst.core.model, r, value)?;
+            if nvr <= STACK {
+                stack[i].write(value);
+            } else {
+                heap.push(value);
+            }
         }
-        for (applied, (&r, &x)) in vrs.iter().zip(vals).enumerate() {
-            let v = lookup::<M>(r, t)?;
-            set(&mut inst.core.model, r, from_c(v, x)?).map_err(|e| {
+        for (applied, &r) in vrs.iter().enumerate() {
+            // SAFETY: the first pass returned early or wrote every stack[0..nvr].
+            let value = if nvr <= STACK { unsafe { stack[applied].assume_init() } } else { heap[applied] };
+            set(&mut inst.core.model, r, value).map_err(|e| {
                 let mut refusal = Refusal::from(e);
                 if applied > 0 {
                     refusal.message += &format!(" ({applied} of {nvr} values were applied before this one)");
