@@ -493,6 +493,9 @@
     <ScalarVariable name="disturbance_hat[3]" valueReference="142" description="Law 1: estimated steady disturbance force in the earth frame (north, east, down), compensated in tau; 0 with law 0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
+    <ScalarVariable name="region_margin" valueReference="143" description="Law 1: the law&apos;s boundary lies this fraction of kappa_r inside the region (kappa_law = kappa_r (1 - region_margin)), so that the vehicle, which rides the law&apos;s boundary, stays inside the region; in [0, 0.5]" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.02" min="0.0" max="0.5"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>

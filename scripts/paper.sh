@@ -9,7 +9,9 @@ cd "$(dirname "$0")/.."
 # writes the CSVs and plots and exits 3 with a one-line message.
 scripts/system-packages.sh || echo "continuing without them: 3D scenes need mesa-vulkan-drivers" >&2
 cargo xtask fmu
-cargo run --release --quiet -p sim --bin odin-sim -- "$@"
+# odin-sim and odin-campaign, which `odin-sim campaign` starts, side by side in target/release.
+cargo build --release --quiet -p sim -p campaign --bins
+target/release/odin-sim "$@"
 # With no arguments, the same experiment with law 1 (the robust region law, docs/controller.md)
 # into out/law1/, so its Table 1 and figures sit beside the paper's law's.
 if [ $# -eq 0 ]; then

@@ -13,10 +13,13 @@ fi
 # `python -m odin_campaign` without PYTHONPATH.
 .venv/bin/python -m pip install -q --disable-pip-version-check -e python
 
-# Formatting (rustfmt.toml) and lints, before anything is built for the tests. Enabled once the tree is
-# formatted (one `cargo fmt --all` while nobody else is editing) and the remaining clippy warnings are fixed.
-# cargo fmt --all --check
-# cargo clippy --workspace --all-targets -- -D warnings
+# Formatting (rustfmt.toml) and lints, before anything is built for the tests (rustup's default
+# profile has both; a minimal one gets them here).
+for tool in rustfmt clippy; do
+  if ! cargo "${tool/rustfmt/fmt}" --version >/dev/null 2>&1; then rustup component add "$tool"; fi
+done
+cargo fmt --all --check
+cargo clippy --workspace --all-targets --quiet -- -D warnings
 
 # The FMUs the Python tests and the closed-loop Rust tests load. Built with the test profile, so
 # their dependencies are the ones `cargo test` compiles anyway (opt-level 3 for dependencies).

@@ -49,11 +49,14 @@ def _path(t):
     return np.array([1.5 * math.cos(w * t), 1.5 * math.sin(w * t), -1.2 + 0.25 * (1.0 - math.cos(wz * t))])
 
 
-def closed_loop(plant_fmu, controller_fmu, law, kappa_r, duration=300.0, fault=False, eta0=None, current=(0.0, 0.0, 0.0), f_max=None, allocator=0):
+def closed_loop(plant_fmu, controller_fmu, law, kappa_r, duration=300.0, fault=False, eta0=None, current=(0.0, 0.0, 0.0), f_max=None, allocator=0, controller_reals=None):
     """Plant and controller in lockstep (the master's sequential order), the controller's built-in
-    path; returns per-sample arrays."""
+    path; returns per-sample arrays. `controller_reals`: further Real parameters of the controller
+    by name."""
     plant, ctrl = Fmu(plant_fmu, "plant"), Fmu(controller_fmu, "controller")
     try:
+        for name, value in (controller_reals or {}).items():
+            ctrl.slave.setReal([ctrl.vr[name]], [value])
         if eta0 is not None:
             plant.slave.setReal(plant.refs(_names("eta_start", 6)), list(eta0))
         if f_max is not None:
@@ -171,6 +174,7 @@ def test_law_1_parameters_are_checked_by_name(controller_fmu):
     vr = {v.name: v.valueReference for v in md.modelVariables}
     cases = [("integer", "law", 2, "law"), ("real", "fade_band", 0.0, "fade_band"), ("real", "disturbance_band", 1.5, "disturbance_band"),
              ("real", "disturbance_gain[2]", -1.0, "disturbance_gain"), ("real", "region_error_max", -0.2, "region_error_max"),
+             ("real", "region_margin", 0.6, "region_margin"),
              ("init", "theta_min[1]", 200.0, "theta_hat_start[1]")]
     for kind, name, value, word in cases:
         messages = []
@@ -230,12 +234,16 @@ def test_law_1_converges_from_far_and_never_exceeds_15_n_thrusters(plant_fmu, co
     assert np.abs(run["F"]).max() <= 15.0 + 1e-9
     assert np.all(run["theta_hat"] >= run["theta_min"]) and np.all(run["theta_hat"] <= run["theta_max"])
     assert inside_after(run) >= 0.99, f"15 N: inside {100 * inside_after(run):.2f} % after 60 s"
-    # The same from 3 m off: the approach saturates the thrusters; afterwards the vehicle stays
-    # within a millimetre of its boundary (measured: 97.4 % strictly inside after 60 s, max f
-    # 6.3e-4; docs/results.md says so), never above 15 N, θ̂ in its box.
-    run = closed_loop(plant_fmu, controller_fmu, 1, 0.25, f_max=15.0, allocator=3, fault=True, eta0=[4.5, 0.0, -1.2, 0.0, 0.0, 0.0])
+    # The same from 3 m off: the approach saturates the thrusters; afterwards the vehicle rides the
+    # law's boundary, which region_margin puts 2 % of kappa_r (5 mm) inside the region: inside in
+    # >= 99 % of the samples after 60 s. Without the margin it rides the region's own boundary and
+    # spends a few per cent of the time within the C1 smoothing band just outside it (measured
+    # 97.4 % inside, max f 6.3e-4): the margin is what keeps it inside.
+    far = dict(f_max=15.0, allocator=3, fault=True, eta0=[4.5, 0.0, -1.2, 0.0, 0.0, 0.0])
+    run = closed_loop(plant_fmu, controller_fmu, 1, 0.25, **far)
     assert np.abs(run["F"]).max() <= 15.0 + 1e-9
     assert np.all(run["theta_hat"] >= run["theta_min"]) and np.all(run["theta_hat"] <= run["theta_max"])
-    after = run["t"] >= 60.0
-    assert run["f"][after].max() <= 0.0025, f"more than ~5 mm outside after 60 s: f = {run['f'][after].max()}"
-    assert inside_after(run) >= 0.95, f"15 N from 3 m: inside {100 * inside_after(run):.2f} % after 60 s"
+    assert inside_after(run) >= 0.99, f"15 N from 3 m: inside {100 * inside_after(run):.2f} % after 60 s"
+    bare = closed_loop(plant_fmu, controller_fmu, 1, 0.25, controller_reals={"region_margin": 0.0}, **far)
+    after = bare["t"] >= 60.0
+    assert inside_after(bare) < 0.99 and bare["f"][after].max() <= 0.0025, (inside_after(bare), bare["f"][after].max())

@@ -362,11 +362,7 @@ impl Checker<'_> {
         for a in &p.allocator {
             let v = *a.get_ref();
             if !ALLOCATORS.contains(&v) {
-                return self.err(
-                    "parameters.allocator",
-                    a.span(),
-                    format!("{v} is not an allocator (0 pseudoinverse, 1 saturation-weighted, 2 l-infinity, 3 box-constrained)"),
-                );
+                return self.err("parameters.allocator", a.span(), format!("{v} is not an allocator (0 pseudoinverse, 1 saturation-weighted, 2 l-infinity, 3 box-constrained)"));
             }
             allocator.push(v as i32);
         }
@@ -483,9 +479,7 @@ pub fn expand_sets(s: &str) -> Result<Vec<FaultSet>, String> {
         explicit => {
             let mut set = Vec::new();
             for part in explicit.split('+') {
-                let t: usize = part.trim().parse().map_err(|_| {
-                    format!("'{s}' is not a fault set (none, singles, doubles, triples, or thrusters such as \"1+5\")")
-                })?;
+                let t: usize = part.trim().parse().map_err(|_| format!("'{s}' is not a fault set (none, singles, doubles, triples, or thrusters such as \"1+5\")"))?;
                 if !(1..=n).contains(&t) {
                     return Err(format!("thruster {t} in '{s}' is not a thruster: ODIN has thrusters 1..={n}"));
                 }

@@ -56,24 +56,7 @@ pub fn compute(samples: &[Sample], step: f64, fault_time: Option<f64>, theta_min
     let rel = samples.iter().flat_map(|s| (0..8).map(|i| (s.theta_hat[i] - theta_min[i]) / width[i]).collect::<Vec<_>>());
     let (rel_min, rel_max) = rel.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), r| (lo.min(r), hi.max(r)));
     let d_hat = samples.iter().flat_map(|s| s.disturbance_hat.iter()).map(|d| d.abs()).fold(0.0, f64::max);
-    [
-        t.total_ns,
-        t.horizontal_ns,
-        t.vertical_ns,
-        max_f,
-        max_e,
-        rms,
-        last,
-        outside,
-        force,
-        max_f_after,
-        outside_after,
-        inside_late,
-        first_inside,
-        rel_min,
-        rel_max,
-        d_hat,
-    ]
+    [t.total_ns, t.horizontal_ns, t.vertical_ns, max_f, max_e, rms, last, outside, force, max_f_after, outside_after, inside_late, first_inside, rel_min, rel_max, d_hat]
 }
 
 /// Whether the region was ever left (a sample outside it).

@@ -88,14 +88,7 @@ impl Run {
         };
         let mut text = format!(
             "faults={faults};kappa_r={};theta={};current={}@{};f_max={};allocator={};T={};h={}",
-            self.kappa_r,
-            self.theta_hat_fraction,
-            self.current_speed,
-            self.current_direction_deg,
-            self.f_max,
-            self.allocator,
-            self.duration,
-            self.step
+            self.kappa_r, self.theta_hat_fraction, self.current_speed, self.current_direction_deg, self.f_max, self.allocator, self.duration, self.step
         );
         // The axes added later appear only when they differ from the old behaviour, so that
         // every earlier campaign keeps its run ids.
@@ -212,12 +205,7 @@ pub fn expand(c: &Campaign) -> Plan {
 
 impl Run {
     pub fn spec(&self) -> RunSpec {
-        let plant = plant_rapier::PlantConfig {
-            f_max: self.f_max,
-            current_ned: self.current_ned.into(),
-            eta0: self.eta0.into(),
-            ..plant_rapier::PlantConfig::default()
-        };
+        let plant = plant_rapier::PlantConfig { f_max: self.f_max, current_ned: self.current_ned.into(), eta0: self.eta0.into(), ..plant_rapier::PlantConfig::default() };
         let faults = match self.fault_time {
             None => vec![],
             Some(time) => self.fault_set.iter().map(|&thruster| scenario::Fault { thruster, time }).collect(),

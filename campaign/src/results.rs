@@ -42,10 +42,11 @@ pub struct Resumed {
 
 /// The columns: what the run was, then the chosen metrics, then how it went.
 pub fn header(plan: &Plan) -> Vec<String> {
-    let mut h: Vec<String> = ["id", "faults", "fault_time", "kappa_r", "theta_hat_fraction", "current_speed", "current_direction_deg", "f_max", "allocator", "law", "start_offset", "lost_rank"]
-        .iter()
-        .map(|s| s.to_string())
-        .collect();
+    let mut h: Vec<String> =
+        ["id", "faults", "fault_time", "kappa_r", "theta_hat_fraction", "current_speed", "current_direction_deg", "f_max", "allocator", "law", "start_offset", "lost_rank"]
+            .iter()
+            .map(|s| s.to_string())
+            .collect();
     h.extend(plan.metrics.iter().cloned());
     h.extend(["status", "wall_time_s"].iter().map(|s| s.to_string()));
     h
@@ -173,7 +174,6 @@ pub fn append(w: &mut csv::Writer<File>, row: &[String]) -> Result<()> {
     w.flush()?;
     Ok(())
 }
-
 
 #[cfg(test)]
 mod tests {

@@ -70,11 +70,15 @@ fn law_1_holds_its_region_in_a_current_within_f_max_and_bounds() {
 }
 
 #[test]
-fn law_1_reaches_its_region_from_3_m_off_within_60_s() {
-    let runs = run_checked("duration = 70.0\n[faults]\nsets = [\"none\"]\n[parameters]\nlaw = [1]\nallocator = [3]\nf_max = [40.0]\nstart_offset = [\"3m\"]\n");
+fn law_1_reaches_its_region_from_3_m_off_within_60_s_and_stays() {
+    let runs = run_checked("duration = 150.0\n[faults]\nsets = [\"none\"]\n[parameters]\nlaw = [1]\nallocator = [3]\nf_max = [40.0]\nstart_offset = [\"3m\"]\n");
     let (run, m) = &runs[0];
     assert_eq!(run.eta0[0], 4.5);
     let t = metric(m, "first_inside_s");
     // Starting 3 m outside, it cannot be inside at once; it must arrive within 60 s.
     assert!(t > 0.0 && t <= 60.0, "{}: first inside at {t} s", run.label);
+    // And stay: riding the law's boundary, 5 mm inside the region (region_margin), it does not
+    // graze the region's own boundary (without the margin the 300 s campaign run was 98.4 % inside).
+    let inside = metric(m, "fraction_inside_after_60s");
+    assert!(inside >= 0.99, "{}: inside {inside:.4} of the samples after 60 s", run.label);
 }

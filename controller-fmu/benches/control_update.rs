@@ -35,12 +35,8 @@ fn bench(c: &mut Criterion) {
     assert!(law.region.f > 0.0, "the benchmark state must be outside the region so the whole law runs");
 
     let mut group = c.benchmark_group("control_update");
-    group.bench_function("outputs (law + allocation)", |b| {
-        b.iter(|| black_box(ctrl.outputs(black_box(T), black_box(&inputs))).allocation.forces)
-    });
-    group.bench_function("law alone", |b| {
-        b.iter(|| black_box(evaluate(black_box(&inputs.eta), &inputs.nu, &inputs.reference, &ctrl.theta_hat, &ctrl.gains)).tau)
-    });
+    group.bench_function("outputs (law + allocation)", |b| b.iter(|| black_box(ctrl.outputs(black_box(T), black_box(&inputs))).allocation.forces));
+    group.bench_function("law alone", |b| b.iter(|| black_box(evaluate(black_box(&inputs.eta), &inputs.nu, &inputs.reference, &ctrl.theta_hat, &ctrl.gains)).tau));
     group.bench_function("allocation alone", |b| {
         let tau = law.tau;
         b.iter(|| black_box(ctrl.allocator().allocate(black_box(&tau))).forces)
@@ -67,9 +63,7 @@ fn bench(c: &mut Criterion) {
     // Law 1 (the robust region law) on the same state, beside the paper's law in this process.
     let mut robust = Controller::new(Gains { law: LawKind::Robust, ..Gains::default() }, default_theta_hat_start(), ReferenceSource::Inputs, Odin::default().config);
     let mut group = c.benchmark_group("control_update_law1");
-    group.bench_function("outputs (law 1 + allocation)", |b| {
-        b.iter(|| black_box(robust.outputs(black_box(T), black_box(&inputs))).allocation.forces)
-    });
+    group.bench_function("outputs (law 1 + allocation)", |b| b.iter(|| black_box(robust.outputs(black_box(T), black_box(&inputs))).allocation.forces));
     let (theta0, w0) = (robust.theta_hat, robust.w_hat);
     group.bench_function("outputs + advance 0.01 s", |b| {
         b.iter(|| {

@@ -59,6 +59,8 @@ pub(crate) fn singular_values(m: &ConfigMatrix) -> Option<Vec6> {
 
 /// The SVD pseudoinverse of `m` with singular values below `eps` dropped (as
 /// `m.pseudo_inverse(eps)`), or None when `m` is not finite or the SVD did not converge.
+// `!(x <= bound)` on purpose: NaN fails the check too.
+#[allow(clippy::neg_cmp_op_on_partial_ord)]
 pub(crate) fn pseudo_inverse(m: &ConfigMatrix, eps: f64) -> Option<AllocationMatrix> {
     if m.iter().any(|x| !x.is_finite()) || !(eps >= 0.0) {
         return None;
@@ -174,9 +176,7 @@ impl AllocatorKind {
             1 => Ok(Self::SaturationWeighted),
             2 => Ok(Self::Minimax),
             3 => Ok(Self::Box),
-            _ => Err(format!(
-                "allocator must be 0 (pseudoinverse), 1 (saturation-weighted), 2 (l-infinity minimax) or 3 (box-constrained), got {v}"
-            )),
+            _ => Err(format!("allocator must be 0 (pseudoinverse), 1 (saturation-weighted), 2 (l-infinity minimax) or 3 (box-constrained), got {v}")),
         }
     }
 }

@@ -145,6 +145,8 @@ impl Controller {
                 allocation.status = AllocationStatus::Saturated;
             }
         }
+        // `!(e <= tol)` on purpose: a NaN wrench error freezes the adaptation too.
+        #[allow(clippy::neg_cmp_op_on_partial_ord)]
         let frozen = !(allocation.wrench_error <= DELIVERY_TOLERANCE * law.tau.norm().max(1.0));
         let out = Outputs { law, allocation, robust: Some((terms, frozen)) };
         // Inline, not boxed: no heap allocation on the hot path.
@@ -354,7 +356,11 @@ mod law1_cache_tests {
     }
 
     fn inputs(x: f64) -> Inputs {
-        let mut i = Inputs { eta: Vec6::new(1.9 + x, 0.2, -1.0, 0.02, -0.01, 0.3), nu: Vec6::new(0.1, -0.05, 0.02, 0.01, 0.0, -0.02), ..Inputs::default() };
+        let mut i = Inputs {
+            eta: Vec6::new(1.9 + x, 0.2, -1.0, 0.02, -0.01, 0.3),
+            nu: Vec6::new(0.1, -0.05, 0.02, 0.01, 0.0, -0.02),
+            ..Inputs::default()
+        };
         i.reference.eta_d = Vec6::new(1.5, 0.0, -1.2, 0.0, 0.0, 0.0);
         i.reference.eta_d_dot = Vec6::new(0.0, 0.09, 0.0, 0.0, 0.0, 0.0);
         i

@@ -112,9 +112,7 @@ pub fn evaluate(eta: &Vec6, nu: &Vec6, reference: &Reference, theta_hat: &Theta,
         let (d, dd) = (region.delta[i], region.delta_dot[i]);
         let (e, ed) = (region.e[i], region.e_dot[i]);
         a[i] = reference.eta_d_dot[i] - 0.5 * ratio * d - alpha * e / s[i];
-        a_dot[i] = reference.eta_d_ddot[i]
-            - 0.5 * (ratio_dot * d + ratio * dd)
-            - alpha * (ed / s[i] - e * ratio / s[i]);
+        a_dot[i] = reference.eta_d_ddot[i] - 0.5 * (ratio_dot * d + ratio * dd) - alpha * (ed / s[i] - e * ratio / s[i]);
     }
     let nu_r = j_inv * a;
     let nu_r_dot = jacobian_inv_dot(eta, &eta_dot) * a + j_inv * a_dot;

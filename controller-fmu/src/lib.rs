@@ -15,6 +15,6 @@ pub use allocation::{Allocation, AllocationStatus, Allocator, AllocatorKind, Any
 pub use controller::Controller;
 pub use law::{evaluate, Gains, LawOutput};
 pub use reference::{Reference, ScenarioPath};
-pub mod fmu;
 pub mod fmi2_exports;
 pub mod fmi3_exports;
+pub mod fmu;

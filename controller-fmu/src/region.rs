@@ -56,11 +56,7 @@ mod tests {
     fn error_is_the_scaled_gradient_of_the_potential() {
         let k_p = 28.0;
         let kappa = 0.25;
-        let reference = Reference {
-            eta_d: Vec6::new(1.0, -0.5, 0.3, 0.0, 0.1, 0.2),
-            scale: Vec6::new(1.5, 0.7, 2.0, 1.0, 1.2, 0.9),
-            ..Reference::default()
-        };
+        let reference = Reference { eta_d: Vec6::new(1.0, -0.5, 0.3, 0.0, 0.1, 0.2), scale: Vec6::new(1.5, 0.7, 2.0, 1.0, 1.2, 0.9), ..Reference::default() };
         let eta = Vec6::new(1.3, -0.2, 0.5, 0.1, 0.05, 0.0);
         let re = region_error(&eta, &Vec6::zeros(), &reference, kappa, k_p);
         assert!(re.f > 0.0);

@@ -11,7 +11,10 @@
 //! 4. (in [`crate::controller::Controller`]) the adaptation is frozen while the allocation does not
 //!    deliver τ, and thrust commands are scaled into |F_i| ≤ F_max;
 //! 5. a steady earth-frame force ŵ (the current's drag, a buoyancy error) is estimated with its own
-//!    gain and bound, and adapted only near or beyond the region's boundary.
+//!    gain and bound, and adapted only near or beyond the region's boundary;
+//! 6. the law works with a boundary a little inside the user's region, κ_law = κ_r (1 − margin),
+//!    so that riding the law's boundary keeps the vehicle strictly inside the region it was given
+//!    (the output f stays the user's region's).
 
 use crate::reference::Reference;
 use crate::region::RegionError;
@@ -63,6 +66,11 @@ pub struct RobustGains {
     pub disturbance_max: f64,
     /// ŵ adapts where f ≥ −disturbance_band·κ_r² (0: only outside the region, 1: everywhere).
     pub disturbance_band: f64,
+    /// The law's own boundary lies this fraction of κ_r inside the region: κ_law = κ_r (1 − margin).
+    /// A region controller rides its boundary, and the C¹ region error is weak within the smoothing
+    /// band just outside it (of the order of a millimetre), so without a margin the vehicle spends a
+    /// few per cent of its time that far outside the region the user set.
+    pub region_margin: f64,
 }
 
 impl Default for RobustGains {
@@ -78,9 +86,13 @@ impl Default for RobustGains {
             disturbance_gain: Vec3::repeat(300.0),
             disturbance_max: 60.0,
             disturbance_band: 1.0,
+            region_margin: REGION_MARGIN_DEFAULT,
         }
     }
 }
+
+/// The default of [`RobustGains::region_margin`] (docs/controller.md, "Boundary margin").
+pub const REGION_MARGIN_DEFAULT: f64 = 0.02;
 
 impl RobustGains {
     /// Why the parameters cannot be used, naming the FMU variable, if they cannot.
@@ -109,7 +121,15 @@ impl RobustGains {
         if !(0.0..=1.0).contains(&self.disturbance_band) {
             return Err(format!("disturbance_band must be in [0, 1], got {}", self.disturbance_band));
         }
+        if !(0.0..=0.5).contains(&self.region_margin) {
+            return Err(format!("region_margin must be in [0, 0.5], got {}", self.region_margin));
+        }
         Ok(())
+    }
+
+    /// κ_law = κ_r (1 − region_margin), the boundary the law works with.
+    pub fn law_kappa(&self, kappa_r: f64) -> f64 {
+        kappa_r * (1.0 - self.region_margin)
     }
 
     /// θ̂ moved into the box (the projection of a sub-step's result: for a diagonal L_d this never
@@ -197,7 +217,7 @@ const GAUSS_16: [(f64, f64); 16] = [
     (-0.989_400_934_991_649_9, 0.027_152_459_411_754_1),
     (-0.944_575_023_073_232_6, 0.062_253_523_938_647_9),
     (-0.865_631_202_387_831_7, 0.095_158_511_682_492_8),
-    (-0.755_404_408_355_003_0, 0.124_628_971_255_533_9),
+    (-0.755_404_408_355_003, 0.124_628_971_255_533_9),
     (-0.617_876_244_402_643_7, 0.149_595_988_816_576_7),
     (-0.458_016_777_657_227_4, 0.169_156_519_395_002_5),
     (-0.281_603_550_779_258_9, 0.182_603_415_044_923_6),
@@ -206,7 +226,7 @@ const GAUSS_16: [(f64, f64); 16] = [
     (0.281_603_550_779_258_9, 0.182_603_415_044_923_6),
     (0.458_016_777_657_227_4, 0.169_156_519_395_002_5),
     (0.617_876_244_402_643_7, 0.149_595_988_816_576_7),
-    (0.755_404_408_355_003_0, 0.124_628_971_255_533_9),
+    (0.755_404_408_355_003, 0.124_628_971_255_533_9),
     (0.865_631_202_387_831_7, 0.095_158_511_682_492_8),
     (0.944_575_023_073_232_6, 0.062_253_523_938_647_9),
     (0.989_400_934_991_649_9, 0.027_152_459_411_754_1),
@@ -240,7 +260,8 @@ pub fn evaluate_robust(eta: &Vec6, nu: &Vec6, reference: &Reference, theta_hat: 
     let j = jacobian(eta);
     let j_inv = jacobian_inv(eta);
     let eta_dot = j * nu;
-    let region = bounded_region_error(eta, &eta_dot, reference, gains.kappa_r, gains.k_p, rg.region_error_max);
+    let kappa = rg.law_kappa(gains.kappa_r);
+    let mut region = bounded_region_error(eta, &eta_dot, reference, kappa, gains.k_p, rg.region_error_max);
     let (sigma, dsigma_df) = fade(region.f, rg.fade_band);
     let (s, s_dot, s_ddot) = (&reference.scale, &reference.scale_dot, &reference.scale_ddot);
     // ḟ, needed only where σ moves (inside the band, where ẽ_B = 0).
@@ -259,9 +280,7 @@ pub fn evaluate_robust(eta: &Vec6, nu: &Vec6, reference: &Reference, theta_hat: 
         let (d, dd) = (region.delta[i], region.delta_dot[i]);
         let (e, ed) = (region.e[i], region.e_dot[i]);
         a[i] = sigma * reference.eta_d_dot[i] - 0.5 * ratio * d - alpha * e / s[i];
-        a_dot[i] = sigma_dot * reference.eta_d_dot[i] + sigma * reference.eta_d_ddot[i]
-            - 0.5 * (ratio_dot * d + ratio * dd)
-            - alpha * (ed / s[i] - e * ratio / s[i]);
+        a_dot[i] = sigma_dot * reference.eta_d_dot[i] + sigma * reference.eta_d_ddot[i] - 0.5 * (ratio_dot * d + ratio * dd) - alpha * (ed / s[i] - e * ratio / s[i]);
     }
     let nu_r = j_inv * a;
     let nu_r_dot = jacobian_inv_dot(eta, &eta_dot) * a + j_inv * a_dot;
@@ -285,7 +304,7 @@ pub fn evaluate_robust(eta: &Vec6, nu: &Vec6, reference: &Reference, theta_hat: 
         }
     });
     // ŵ̇ = Γ_w R r_v where the gate is open, projected likewise.
-    let gate_open = region.f >= -rg.disturbance_band * gains.kappa_r * gains.kappa_r;
+    let gate_open = region.f >= -rg.disturbance_band * kappa * kappa;
     let w_hat_dot = if gate_open {
         let rv = rot * Vec3::new(r[0], r[1], r[2]);
         Vec3::from_fn(|k, _| {
@@ -300,10 +319,9 @@ pub fn evaluate_robust(eta: &Vec6, nu: &Vec6, reference: &Reference, theta_hat: 
     } else {
         Vec3::zeros()
     };
-    (
-        crate::law::LawOutput { region, nu_r, nu_r_dot, r, y, tau, theta_hat_dot },
-        RobustTerms { feedforward: sigma, w_hat_dot },
-    )
+    // The output f is the user's region's, f = ‖δη‖²_B − κ_r² (≤ 0 inside it), not the law's.
+    region.f -= gains.kappa_r * gains.kappa_r - kappa * kappa;
+    (crate::law::LawOutput { region, nu_r, nu_r_dot, r, y, tau, theta_hat_dot }, RobustTerms { feedforward: sigma, w_hat_dot })
 }
 
 #[cfg(test)]
@@ -418,6 +436,24 @@ mod tests {
             let err = (fd - motion(t).nu_r_dot).norm();
             assert!(err < 1e-5 * fd.norm().max(1.0), "offset {offset}: {err}");
         }
+    }
+
+    #[test]
+    fn the_law_acts_from_its_margin_inward_while_f_stays_the_users_region() {
+        // 3 mm inside a 0.25 m region: inside by the user's f, outside the law's boundary (5 mm in).
+        let gains = robust_gains(0.25);
+        assert_eq!(gains.robust.region_margin, REGION_MARGIN_DEFAULT);
+        let reference = Reference::default();
+        let eta = Vec6::new(0.247, 0.0, 0.0, 0.0, 0.0, 0.0);
+        let theta = crate::law::default_theta_hat_start();
+        let out = evaluate_robust(&eta, &Vec6::zeros(), &reference, &theta, &Vec3::zeros(), &gains).0;
+        assert!((out.region.f - (0.247f64.powi(2) - 0.0625)).abs() < 1e-15, "f = {}", out.region.f);
+        assert!(out.region.inside() && out.region.e.norm() > 0.0, "the law pushes back inside its margin: {:?}", out.region.e);
+        // Without the margin the law leaves the same pose alone.
+        let mut bare = gains;
+        bare.robust.region_margin = 0.0;
+        let out0 = evaluate_robust(&eta, &Vec6::zeros(), &reference, &theta, &Vec3::zeros(), &bare).0;
+        assert_eq!((out0.region.f, out0.region.e), (out.region.f, Vec6::zeros()));
     }
 
     #[test]

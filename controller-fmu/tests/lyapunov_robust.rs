@@ -82,7 +82,12 @@ fn rk4(setup: &Setup, t: f64, s: &Loop, dt: f64, alloc: &PseudoinverseAllocator)
     };
     let inc = sum(k1, k2, k3, k4);
     // The projection of the discrete step: back into the box, as the controller does.
-    Loop { eta: s.eta + inc.eta, nu: s.nu + inc.nu, theta_hat: rg.project_theta(&(s.theta_hat + inc.theta_hat)), w_hat: rg.project_disturbance(&(s.w_hat + inc.w_hat)) }
+    Loop {
+        eta: s.eta + inc.eta,
+        nu: s.nu + inc.nu,
+        theta_hat: rg.project_theta(&(s.theta_hat + inc.theta_hat)),
+        w_hat: rg.project_disturbance(&(s.w_hat + inc.w_hat)),
+    }
 }
 
 struct Outcome {
@@ -101,7 +106,8 @@ fn run(setup: &Setup, eta0: Vec6, theta_hat0: Theta, fault_at: Option<f64>, dura
     let mut alloc = PseudoinverseAllocator::new(setup.odin.config);
     let mut s = Loop { eta: eta0, nu: Vec6::zeros(), theta_hat: theta_hat0, w_hat: Vec3::zeros() };
     let g = &setup.gains;
-    let (k_p, kappa, e_max) = (g.k_p, g.kappa_r, g.robust.region_error_max);
+    // The potential is the law's: its boundary is κ_law = κ_r (1 − region_margin).
+    let (k_p, kappa, e_max) = (g.k_p, g.robust.law_kappa(g.kappa_r), g.robust.region_error_max);
     let dt = 0.001;
     let (v_start, _, rho0, _) = setup.lyapunov(0.0, &s);
     let v0 = v_start + g.alpha * potential_change(kappa, rho0, kappa, k_p, e_max);

@@ -64,7 +64,20 @@ fn main() {
         let step2: unsafe extern "C" fn(fmi2Component, f64, f64, fmi2Boolean) -> fmi2Status = *lib2.get(b"fmi2DoStep\0").unwrap();
         let get2: unsafe extern "C" fn(fmi2Component, *const u32, usize, *mut f64) -> fmi2Status = *lib2.get(b"fmi2GetReal\0").unwrap();
         let free2: unsafe extern "C" fn(fmi2Component) = *lib2.get(b"fmi2FreeInstance\0").unwrap();
-        type Inst3 = unsafe extern "C" fn(fmi3String, fmi3String, fmi3String, fmi3Boolean, fmi3Boolean, fmi3Boolean, fmi3Boolean, *const u32, usize, fmi3InstanceEnvironment, fmi3LogMessageCallback, fmi3IntermediateUpdateCallback) -> fmi3Instance;
+        type Inst3 = unsafe extern "C" fn(
+            fmi3String,
+            fmi3String,
+            fmi3String,
+            fmi3Boolean,
+            fmi3Boolean,
+            fmi3Boolean,
+            fmi3Boolean,
+            *const u32,
+            usize,
+            fmi3InstanceEnvironment,
+            fmi3LogMessageCallback,
+            fmi3IntermediateUpdateCallback,
+        ) -> fmi3Instance;
         let inst3: Inst3 = *lib3.get(b"fmi3InstantiateCoSimulation\0").unwrap();
         let enter3: unsafe extern "C" fn(fmi3Instance, fmi3Boolean, f64, f64, fmi3Boolean, f64) -> fmi3Status = *lib3.get(b"fmi3EnterInitializationMode\0").unwrap();
         let exit3: unsafe extern "C" fn(fmi3Instance) -> fmi3Status = *lib3.get(b"fmi3ExitInitializationMode\0").unwrap();
@@ -76,7 +89,13 @@ fn main() {
 
         type Fixed = unsafe extern "C" fn(*mut c_void, *const c_char, fmi2Status, *const c_char, *const c_char, *const c_char);
         let logger = std::mem::transmute::<Fixed, unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...)>(quiet);
-        let cb = fmi2CallbackFunctions { logger: Some(logger), allocateMemory: None, freeMemory: None, stepFinished: None, componentEnvironment: std::ptr::null_mut() };
+        let cb = fmi2CallbackFunctions {
+            logger: Some(logger),
+            allocateMemory: None,
+            freeMemory: None,
+            stepFinished: None,
+            componentEnvironment: std::ptr::null_mut(),
+        };
         let c2 = inst2(c"bench2".as_ptr(), fmi2Type::fmi2CoSimulation, guid.as_ptr(), std::ptr::null(), &cb, 0, 0);
         let c3 = inst3(c"bench3".as_ptr(), token.as_ptr(), std::ptr::null(), 0, 0, 0, 0, std::ptr::null(), 0, std::ptr::null_mut(), None, None);
         assert!(!c2.is_null() && !c3.is_null());

@@ -46,11 +46,7 @@ impl Instance {
         let attr = |s: &str, name: &str| s.split(&format!("{name}=\"")).nth(1).and_then(|s| s.split('"').next()).map(str::to_owned);
         let guid = CString::new(attr(&xml, "guid").expect("a guid")).unwrap();
         let id = attr(&xml, "modelIdentifier").expect("a modelIdentifier");
-        let vr = xml
-            .split("<ScalarVariable")
-            .skip(1)
-            .filter_map(|v| Some((attr(v, "name")?, attr(v, "valueReference")?.parse().ok()?)))
-            .collect();
+        let vr = xml.split("<ScalarVariable").skip(1).filter_map(|v| Some((attr(v, "name")?, attr(v, "valueReference")?.parse().ok()?))).collect();
         let mut bytes = Vec::new();
         zip.by_name(&format!("binaries/linux64/{id}.so")).unwrap().read_to_end(&mut bytes).unwrap();
         // A name per build: dlopen would hand back the first library for a second equal path.
@@ -72,7 +68,13 @@ impl Instance {
             let exit: unsafe extern "C" fn(fmi2Component) -> fmi2Status = *lib.get(b"fmi2ExitInitializationMode\0").unwrap();
             type Fixed = unsafe extern "C" fn(*mut c_void, *const c_char, fmi2Status, *const c_char, *const c_char, *const c_char);
             let logger = std::mem::transmute::<Fixed, unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...)>(quiet);
-            let cb = Box::leak(Box::new(fmi2CallbackFunctions { logger: Some(logger), allocateMemory: None, freeMemory: None, stepFinished: None, componentEnvironment: std::ptr::null_mut() }));
+            let cb = Box::leak(Box::new(fmi2CallbackFunctions {
+                logger: Some(logger),
+                allocateMemory: None,
+                freeMemory: None,
+                stepFinished: None,
+                componentEnvironment: std::ptr::null_mut(),
+            }));
             let c = inst(c"bench".as_ptr(), fmi2Type::fmi2CoSimulation, guid.as_ptr(), std::ptr::null(), cb, 0, 0);
             assert!(!c.is_null(), "{fmu}: fmi2Instantiate failed");
             assert_eq!(setup(c, 0, 0.0, 0.0, 0, 0.0), fmi2Status::fmi2OK);

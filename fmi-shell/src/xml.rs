@@ -13,7 +13,11 @@ pub fn real_text(x: f64) -> String {
     if x.is_nan() {
         "NaN".into()
     } else if x.is_infinite() {
-        if x > 0.0 { "INF".into() } else { "-INF".into() }
+        if x > 0.0 {
+            "INF".into()
+        } else {
+            "-INF".into()
+        }
     } else {
         format!("{x:?}")
     }
@@ -86,11 +90,7 @@ pub(crate) fn end(w: &mut W, name: &str) {
 
 pub(crate) fn unit(w: &mut W, u: &Unit) {
     start(w, "Unit", &[("name", u.name.to_string())]);
-    let exps: Vec<(&str, String)> = [("kg", u.kg), ("m", u.m), ("s", u.s), ("rad", u.rad)]
-        .into_iter()
-        .filter(|(_, e)| *e != 0)
-        .map(|(k, e)| (k, e.to_string()))
-        .collect();
+    let exps: Vec<(&str, String)> = [("kg", u.kg), ("m", u.m), ("s", u.s), ("rad", u.rad)].into_iter().filter(|(_, e)| *e != 0).map(|(k, e)| (k, e.to_string())).collect();
     empty(w, "BaseUnit", &exps);
     end(w, "Unit");
 }
@@ -138,12 +138,7 @@ fn variable(w: &mut W, v: &Variable) {
 
 fn model_structure(w: &mut W, vars: &[Variable]) {
     let index = |i: usize| (i + 1).to_string();
-    let inputs: Vec<String> = vars
-        .iter()
-        .enumerate()
-        .filter(|(_, v)| v.causality == Causality::Input)
-        .map(|(i, _)| index(i))
-        .collect();
+    let inputs: Vec<String> = vars.iter().enumerate().filter(|(_, v)| v.causality == Causality::Input).map(|(i, _)| index(i)).collect();
     start(w, "ModelStructure", &[]);
     let outputs: Vec<(usize, &Variable)> = vars.iter().enumerate().filter(|(_, v)| v.causality == Causality::Output).collect();
     if !outputs.is_empty() {

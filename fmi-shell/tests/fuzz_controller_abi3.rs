@@ -38,7 +38,20 @@ struct Api {
     _lib: libloading::Library,
     token: CString,
     vars: Vec<Var>,
-    instantiate: unsafe extern "C" fn(fmi3String, fmi3String, fmi3String, fmi3Boolean, fmi3Boolean, fmi3Boolean, fmi3Boolean, *const Vr, usize, fmi3InstanceEnvironment, fmi3LogMessageCallback, fmi3IntermediateUpdateCallback) -> I,
+    instantiate: unsafe extern "C" fn(
+        fmi3String,
+        fmi3String,
+        fmi3String,
+        fmi3Boolean,
+        fmi3Boolean,
+        fmi3Boolean,
+        fmi3Boolean,
+        *const Vr,
+        usize,
+        fmi3InstanceEnvironment,
+        fmi3LogMessageCallback,
+        fmi3IntermediateUpdateCallback,
+    ) -> I,
     free_instance: unsafe extern "C" fn(I),
     set_debug_logging: unsafe extern "C" fn(I, fmi3Boolean, usize, *const fmi3String) -> S,
     enter_init: unsafe extern "C" fn(I, fmi3Boolean, f64, f64, fmi3Boolean, f64) -> S,
@@ -207,23 +220,65 @@ fn resolve(p: Pick, ty: u8, inputs_only: bool) -> (u32, usize) {
 
 #[derive(Clone, Debug)]
 enum Op {
-    Instantiate { token_ok: bool, event_mode: bool, null_name: bool, required: bool },
+    Instantiate {
+        token_ok: bool,
+        event_mode: bool,
+        null_name: bool,
+        required: bool,
+    },
     Free,
-    SetDebugLogging { on: bool, categories: Vec<u8>, null: bool },
-    EnterInit { start: f64, stop: Option<f64> },
+    SetDebugLogging {
+        on: bool,
+        categories: Vec<u8>,
+        null: bool,
+    },
+    EnterInit {
+        start: f64,
+        stop: Option<f64>,
+    },
     ExitInit,
     EnterStepMode,
     Terminate,
     Reset,
     /// ty, value references, values, nValues offset from the right count, NULL arrays.
-    Set { ty: u8, picks: Vec<Pick>, values: Vec<f64>, n_delta: i8, null_values: bool, inputs_only: bool },
-    Get { ty: u8, picks: Vec<Pick>, n_delta: i8, null_values: bool },
-    DoStep { time_offset: f64, h: f64, exact_time: bool, null_out: u8 },
-    GetState { slot: usize },
-    SetState { slot: usize },
-    FreeState { slot: usize },
-    Serialize { slot: usize, short_by: usize },
-    Deserialize { slot: usize, cut: usize, flip: Option<(usize, u8)> },
+    Set {
+        ty: u8,
+        picks: Vec<Pick>,
+        values: Vec<f64>,
+        n_delta: i8,
+        null_values: bool,
+        inputs_only: bool,
+    },
+    Get {
+        ty: u8,
+        picks: Vec<Pick>,
+        n_delta: i8,
+        null_values: bool,
+    },
+    DoStep {
+        time_offset: f64,
+        h: f64,
+        exact_time: bool,
+        null_out: u8,
+    },
+    GetState {
+        slot: usize,
+    },
+    SetState {
+        slot: usize,
+    },
+    FreeState {
+        slot: usize,
+    },
+    Serialize {
+        slot: usize,
+        short_by: usize,
+    },
+    Deserialize {
+        slot: usize,
+        cut: usize,
+        flip: Option<(usize, u8)>,
+    },
     Refused(u8),
 }
 
@@ -484,16 +539,55 @@ fn seed_sequences() {
     let inst = Op::Instantiate { token_ok: true, event_mode: false, null_name: false, required: false };
     let init = Op::EnterInit { start: 0.0, stop: None };
     let step = |h| Op::DoStep { time_offset: 0.0, h, exact_time: true, null_out: 0 };
-    let eta = Op::Set { ty: 0, picks: vec![Pick::Var(0)], values: vec![0.1, 0.2, 0.3, 0.0, std::f64::consts::FRAC_PI_2, 0.0], n_delta: 0, null_values: false, inputs_only: true };
+    let eta = Op::Set {
+        ty: 0,
+        picks: vec![Pick::Var(0)],
+        values: vec![0.1, 0.2, 0.3, 0.0, std::f64::consts::FRAC_PI_2, 0.0],
+        n_delta: 0,
+        null_values: false,
+        inputs_only: true,
+    };
     let seeds: Vec<Vec<Op>> = vec![
-        vec![inst.clone(), init.clone(), Op::ExitInit, eta.clone(), step(0.01), Op::GetState { slot: 0 }, step(0.01), Op::Serialize { slot: 0, short_by: 0 },
-             Op::SetState { slot: 0 }, step(0.01), Op::Deserialize { slot: 1, cut: 0, flip: None }, Op::SetState { slot: 1 }, Op::Terminate, Op::Reset, Op::Free],
+        vec![
+            inst.clone(),
+            init.clone(),
+            Op::ExitInit,
+            eta.clone(),
+            step(0.01),
+            Op::GetState { slot: 0 },
+            step(0.01),
+            Op::Serialize { slot: 0, short_by: 0 },
+            Op::SetState { slot: 0 },
+            step(0.01),
+            Op::Deserialize { slot: 1, cut: 0, flip: None },
+            Op::SetState { slot: 1 },
+            Op::Terminate,
+            Op::Reset,
+            Op::Free,
+        ],
         vec![Op::ExitInit, step(f64::NAN), Op::Refused(0), Op::Free, Op::Reset],
-        vec![inst.clone(), init.clone(), Op::ExitInit, Op::EnterStepMode, Op::DoStep { time_offset: 0.0, h: 0.01, exact_time: true, null_out: 4 },
-             Op::Set { ty: 0, picks: vec![Pick::Element(1)], values: vec![1.0], n_delta: 0, null_values: false, inputs_only: true },
-             Op::Get { ty: 0, picks: vec![Pick::Var(0), Pick::Wild(u32::MAX)], n_delta: -1, null_values: false }, step(H_MAX), step(-0.01)],
-        vec![inst, init, Op::ExitInit, Op::GetState { slot: 2 }, Op::Serialize { slot: 2, short_by: 0 }, Op::Deserialize { slot: 1, cut: 8, flip: None },
-             Op::Deserialize { slot: 1, cut: 0, flip: Some((3, 0x01)) }, Op::Refused(5), step(0.01)],
+        vec![
+            inst.clone(),
+            init.clone(),
+            Op::ExitInit,
+            Op::EnterStepMode,
+            Op::DoStep { time_offset: 0.0, h: 0.01, exact_time: true, null_out: 4 },
+            Op::Set { ty: 0, picks: vec![Pick::Element(1)], values: vec![1.0], n_delta: 0, null_values: false, inputs_only: true },
+            Op::Get { ty: 0, picks: vec![Pick::Var(0), Pick::Wild(u32::MAX)], n_delta: -1, null_values: false },
+            step(H_MAX),
+            step(-0.01),
+        ],
+        vec![
+            inst,
+            init,
+            Op::ExitInit,
+            Op::GetState { slot: 2 },
+            Op::Serialize { slot: 2, short_by: 0 },
+            Op::Deserialize { slot: 1, cut: 8, flip: None },
+            Op::Deserialize { slot: 1, cut: 0, flip: Some((3, 0x01)) },
+            Op::Refused(5),
+            step(0.01),
+        ],
     ];
     for s in &seeds {
         run_sequence(s);

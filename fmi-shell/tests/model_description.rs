@@ -25,7 +25,9 @@ fn structure_lists_outputs_with_input_dependencies_and_initial_unknowns() {
     assert!(initial.contains("index=\"1\"") && !initial.contains("index=\"5\""), "{initial}");
     assert!(a.contains("<BaseUnit m=\"1\" s=\"-2\"/>"), "{a}");
     assert!(!a.contains("generationDateAndTime"));
-    for attr in ["canHandleVariableCommunicationStepSize=\"true\"", "canGetAndSetFMUstate=\"true\"", "providesDirectionalDerivative=\"false\"", "variableNamingConvention=\"structured\""] {
+    for attr in
+        ["canHandleVariableCommunicationStepSize=\"true\"", "canGetAndSetFMUstate=\"true\"", "providesDirectionalDerivative=\"false\"", "variableNamingConvention=\"structured\""]
+    {
         assert!(a.contains(attr), "{attr}");
     }
 }

@@ -14,10 +14,7 @@ fn parse(text: &str) -> Result<Vec<Vec<f64>>, String> {
         if line.trim().is_empty() {
             continue;
         }
-        let row: Vec<f64> = line
-            .split(',')
-            .map(|x| x.trim().parse::<f64>().map_err(|e| format!("line {}: {e}", n + 1)))
-            .collect::<Result<_, _>>()?;
+        let row: Vec<f64> = line.split(',').map(|x| x.trim().parse::<f64>().map_err(|e| format!("line {}: {e}", n + 1))).collect::<Result<_, _>>()?;
         if row.len() != 17 {
             return Err(format!("line {}: {} columns, expected 17", n + 1, row.len()));
         }

@@ -125,19 +125,11 @@ impl PlantConfig {
         }
         // ZYX Euler angles are singular at θ = ±90°: ν(0) cannot be given there.
         if self.eta0[4].cos().abs() < 1e-6 {
-            return Err(PlantError::OutOfRange {
-                what: "eta0[5] (pitch)",
-                value: self.eta0[4],
-                expected: "away from ±π/2",
-            });
+            return Err(PlantError::OutOfRange { what: "eta0[5] (pitch)", value: self.eta0[4], expected: "away from ±π/2" });
         }
         positive("f_max", self.f_max)?;
         if finite("time_constant", self.time_constant)? < 0.0 {
-            return Err(PlantError::OutOfRange {
-                what: "time_constant",
-                value: self.time_constant,
-                expected: ">= 0",
-            });
+            return Err(PlantError::OutOfRange { what: "time_constant", value: self.time_constant, expected: ">= 0" });
         }
         positive("max_substep", self.max_substep)?;
         // The added mass folded in at the origin moves the centre of mass up; the inertia about
@@ -145,11 +137,7 @@ impl PlantConfig {
         let m_total = p.mass + p.added_mass();
         let shift = (p.mass * p.z_g).powi(2) / m_total;
         if p.inertia() - shift <= 0.0 {
-            return Err(PlantError::OutOfRange {
-                what: "params (inertia about the centre of mass)",
-                value: p.inertia() - shift,
-                expected: "> 0",
-            });
+            return Err(PlantError::OutOfRange { what: "params (inertia about the centre of mass)", value: p.inertia() - shift, expected: "> 0" });
         }
         Ok(())
     }

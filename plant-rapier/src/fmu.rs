@@ -22,7 +22,8 @@ static INFO: ModelInfo = ModelInfo {
     model_name: "OdinPlant",
     model_identifier: "OdinPlant",
     guid: "{5b0d7c2e-8f41-4a9e-b3d6-0d1e2a7f6c45}",
-    description: "ODIN AUV (Ismail et al. 2014, appendix) as a rapier3d-f64 rigid body with Fossen's damping, restoring forces, added mass and 8 thrusters (saturation, lag, health)",
+    description:
+        "ODIN AUV (Ismail et al. 2014, appendix) as a rapier3d-f64 rigid body with Fossen's damping, restoring forces, added mass and 8 thrusters (saturation, lag, health)",
     author: "odin-region",
     version: "0.1.0",
     generation_tool: "fmi-shell",
@@ -53,26 +54,35 @@ fn variables() -> Vec<Variable> {
     let el = |start: Option<f64>, unit: Option<&'static str>, description: String| Element { start, unit, description };
     // The outputs are the plant's states: they do not depend directly on its inputs.
     let mut t = Table::new(false);
-    let vr = t.reals("F_th", Input, Continuous, (1..=N_THRUSTERS).map(|i| {
-        el(Some(0.0), Some("N"), format!("commanded force of thruster {i} (E column {i}), held over a step"))
-    }));
+    let vr = t.reals("F_th", Input, Continuous, (1..=N_THRUSTERS).map(|i| el(Some(0.0), Some("N"), format!("commanded force of thruster {i} (E column {i}), held over a step"))));
     debug_assert_eq!(vr, VR_F_TH);
-    let vr = t.reals("thruster_health", Input, Continuous, (1..=N_THRUSTERS).map(|i| {
-        el(Some(1.0), None, format!("health of thruster {i}: 1 healthy, 0 failed, between them the delivered fraction"))
-    }));
+    let vr = t.reals(
+        "thruster_health",
+        Input,
+        Continuous,
+        (1..=N_THRUSTERS).map(|i| el(Some(1.0), None, format!("health of thruster {i}: 1 healthy, 0 failed, between them the delivered fraction"))),
+    );
     debug_assert_eq!(vr, VR_HEALTH);
     t.bound(VR_HEALTH, N_THRUSTERS, Some(0.0), Some(1.0));
-    let vr = t.reals("current", Input, Continuous, ["north", "east", "down"].iter().map(|axis| {
-        el(Some(0.0), Some("m/s"), format!("ocean current, earth frame ({axis})"))
-    }));
+    let vr = t.reals("current", Input, Continuous, ["north", "east", "down"].iter().map(|axis| el(Some(0.0), Some("m/s"), format!("ocean current, earth frame ({axis})"))));
     debug_assert_eq!(vr, VR_CURRENT);
-    let vr = t.reals("eta", Output, Continuous, (0..6).map(|i| {
-        el(None, Some(ETA_UNITS[i]), format!("pose, NED, ZYX Euler: {} (angles continued without jumps: phi, psi unwrapped past +-pi, theta goes on past +-pi/2 where the vehicle pitches over)", ETA_NAMES[i]))
-    }));
+    let vr = t.reals(
+        "eta",
+        Output,
+        Continuous,
+        (0..6).map(|i| {
+            el(
+                None,
+                Some(ETA_UNITS[i]),
+                format!(
+                    "pose, NED, ZYX Euler: {} (angles continued without jumps: phi, psi unwrapped past +-pi, theta goes on past +-pi/2 where the vehicle pitches over)",
+                    ETA_NAMES[i]
+                ),
+            )
+        }),
+    );
     debug_assert_eq!(vr, VR_ETA);
-    let vr = t.reals("nu", Output, Continuous, (0..6).map(|i| {
-        el(None, Some(NU_UNITS[i]), format!("body-frame velocity of the body origin: {}", NU_NAMES[i]))
-    }));
+    let vr = t.reals("nu", Output, Continuous, (0..6).map(|i| el(None, Some(NU_UNITS[i]), format!("body-frame velocity of the body origin: {}", NU_NAMES[i]))));
     debug_assert_eq!(vr, VR_NU);
     let vr = t.reals("eta_start", Parameter, Fixed, (0..6).map(|i| el(Some(d.eta0[i]), Some(ETA_UNITS[i]), format!("initial pose: {}", ETA_NAMES[i]))));
     debug_assert_eq!(vr, VR_ETA_START);
@@ -294,9 +304,7 @@ const CONFIG_NUMBERS: usize = 11 + 6 + 6 + 3 + 3;
 
 fn config_numbers(c: &PlantConfig) -> Vec<f64> {
     let p = &c.params;
-    let mut v = vec![
-        p.radius, p.mass, p.z_g, p.rho_vehicle, p.rho_water, p.gravity, p.d_t1, p.d_r1, p.d_r2, p.thruster_r, p.thruster_rz,
-    ];
+    let mut v = vec![p.radius, p.mass, p.z_g, p.rho_vehicle, p.rho_water, p.gravity, p.d_t1, p.d_r1, p.d_r2, p.thruster_r, p.thruster_rz];
     v.extend(c.eta0.iter());
     v.extend(c.nu0.iter());
     v.extend([c.f_max, c.time_constant, c.max_substep]);

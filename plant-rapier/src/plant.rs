@@ -166,11 +166,7 @@ impl RapierPlant {
         let ratio = dt / self.config.max_substep;
         let n = (ratio - 1e-9 * ratio.max(1.0)).ceil().max(1.0);
         if dt <= 0.0 || n > MAX_SUBSTEPS_PER_CALL {
-            return Err(PlantError::OutOfRange {
-                what: "dt",
-                value: dt,
-                expected: "> 0 and at most 1e5 sub-steps",
-            });
+            return Err(PlantError::OutOfRange { what: "dt", value: dt, expected: "> 0 and at most 1e5 sub-steps" });
         }
         let n = (n as usize).max(1);
         let h = dt / n as f64;
@@ -187,6 +183,8 @@ impl RapierPlant {
 
     /// The state after a sub-step: finite and within [`MAX_POSITION`], [`MAX_SPEED`],
     /// [`MAX_RATE`]; else the error names the first variable outside and the time.
+    // `!(x <= bound)` on purpose: NaN fails the check too.
+    #[allow(clippy::neg_cmp_op_on_partial_ord)]
     fn check_state(&self) -> Result<(), PlantError> {
         let bounds = [MAX_POSITION, MAX_POSITION, MAX_POSITION, MAX_POSITION, MAX_POSITION, MAX_POSITION];
         let limits = [MAX_SPEED, MAX_SPEED, MAX_SPEED, MAX_RATE, MAX_RATE, MAX_RATE];
@@ -306,11 +304,7 @@ impl RapierPlant {
     /// A plant of `config` in the state [`Self::snapshot`] returned.
     pub fn from_snapshot(config: PlantConfig, s: &[f64]) -> Result<Self, PlantError> {
         if s.len() != SNAPSHOT_LEN {
-            return Err(PlantError::OutOfRange {
-                what: "snapshot length",
-                value: s.len() as f64,
-                expected: "SNAPSHOT_LEN numbers",
-            });
+            return Err(PlantError::OutOfRange { what: "snapshot length", value: s.len() as f64, expected: "SNAPSHOT_LEN numbers" });
         }
         if s.iter().any(|x| !x.is_finite()) {
             return Err(PlantError::NotFinite("snapshot"));

@@ -20,13 +20,7 @@ pub struct ThrusterBank {
 impl ThrusterBank {
     /// `f_max > 0` and `time_constant >= 0` are checked by [`crate::PlantConfig::validate`].
     pub fn new(f_max: f64, time_constant: f64) -> Self {
-        Self {
-            f_max,
-            time_constant,
-            command: Thrust::zeros(),
-            health: Thrust::repeat(1.0),
-            motor: Thrust::zeros(),
-        }
+        Self { f_max, time_constant, command: Thrust::zeros(), health: Thrust::repeat(1.0), motor: Thrust::zeros() }
     }
 
     /// Stores the command; non-finite entries are taken as 0 (no force is the safe reading).

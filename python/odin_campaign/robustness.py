@@ -78,13 +78,21 @@ def aggregate(rows, key):
 
 
 def reason(r):
-    """What a flagged law-1 run lacked, where the campaign tells: the thrust budget (0.3 m/s drags
-    about 22-38 N, beyond what 15 N thrusters can hold), or a failed run's error."""
+    """What a flagged law-1 run lacked, where the campaign tells: the thrust budget, or a failed
+    run's error. A 0.3 m/s current drags 22 N (|d_t1| v^2), up to 38.5 N with the path's own speed;
+    15 N thrusters give 30-42 N horizontally without a fault, depending on the heading, and
+    15-30 N with thruster 1 failed (a linear programme over E, docs/results.md). A 10 m start
+    with 15 N thrusters approaches at full thrust and arrives about 60 s later."""
     if r["status"] != "ok":
         return r["status"]
     why = []
     if float(r["current_speed"]) >= 0.3 and float(r["f_max"]) <= 15:
-        why.append("thrust budget: 0.3 m/s current needs ~22-38 N of drag force, F_max = 15 N")
+        if r["faults"] == "none":
+            why.append("thrust budget marginal: 0.3 m/s drags 22-38.5 N; 15 N thrusters give 30-42 N, by heading")
+        else:
+            why.append("thrust budget: 0.3 m/s drags 22-38.5 N; 15 N thrusters with thruster 1 failed give 15-30 N")
+    elif r["start_offset"].startswith("10m") and float(r["f_max"]) <= 15 and _f(r, "first_inside_s") > 45:
+        why.append("thrust budget: the 10 m approach at 15 N")
     if _f(r, "max_abs_force_N") > float(r["f_max"]):
         why.append("command above F_max")
     if r["start_offset"] not in ("0",) and math.isnan(_f(r, "first_inside_s")):

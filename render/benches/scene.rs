@@ -44,9 +44,5 @@ fn main() {
         render_s += t1.elapsed().as_secs_f64();
         img.save(dir.path().join(format!("frame_{i:04}.png"))).unwrap();
     }
-    println!(
-        "100 frames 1920x1080 as PNG: {:.1} s ({:.1} s rendering, the rest PNG encoding)",
-        t.elapsed().as_secs_f64(),
-        render_s
-    );
+    println!("100 frames 1920x1080 as PNG: {:.1} s ({:.1} s rendering, the rest PNG encoding)", t.elapsed().as_secs_f64(), render_s);
 }

@@ -94,15 +94,23 @@ fn kappa_for(args: &RenderArgs, csv: Option<&Path>, stem: &str) -> f64 {
     if let Some(k) = csv.and_then(|p| kappa_from_summary(&p.with_file_name("summary.json"), stem)) {
         return k;
     }
-    if stem.contains("conventional") { 0.001 } else { 0.25 }
+    if stem.contains("conventional") {
+        0.001
+    } else {
+        0.25
+    }
 }
 
 /// Runs the subcommand; prints one line per file written and one line per error.
 pub fn run(args: &RenderArgs) -> ExitCode {
-    let mut runs: Vec<(String, Option<PathBuf>)> = args.inputs.iter().map(|p| {
-        let stem = p.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|| "run".into());
-        (stem, Some(p.clone()))
-    }).collect();
+    let mut runs: Vec<(String, Option<PathBuf>)> = args
+        .inputs
+        .iter()
+        .map(|p| {
+            let stem = p.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|| "run".into());
+            (stem, Some(p.clone()))
+        })
+        .collect();
     if args.synthetic {
         runs.push(("synthetic".into(), None));
     }
@@ -160,18 +168,10 @@ pub fn run(args: &RenderArgs) -> ExitCode {
 
 fn scenes(r: &mut Renderer, traj: &Trajectory, args: &RenderArgs, stem: &str, kappa_r: f64) -> Result<(), RenderError> {
     let (t0, t1) = traj.time_span();
-    let snapshots = if args.snapshot.is_empty() {
-        [0.10, 0.35, 0.60, 0.85].iter().map(|f| t0 + f * (t1 - t0)).collect()
-    } else {
-        args.snapshot.clone()
-    };
+    let snapshots = if args.snapshot.is_empty() { [0.10, 0.35, 0.60, 0.85].iter().map(|f| t0 + f * (t1 - t0)).collect() } else { args.snapshot.clone() };
     // The hull (0.31 m) hides a region of radius ≤ 0.31 m drawn where the vehicle is, so the
     // regions go between the snapshots unless asked for.
-    let regions = if args.region_times.is_empty() {
-        [0.225, 0.475, 0.725, 0.975].iter().map(|f| t0 + f * (t1 - t0)).collect()
-    } else {
-        args.region_times.clone()
-    };
+    let regions = if args.region_times.is_empty() { [0.225, 0.475, 0.725, 0.975].iter().map(|f| t0 + f * (t1 - t0)).collect() } else { args.region_times.clone() };
     let base = SceneOptions {
         width: args.size.0,
         height: args.size.1,

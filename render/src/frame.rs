@@ -29,11 +29,7 @@ pub fn thruster_mounts() -> [ThrusterMount; 8] {
         let d = [e[(0, i)], e[(1, i)], e[(2, i)]];
         let m = [e[(3, i)], e[(4, i)], e[(5, i)]];
         let dd = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-        let c = [
-            d[1] * m[2] - d[2] * m[1],
-            d[2] * m[0] - d[0] * m[2],
-            d[0] * m[1] - d[1] * m[0],
-        ];
+        let c = [d[1] * m[2] - d[2] * m[1], d[2] * m[0] - d[0] * m[2], d[0] * m[1] - d[1] * m[0]];
         ThrusterMount { position: c.map(|v| v / dd), direction: d.map(|v| v / dd.sqrt()) }
     })
 }

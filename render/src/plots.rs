@@ -23,19 +23,12 @@ const COLORS: [RGBColor; 8] = [
 const THETA_NAMES: [&str; 8] = ["m + X_udot", "m z_G", "I", "|d_t1|", "|d_r1|", "|d_r2|", "W − B", "z_G W"];
 
 type DrawResult = Result<(), String>;
-type Chart2d<'a, DB> =
-    ChartContext<'a, DB, Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>>;
+type Chart2d<'a, DB> = ChartContext<'a, DB, Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>>;
 
 /// Writes `<stem>_<figure>.png` and `.svg` for every figure into `out_dir` (created if
 /// needed) and returns their paths. `theta_true`: θ for the θ̂/θ figure; without it θ̂ is
 /// divided by θ̂(0). `kappa_r` is marked on the error figure.
-pub fn write_figures(
-    traj: &Trajectory,
-    theta_true: Option<[f64; 8]>,
-    kappa_r: f64,
-    out_dir: impl AsRef<Path>,
-    stem: &str,
-) -> Result<Vec<PathBuf>, RenderError> {
+pub fn write_figures(traj: &Trajectory, theta_true: Option<[f64; 8]>, kappa_r: f64, out_dir: impl AsRef<Path>, stem: &str) -> Result<Vec<PathBuf>, RenderError> {
     traj.validate()?;
     let out_dir = out_dir.as_ref();
     std::fs::create_dir_all(out_dir).map_err(|e| RenderError::Io { path: out_dir.to_path_buf(), source: e })?;
@@ -121,13 +114,7 @@ fn title_font() -> TextStyle<'static> {
     ("sans-serif", 26).into_font().into()
 }
 
-fn series<'a, DB: DrawingBackend + 'a>(
-    chart: &mut Chart2d<'a, DB>,
-    t: &[f64],
-    y: &[f64],
-    style: ShapeStyle,
-    label: String,
-) -> DrawResult {
+fn series<'a, DB: DrawingBackend + 'a>(chart: &mut Chart2d<'a, DB>, t: &[f64], y: &[f64], style: ShapeStyle, label: String) -> DrawResult {
     let keep = decimate(y);
     chart
         .draw_series(LineSeries::new(keep.iter().map(|&i| (t[i], y[i])), style))
@@ -137,11 +124,7 @@ fn series<'a, DB: DrawingBackend + 'a>(
     Ok(())
 }
 
-fn mark_fault<'a, DB: DrawingBackend + 'a>(
-    chart: &mut Chart2d<'a, DB>,
-    traj: &Trajectory,
-    yr: (f64, f64),
-) -> DrawResult {
+fn mark_fault<'a, DB: DrawingBackend + 'a>(chart: &mut Chart2d<'a, DB>, traj: &Trajectory, yr: (f64, f64)) -> DrawResult {
     if let Some((tf, which)) = first_fault(traj) {
         let names: Vec<String> = which.iter().map(|i| i.to_string()).collect();
         let style = ShapeStyle::from(&BLACK.mix(0.7)).stroke_width(2);
@@ -154,9 +137,7 @@ fn mark_fault<'a, DB: DrawingBackend + 'a>(
     Ok(())
 }
 
-fn legend<'a, DB: DrawingBackend + 'a>(
-    chart: &mut Chart2d<'a, DB>,
-) -> DrawResult {
+fn legend<'a, DB: DrawingBackend + 'a>(chart: &mut Chart2d<'a, DB>) -> DrawResult {
     chart
         .configure_series_labels()
         .position(SeriesLabelPosition::UpperRight)
@@ -237,11 +218,7 @@ fn theta<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, traj: &Trajectory, s
         Some(th) => (th, "θ_est,i / θ_i"),
         None => (traj.theta_hat[0], "θ_est,i / θ_est,i(0) (true θ not given)"),
     };
-    let ratios: Vec<Vec<f64>> = (0..8)
-        .map(|i| {
-            traj.theta_hat.iter().map(|th| if reference[i] != 0.0 { th[i] / reference[i] } else { f64::NAN }).collect()
-        })
-        .collect();
+    let ratios: Vec<Vec<f64>> = (0..8).map(|i| traj.theta_hat.iter().map(|th| if reference[i] != 0.0 { th[i] / reference[i] } else { f64::NAN }).collect()).collect();
     let yr = range_of(ratios.iter().flatten().copied().chain([1.0]), 0.08);
     let yr = (yr.0, yr.1 + 0.5 * (yr.1 - yr.0));
     let mut chart = ChartBuilder::on(root)
@@ -307,21 +284,35 @@ fn path3d<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, traj: &Trajectory, 
     let label = ("sans-serif", 19).into_font().color(&BLACK);
     let xm = 0.5 * (xr.0 + xr.1);
     let em = 0.5 * (er.0 + er.1);
-    chart.draw_series([
-        Text::new("x north (m)", (xm, hr.0, er.1 + 0.3 * (er.1 - er.0)), label.clone()),
-        Text::new("y east (m)", (xr.1 + 0.2 * (xr.1 - xr.0), hr.0, em), label.clone()),
-        Text::new("z down (m)", (xr.0, hr.1 + 0.08 * (hr.1 - hr.0), er.1), label.clone()),
-    ]).map_err(|e| e.to_string())?;
+    chart
+        .draw_series([
+            Text::new("x north (m)", (xm, hr.0, er.1 + 0.3 * (er.1 - er.0)), label.clone()),
+            Text::new("y east (m)", (xr.1 + 0.2 * (xr.1 - xr.0), hr.0, em), label.clone()),
+            Text::new("z down (m)", (xr.0, hr.1 + 0.08 * (hr.1 - hr.0), er.1), label.clone()),
+        ])
+        .map_err(|e| e.to_string())?;
     let keep = decimate(&traj.eta.iter().map(|p| p[2]).collect::<Vec<_>>());
     let path_style = COLORS[0].stroke_width(2);
     chart
-        .draw_series(LineSeries::new(keep.iter().map(|&i| { let p = traj.eta_d[i]; (p[0], -p[2], p[1]) }), path_style))
+        .draw_series(LineSeries::new(
+            keep.iter().map(|&i| {
+                let p = traj.eta_d[i];
+                (p[0], -p[2], p[1])
+            }),
+            path_style,
+        ))
         .map_err(|e| e.to_string())?
         .label("desired path η_d")
         .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], path_style.stroke_width(3)));
     let traj_style = COLORS[3].stroke_width(1);
     chart
-        .draw_series(LineSeries::new(keep.iter().map(|&i| { let p = traj.eta[i]; (p[0], -p[2], p[1]) }), traj_style))
+        .draw_series(LineSeries::new(
+            keep.iter().map(|&i| {
+                let p = traj.eta[i];
+                (p[0], -p[2], p[1])
+            }),
+            traj_style,
+        ))
         .map_err(|e| e.to_string())?
         .label("vehicle trajectory η")
         .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], traj_style.stroke_width(3)));

@@ -11,14 +11,7 @@ const FAULT_TIME: f64 = 120.0;
 
 /// scenario.md's desired pose η_d(t).
 pub(crate) fn desired_pose(t: f64) -> [f64; 6] {
-    [
-        1.5 * (OMEGA * t).cos(),
-        1.5 * (OMEGA * t).sin(),
-        -1.2 + 0.25 * (1.0 - (OMEGA_Z * t).cos()),
-        0.0,
-        0.0,
-        0.0,
-    ]
+    [1.5 * (OMEGA * t).cos(), 1.5 * (OMEGA * t).sin(), -1.2 + 0.25 * (1.0 - (OMEGA_Z * t).cos()), 0.0, 0.0, 0.0]
 }
 
 impl Trajectory {
@@ -34,14 +27,7 @@ impl Trajectory {
             // Offset amplitude: starts at 0.35 m, decays, bumps after the fault.
             let amp = 0.05 + 0.3 * (-t / 40.0).exp() + if t >= FAULT_TIME { 0.25 * after / 15.0 * (-after / 15.0).exp() * std::f64::consts::E } else { 0.0 };
             let ph = 2.0 * PI * t / 23.0;
-            let eta = [
-                d[0] + amp * ph.cos(),
-                d[1] + amp * ph.sin(),
-                d[2] + 0.4 * amp * (0.7 * ph).sin(),
-                0.02 * (0.3 * t).sin(),
-                0.02 * (0.23 * t).cos(),
-                0.1 * (0.05 * t).sin(),
-            ];
+            let eta = [d[0] + amp * ph.cos(), d[1] + amp * ph.sin(), d[2] + 0.4 * amp * (0.7 * ph).sin(), 0.02 * (0.3 * t).sin(), 0.02 * (0.23 * t).cos(), 0.1 * (0.05 * t).sin()];
             let failed = t >= FAULT_TIME;
             let mut f = [0.0; 8];
             for (i, fi) in f.iter_mut().enumerate() {

@@ -25,8 +25,7 @@ impl Trajectory {
     /// Reads a master CSV by header name; extra columns are ignored, missing ones are an error.
     pub fn from_csv(path: impl AsRef<Path>) -> Result<Self, RenderError> {
         let path = path.as_ref();
-        let file = std::fs::File::open(path)
-            .map_err(|e| RenderError::input(Some(path), format!("cannot open: {e}")))?;
+        let file = std::fs::File::open(path).map_err(|e| RenderError::input(Some(path), format!("cannot open: {e}")))?;
         Self::from_reader(file).map_err(|e| match e {
             RenderError::Input { path: None, message } => RenderError::input(Some(path), message),
             other => other,
@@ -36,20 +35,10 @@ impl Trajectory {
     /// Same as [`Trajectory::from_csv`] from any reader (no path in the errors).
     pub fn from_reader(reader: impl std::io::Read) -> Result<Self, RenderError> {
         let mut rdr = csv::ReaderBuilder::new().trim(csv::Trim::All).from_reader(reader);
-        let headers = rdr
-            .headers()
-            .map_err(|e| RenderError::input(None, format!("cannot read the header: {e}")))?
-            .clone();
+        let headers = rdr.headers().map_err(|e| RenderError::input(None, format!("cannot read the header: {e}")))?.clone();
         let index: HashMap<&str, usize> = headers.iter().enumerate().map(|(i, h)| (h, i)).collect();
-        let col = |name: String| -> Result<usize, RenderError> {
-            index
-                .get(name.as_str())
-                .copied()
-                .ok_or_else(|| RenderError::input(None, format!("missing column `{name}`")))
-        };
-        let group = |prefix: &str, n: usize| -> Result<Vec<usize>, RenderError> {
-            (1..=n).map(|i| col(format!("{prefix}_{i}"))).collect()
-        };
+        let col = |name: String| -> Result<usize, RenderError> { index.get(name.as_str()).copied().ok_or_else(|| RenderError::input(None, format!("missing column `{name}`"))) };
+        let group = |prefix: &str, n: usize| -> Result<Vec<usize>, RenderError> { (1..=n).map(|i| col(format!("{prefix}_{i}"))).collect() };
         let c_t = col("t".into())?;
         let c_eta = group("eta", 6)?;
         let c_eta_d = group("eta_d", 6)?;
@@ -64,9 +53,7 @@ impl Trajectory {
             let rec = rec.map_err(|e| RenderError::input(None, format!("line {line}: {e}")))?;
             let get = |c: usize| -> Result<f64, RenderError> {
                 let s = rec.get(c).unwrap_or("");
-                s.parse::<f64>().map_err(|_| {
-                    RenderError::input(None, format!("line {line}, column `{}`: not a number: {s:?}", &headers[c]))
-                })
+                s.parse::<f64>().map_err(|_| RenderError::input(None, format!("line {line}, column `{}`: not a number: {s:?}", &headers[c])))
             };
             let arr6 = |cs: &[usize]| -> Result<[f64; 6], RenderError> {
                 let mut a = [0.0; 6];
@@ -101,8 +88,7 @@ impl Trajectory {
         if n == 0 {
             return Err(RenderError::input(None, "no samples"));
         }
-        let lens = [self.eta.len(), self.eta_d.len(), self.thrust.len(), self.inside_region.len(),
-            self.theta_hat.len(), self.healthy.len()];
+        let lens = [self.eta.len(), self.eta_d.len(), self.thrust.len(), self.inside_region.len(), self.theta_hat.len(), self.healthy.len()];
         if lens.iter().any(|&l| l != n) {
             return Err(RenderError::input(None, "columns of different lengths"));
         }
@@ -140,19 +126,11 @@ impl Trajectory {
 
     /// ‖η − η_d‖ over all six components (weights s = 1, as the region function), per sample.
     pub fn error_norm(&self) -> Vec<f64> {
-        self.eta
-            .iter()
-            .zip(&self.eta_d)
-            .map(|(a, b)| a.iter().zip(b).map(|(x, y)| (x - y) * (x - y)).sum::<f64>().sqrt())
-            .collect()
+        self.eta.iter().zip(&self.eta_d).map(|(a, b)| a.iter().zip(b).map(|(x, y)| (x - y) * (x - y)).sum::<f64>().sqrt()).collect()
     }
 
     /// Position part of the error, ‖p − p_d‖ (m).
     pub fn position_error(&self) -> Vec<f64> {
-        self.eta
-            .iter()
-            .zip(&self.eta_d)
-            .map(|(a, b)| (0..3).map(|i| (a[i] - b[i]).powi(2)).sum::<f64>().sqrt())
-            .collect()
+        self.eta.iter().zip(&self.eta_d).map(|(a, b)| (0..3).map(|i| (a[i] - b[i]).powi(2)).sum::<f64>().sqrt()).collect()
     }
 }

@@ -17,20 +17,29 @@ fn csv_text(rows: usize) -> String {
     cols.reverse();
     let mut s = cols.join(",") + "\n";
     for k in 0..rows {
-        let vals: Vec<String> = cols.iter().map(|c| {
-            let t = k as f64 * 0.01;
-            match c.as_str() {
-                "t" => format!("{t}"),
-                "inside_region" => format!("{}", k % 2),
-                "health_5" => if k >= 2 { "0".into() } else { "1".into() },
-                c if c.starts_with("health") => "1".into(),
-                c if c.starts_with("eta_d_") => format!("{}", 100.0 + c[6..].parse::<f64>().unwrap()),
-                c if c.starts_with("eta_") => format!("{}", t + c[4..].parse::<f64>().unwrap()),
-                c if c.starts_with("F_th_") => format!("{}", -c[5..].parse::<f64>().unwrap()),
-                c if c.starts_with("theta_hat_") => format!("{}", 0.5 * c[10..].parse::<f64>().unwrap()),
-                _ => "7".into(),
-            }
-        }).collect();
+        let vals: Vec<String> = cols
+            .iter()
+            .map(|c| {
+                let t = k as f64 * 0.01;
+                match c.as_str() {
+                    "t" => format!("{t}"),
+                    "inside_region" => format!("{}", k % 2),
+                    "health_5" => {
+                        if k >= 2 {
+                            "0".into()
+                        } else {
+                            "1".into()
+                        }
+                    }
+                    c if c.starts_with("health") => "1".into(),
+                    c if c.starts_with("eta_d_") => format!("{}", 100.0 + c[6..].parse::<f64>().unwrap()),
+                    c if c.starts_with("eta_") => format!("{}", t + c[4..].parse::<f64>().unwrap()),
+                    c if c.starts_with("F_th_") => format!("{}", -c[5..].parse::<f64>().unwrap()),
+                    c if c.starts_with("theta_hat_") => format!("{}", 0.5 * c[10..].parse::<f64>().unwrap()),
+                    _ => "7".into(),
+                }
+            })
+            .collect();
         writeln!(s, "{}", vals.join(",")).unwrap();
     }
     s
@@ -81,11 +90,13 @@ fn cli_reads_a_csv_and_kappa_from_summary() {
     let dir = tempfile::tempdir().unwrap();
     let p = dir.path().join("fault_region.csv");
     std::fs::write(&p, csv_text(50)).unwrap();
-    std::fs::write(dir.path().join("summary.json"),
+    std::fs::write(
+        dir.path().join("summary.json"),
         r#"{"runs": [{"case": "fault", "controller": "conventional", "kappa_r": 0.001},
-                     {"case": "fault", "controller": "region", "kappa_r": 0.375}]}"#).unwrap();
-    let out = Command::new(env!("CARGO_BIN_EXE_odin-render"))
-        .arg(&p).args(["--size", "160x90", "--out"]).arg(dir.path()).output().unwrap();
+                     {"case": "fault", "controller": "region", "kappa_r": 0.375}]}"#,
+    )
+    .unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_odin-render")).arg(&p).args(["--size", "160x90", "--out"]).arg(dir.path()).output().unwrap();
     assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
     let svg = std::fs::read_to_string(dir.path().join("fault_region_error.svg")).unwrap();
     assert!(svg.contains("0.375"), "κ_r from summary.json not used");

@@ -58,10 +58,12 @@ fn oblique_camera_matches_hand_rotation() {
 
 #[test]
 fn automatic_framing_keeps_every_point_in_the_image() {
-    let pts: Vec<[f64; 3]> = (0..50).map(|i| {
-        let a = i as f64 * 0.3;
-        [3.0 * a.cos() + 10.0, 2.0 * a.sin() - 4.0, 0.5 * a.sin() + 2.0]
-    }).collect();
+    let pts: Vec<[f64; 3]> = (0..50)
+        .map(|i| {
+            let a = i as f64 * 0.3;
+            [3.0 * a.cos() + 10.0, 2.0 * a.sin() - 4.0, 0.5 * a.sin() + 2.0]
+        })
+        .collect();
     for (yaw, pitch) in [(0.0, 0.0), (35.0, 28.0), (-120.0, 60.0), (200.0, 89.0)] {
         let cam = Camera::frame(&pts, yaw, pitch, 40.0, 16.0 / 9.0, 1.0);
         let (mut umin, mut umax, mut vmin, mut vmax) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);

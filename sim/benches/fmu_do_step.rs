@@ -44,7 +44,13 @@ fn ports(fmu: &Fmu) -> anyhow::Result<Ports> {
     let mut eta_d = md.array("eta_d", 6, real)?;
     eta_d.extend(md.array("eta_d_dot", 6, real)?);
     eta_d.extend(md.array("eta_d_ddot", 6, real)?);
-    Ok(Ports { eta: md.array("eta", 6, real)?, nu: md.array("nu", 6, real)?, health: md.array("thruster_health", 8, real)?, eta_d, f_th: md.array("F_th", 8, real)? })
+    Ok(Ports {
+        eta: md.array("eta", 6, real)?,
+        nu: md.array("nu", 6, real)?,
+        health: md.array("thruster_health", 8, real)?,
+        eta_d,
+        f_th: md.array("F_th", 8, real)?,
+    })
 }
 
 fn slave(fmu: Arc<Fmu>) -> anyhow::Result<Slave> {
@@ -135,12 +141,7 @@ fn bench(c: &mut Criterion) {
             b.iter(|| {
                 let (eta_d, eta_d_dot, eta_d_ddot) = scenario.at(t);
                 let (eta, nu) = state(&eta_d);
-                let inputs = Inputs {
-                    eta,
-                    nu,
-                    reference: Reference { eta_d, eta_d_dot, eta_d_ddot, ..Reference::default() },
-                    health: health.into(),
-                };
+                let inputs = Inputs { eta, nu, reference: Reference { eta_d, eta_d_dot, eta_d_ddot, ..Reference::default() }, health: health.into() };
                 let forces = ctrl.outputs(t, black_box(&inputs)).allocation.forces;
                 ctrl.advance(t, H, &inputs).expect("a 0.01 s step");
                 t += H;

@@ -252,10 +252,7 @@ pub fn table1(summaries: &[RunSummary]) -> String {
     for case in ["no_fault", "fault"] {
         let pick = |c: &str| summaries.iter().find(|r| r.case == case && r.controller == c);
         let (Some(conv), Some(region)) = (pick("conventional"), pick("region")) else { continue };
-        s += &format!(
-            "\nTable 1, case {case}: total input = sum over the {} samples of ||F||_2, times dt = {} s\n",
-            conv.samples, conv.sample_interval_s
-        );
+        s += &format!("\nTable 1, case {case}: total input = sum over the {} samples of ||F||_2, times dt = {} s\n", conv.samples, conv.sample_interval_s);
         s += &format!("{:<24}{:>26}{:>26}{:>20}\n", "", "Conventional tracking", "Proposed (region)", "paper (conv / reg)");
         s += &format!("{:<24}{:>13}{:>13}{:>13}{:>13}\n", "", "N*s", "sum N", "N*s", "sum N");
         let rows = [

@@ -183,6 +183,8 @@ pub const MAX_SAMPLES: usize = 1_000_000;
 /// at least one step and a whole number of steps (within 1e-9 relative; a run ends exactly at
 /// `duration`), and the run at most [`MAX_SAMPLES`] samples. The error is `(key, message)`, the
 /// key being `duration` or `step`; odin-sim and the campaign files report it with the same words.
+// `!(x <= bound)` on purpose: NaN fails the check too.
+#[allow(clippy::neg_cmp_op_on_partial_ord)]
 pub fn step_count(duration: f64, step: f64) -> std::result::Result<usize, (&'static str, String)> {
     if !(step.is_finite() && step > 0.0) {
         return Err(("step", format!("{step} is not a positive step")));

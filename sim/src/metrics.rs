@@ -83,10 +83,7 @@ mod tests {
     fn table1_on_a_hand_computed_example() {
         // Sample 1: horizontal (3, 4, 0, 0) → 5, vertical (0, 0, 0, 2) → 2.
         // Sample 2: horizontal (1, 1, 1, 1) → 2, vertical (6, 0, 8, 0) → 10.
-        let samples = [
-            sample(0.0, [3.0, 4.0, 0.0, 0.0, 0.0, 0.0, 0.0, 2.0], 0.0, true),
-            sample(0.5, [1.0, 1.0, 1.0, 1.0, 6.0, 0.0, 8.0, 0.0], 0.0, true),
-        ];
+        let samples = [sample(0.0, [3.0, 4.0, 0.0, 0.0, 0.0, 0.0, 0.0, 2.0], 0.0, true), sample(0.5, [1.0, 1.0, 1.0, 1.0, 6.0, 0.0, 8.0, 0.0], 0.0, true)];
         let t = total_input(&samples, 0.5);
         assert_eq!((t.horizontal_sum_n, t.vertical_sum_n, t.total_sum_n), (7.0, 12.0, 19.0));
         assert_eq!((t.horizontal_ns, t.vertical_ns, t.total_ns), (3.5, 6.0, 9.5));
@@ -95,11 +92,7 @@ mod tests {
 
     #[test]
     fn tracking_counts_only_after_the_transient() {
-        let samples = [
-            sample(10.0, [9.0; 8], 5.0, false),
-            sample(60.0, [1.0; 8], 3.0, false),
-            sample(61.0, [-2.0; 8], 4.0, true),
-        ];
+        let samples = [sample(10.0, [9.0; 8], 5.0, false), sample(60.0, [1.0; 8], 3.0, false), sample(61.0, [-2.0; 8], 4.0, true)];
         let tr = tracking(&samples, 60.0);
         assert_eq!(tr.max_error, 4.0);
         assert!((tr.rms_error - (12.5f64).sqrt()).abs() < 1e-12);

@@ -62,14 +62,7 @@ impl Odin {
         let (sf, cf) = eta[3].sin_cos();
         let (st, ct) = eta[4].sin_cos();
         let zw = p.z_g * w;
-        Vec6::new(
-            (w - b) * st,
-            -(w - b) * ct * sf,
-            -(w - b) * ct * cf,
-            zw * ct * sf,
-            zw * st,
-            0.0,
-        )
+        Vec6::new((w - b) * st, -(w - b) * ct * sf, -(w - b) * ct * cf, zw * ct * sf, zw * st, 0.0)
     }
 
     /// ν̇ = M⁻¹(τ − C(ν)ν − D(ν_rel)ν_rel − g(η)) with the water-relative velocity ν_rel = ν − ν_c:

@@ -25,10 +25,7 @@ impl Rk4Integrator {
 
     /// (η̇, ν̇) at a state.
     pub fn derivative(&self, s: &State, tau: &Vec6) -> State {
-        State {
-            eta: jacobian(&s.eta) * s.nu,
-            nu: self.model.acceleration(&s.eta, &s.nu, tau, &self.current_ned),
-        }
+        State { eta: jacobian(&s.eta) * s.nu, nu: self.model.acceleration(&s.eta, &s.nu, tau, &self.current_ned) }
     }
 
     pub fn step(&self, s: &State, tau: &Vec6, dt: f64) -> State {

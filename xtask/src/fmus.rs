@@ -18,11 +18,35 @@ pub struct Fmu {
 }
 
 pub const FMUS: &[Fmu] = &[
-    Fmu { package: "controller-fmu", model_identifier: "OdinRegionController", file_stem: "OdinRegionController", top_level_description: true, fmi: Fmi::V2 },
-    Fmu { package: "plant-rapier", model_identifier: "OdinPlant", file_stem: "OdinPlant", top_level_description: false, fmi: Fmi::V2 },
-    Fmu { package: "dahlquist-fmu", model_identifier: "Dahlquist", file_stem: "Dahlquist", top_level_description: false, fmi: Fmi::V2 },
+    Fmu {
+        package: "controller-fmu",
+        model_identifier: "OdinRegionController",
+        file_stem: "OdinRegionController",
+        top_level_description: true,
+        fmi: Fmi::V2,
+    },
+    Fmu {
+        package: "plant-rapier",
+        model_identifier: "OdinPlant",
+        file_stem: "OdinPlant",
+        top_level_description: false,
+        fmi: Fmi::V2,
+    },
+    Fmu {
+        package: "dahlquist-fmu",
+        model_identifier: "Dahlquist",
+        file_stem: "Dahlquist",
+        top_level_description: false,
+        fmi: Fmi::V2,
+    },
     // The controller's library again, through its FMI 3.0 symbols.
-    Fmu { package: "controller-fmu", model_identifier: "OdinRegionController3", file_stem: "OdinRegionController3", top_level_description: false, fmi: Fmi::V3 },
+    Fmu {
+        package: "controller-fmu",
+        model_identifier: "OdinRegionController3",
+        file_stem: "OdinRegionController3",
+        top_level_description: false,
+        fmi: Fmi::V3,
+    },
 ];
 
 impl Fmu {

@@ -14,14 +14,18 @@ use crate::build::cargo;
 use crate::fmus::{Fmi, Fmu};
 use crate::{Paths, Result};
 
-/// `cargo rustc --profile check -- -Zunpretty=expanded`: the check profile keeps the
-/// expansion from invalidating the real build's fingerprint.
+/// `cargo rustc --profile check -- -Zunpretty=expanded`, in a target directory of its own
+/// (`target/expand`): `-Z` needs `RUSTC_BOOTSTRAP=1`, and build scripts that watch that variable
+/// (thiserror's, among others) would otherwise rerun in `target/debug` and make every crate
+/// above them (parry, rapier, naga, wgpu) stale for the next ordinary build — the test suite
+/// compiled them twice.
 fn expand(paths: &Paths, fmu: &Fmu) -> Result<PathBuf> {
     let dir = paths.fmu_dir().join("expanded");
     std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     let out = cargo()
         .current_dir(&paths.root)
         .env("RUSTC_BOOTSTRAP", "1")
+        .env("CARGO_TARGET_DIR", paths.target.join("expand"))
         .args(["rustc", "--quiet", "-p", fmu.package, "--lib", "--profile", "check", "--", "-Zunpretty=expanded"])
         .output()
         .map_err(|e| format!("cargo rustc -Zunpretty=expanded: {e}"))?;
@@ -89,9 +93,7 @@ fn config(fmu: &Fmu, i: &Interface) -> cbindgen::Config {
 /// Whether `text` has `name(` not preceded by an identifier character.
 fn declares(text: &str, name: &str) -> bool {
     let pattern = format!("{name}(");
-    text.match_indices(&pattern).any(|(i, _)| {
-        !text[..i].chars().next_back().is_some_and(|c| c.is_alphanumeric() || c == '_')
-    })
+    text.match_indices(&pattern).any(|(i, _)| !text[..i].chars().next_back().is_some_and(|c| c.is_alphanumeric() || c == '_'))
 }
 
 fn header(paths: &Paths, fmu: &Fmu, expanded: &std::path::Path) -> Result<()> {

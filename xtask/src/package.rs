@@ -5,28 +5,23 @@ use std::io::Write;
 
 use quick_xml::events::Event;
 
-use crate::build::{cargo, profile_args, profile_dir};
+use crate::build::profile_dir;
 use crate::fmus::Fmu;
 use crate::{Paths, Result};
 
 /// The model description printed by the package's `<pkg>-model-description` binary.
 fn model_description(paths: &Paths, fmu: &Fmu, release: bool) -> Result<String> {
     let bin = fmu.description_bin();
-    let out = cargo()
+    // Built by `build_ready` with the library (`--bins`): run it as built, since `cargo run -p`
+    // would resolve the package alone and, in the debug build, compile its dependencies again.
+    let exe = profile_dir(paths, release).join(&bin);
+    let out = std::process::Command::new(&exe)
         .current_dir(&paths.root)
-        .args(["run", "--quiet", "-p", fmu.package, "--bin", &bin])
-        .args(profile_args(release))
-        .arg("--")
         .args(fmu.description_args())
         .output()
-        .map_err(|e| format!("cargo run --bin {bin}: {e}"))?;
+        .map_err(|e| format!("{}: {e}", exe.display()))?;
     if !out.status.success() {
-        return Err(format!(
-            "cargo run -p {} --bin {bin} failed ({}): {}",
-            fmu.package,
-            out.status,
-            String::from_utf8_lossy(&out.stderr)
-        ));
+        return Err(format!("cargo run -p {} --bin {bin} failed ({}): {}", fmu.package, out.status, String::from_utf8_lossy(&out.stderr)));
     }
     String::from_utf8(out.stdout).map_err(|_| format!("{bin} printed something that is not UTF-8"))
 }
@@ -66,10 +61,7 @@ pub fn package(paths: &Paths, fmu: &Fmu, release: bool) -> Result<()> {
     let file = std::fs::File::create(&path).map_err(|e| format!("{}: {e}", path.display()))?;
     let mut zip = zip::ZipWriter::new(file);
     let options = zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
-    let entries: [(String, &[u8]); 2] = [
-        ("modelDescription.xml".into(), xml.as_bytes()),
-        (format!("{}/{id}.so", fmu.binary_dir()), &lib),
-    ];
+    let entries: [(String, &[u8]); 2] = [("modelDescription.xml".into(), xml.as_bytes()), (format!("{}/{id}.so", fmu.binary_dir()), &lib)];
     for (name, bytes) in entries {
         zip.start_file(name.as_str(), options).map_err(|e| format!("{}: {e}", path.display()))?;
         zip.write_all(bytes).map_err(|e| format!("{}: {e}", path.display()))?;

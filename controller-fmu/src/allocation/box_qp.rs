@@ -151,7 +151,13 @@ impl BoxAllocator {
             let mut alpha = 1.0;
             let mut blocking = None;
             for i in (0..N_THRUSTERS).filter(|&i| state[i] == Bound::Free) {
-                let (limit, b) = if y[i] > self.f_max { (self.f_max, Bound::Upper) } else if y[i] < -self.f_max { (-self.f_max, Bound::Lower) } else { continue };
+                let (limit, b) = if y[i] > self.f_max {
+                    (self.f_max, Bound::Upper)
+                } else if y[i] < -self.f_max {
+                    (-self.f_max, Bound::Lower)
+                } else {
+                    continue;
+                };
                 let step = (limit - x[i]) / (y[i] - x[i]);
                 if step < alpha {
                     alpha = step;
@@ -211,7 +217,13 @@ impl Allocator for BoxAllocator {
     fn commit(&mut self, allocation: &Allocation) {
         for (i, f) in allocation.forces.iter().enumerate() {
             if self.warm[i] != Bound::Failed {
-                self.warm[i] = if *f >= self.f_max { Bound::Upper } else if *f <= -self.f_max { Bound::Lower } else { Bound::Free };
+                self.warm[i] = if *f >= self.f_max {
+                    Bound::Upper
+                } else if *f <= -self.f_max {
+                    Bound::Lower
+                } else {
+                    Bound::Free
+                };
             }
         }
     }

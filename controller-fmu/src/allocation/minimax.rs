@@ -48,9 +48,7 @@ impl MinimaxAllocator {
             f_max,
         };
         if let Some(k) = a.rebuild() {
-            return Err(format!(
-                "the l-infinity allocator needs at most one redundant thruster per decoupled group of E; a group has {k}"
-            ));
+            return Err(format!("the l-infinity allocator needs at most one redundant thruster per decoupled group of E; a group has {k}"));
         }
         Ok(a)
     }

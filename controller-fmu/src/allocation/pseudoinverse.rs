@@ -8,7 +8,7 @@
 //! E_h changes only when the health does, so its pseudoinverse is cached: an allocation is one
 //! 8×6 matrix-vector product.
 
-use super::{effective_health, pseudo_inverse, rank_status, singular_values, AllocationStatus, Allocation, AllocationMatrix, Allocator, RANK_TOLERANCE};
+use super::{effective_health, pseudo_inverse, rank_status, singular_values, Allocation, AllocationMatrix, AllocationStatus, Allocator, RANK_TOLERANCE};
 use vehicle::{ConfigMatrix, Thrust, Vec6};
 
 /// Weighted pseudoinverse allocation with a cache keyed by the health vector.

@@ -56,6 +56,7 @@ impl ControllerModel {
                 disturbance_gain: Vec3::from(block::<3>(&self.reals, vr::DISTURBANCE_GAIN)),
                 disturbance_max: self.reals[vr::DISTURBANCE_MAX as usize],
                 disturbance_band: self.reals[vr::DISTURBANCE_BAND as usize],
+                region_margin: self.reals[vr::REGION_MARGIN as usize],
             },
         }
     }
@@ -142,11 +143,9 @@ impl ControllerModel {
                 format!("allocation: the healthy thrusters span only {rank} of 6 DOF (failed: [{}]); using the least-squares minimum-norm solution", failed.join(", ")),
             ),
             AllocationStatus::NoHealthyThruster => (Status::Warning, "logStatusWarning", "allocation: no healthy thruster left; all forces are 0".to_string()),
-            AllocationStatus::Saturated => (
-                Status::Warning,
-                "logStatusWarning",
-                format!("allocation: a thruster command is at or beyond F_max = {} N", self.reals[vr::F_MAX as usize]),
-            ),
+            AllocationStatus::Saturated => {
+                (Status::Warning, "logStatusWarning", format!("allocation: a thruster command is at or beyond F_max = {} N", self.reals[vr::F_MAX as usize]))
+            }
         };
         self.messages.push(Message { status: msg_status, category, text });
         self.reported_status = status;
@@ -171,6 +170,7 @@ impl ControllerModel {
             vr::REGION_ERROR_MAX => positive("region_error_max")?,
             vr::DISTURBANCE_MAX if value < 0.0 => return Err(ModelError::error(format!("disturbance_max must be >= 0, got {value}"))),
             vr::DISTURBANCE_BAND if !(0.0..=1.0).contains(&value) => return Err(ModelError::error(format!("disturbance_band must be in [0, 1], got {value}"))),
+            vr::REGION_MARGIN if !(0.0..=0.5).contains(&value) => return Err(ModelError::error(format!("region_margin must be in [0, 0.5], got {value}"))),
             _ if in_block(vr::DISTURBANCE_GAIN, 3) && value < 0.0 => {
                 return Err(ModelError::error(format!("disturbance_gain[{}] must be >= 0, got {value}", vr - vr::DISTURBANCE_GAIN + 1)));
             }

@@ -53,8 +53,9 @@ pub mod vr {
     pub const DISTURBANCE_MAX: u32 = 138;
     pub const DISTURBANCE_BAND: u32 = 139;
     pub const DISTURBANCE_HAT: u32 = 140;
+    pub const REGION_MARGIN: u32 = 143;
     /// Number of value references (0..N_VR); Reals are 0..N_REAL and FADE_BAND..N_VR.
-    pub const N_VR: usize = 143;
+    pub const N_VR: usize = 144;
 
     /// Whether a Real value reference is an output (computed by the model).
     pub fn is_real_output(vr: u32) -> bool {
@@ -63,7 +64,7 @@ pub mod vr {
 
     /// Whether a Real value reference is a parameter (fixed after initialization).
     pub fn is_real_parameter(vr: u32) -> bool {
-        (KAPPA_R..F_TH).contains(&vr) || (FADE_BAND..DISTURBANCE_HAT).contains(&vr)
+        (KAPPA_R..F_TH).contains(&vr) || (FADE_BAND..DISTURBANCE_HAT).contains(&vr) || vr == REGION_MARGIN
     }
 }
 
@@ -138,7 +139,12 @@ fn build() -> Vec<Variable> {
     t.parameters("K_v", g.k_v.as_slice(), &K_V_UNITS, "Diagonal of the velocity gain K_v");
     t.parameters("L_d", g.l_d.as_slice(), &[], "Diagonal of the adaptation gain L_d (units of theta^2 per unit of Y^T r)");
     t.parameters("theta_hat_start", theta_hat_0.as_slice(), &THETA_UNITS, "Initial estimate of theta = [m+X_udot, m z_G, I, |d_t1|, |d_r1|, |d_r2|, W-B, z_G W]");
-    t.parameters("F_max", &[F_MAX_DEFAULT], &["N"], "Thruster limit |F_i| <= F_max used by allocators 1-3 (the pseudoinverse, allocator 0, ignores it); the plant's default is the same 100 N");
+    t.parameters(
+        "F_max",
+        &[F_MAX_DEFAULT],
+        &["N"],
+        "Thruster limit |F_i| <= F_max used by allocators 1-3 (the pseudoinverse, allocator 0, ignores it); the plant's default is the same 100 N",
+    );
     t.outputs("F_th", 8, &["N"; 8], "Commanded thruster forces (thrusters 1-4 horizontal, 5-8 vertical)");
     t.outputs("tau", 6, &FORCE_UNITS, "Generalized force demanded by the control law (21)");
     t.outputs("tau_alloc", 6, &FORCE_UNITS, "Generalized force the allocation delivers, E diag(health) F_th");
@@ -216,17 +222,29 @@ fn build() -> Vec<Variable> {
             .into(),
         feedthrough: false,
     });
-    t.parameters("fade_band", &[rg.fade_band], &[], "Law 1: the path feed-forward fades from full at the region boundary (f = 0) to none at f = -fade_band (units of f: m2 for positions); > 0");
+    t.parameters(
+        "fade_band",
+        &[rg.fade_band],
+        &[],
+        "Law 1: the path feed-forward fades from full at the region boundary (f = 0) to none at f = -fade_band (units of f: m2 for positions); > 0",
+    );
     t.parameters("region_error_max", &[rg.region_error_max], &["m/s"], "Law 1: bound of the region error |e_B| (the velocity the region term may demand, for region_scale = 1)");
     t.parameters("theta_min", rg.theta_min.as_slice(), &THETA_UNITS, "Law 1: lower bounds of theta_hat (projection)");
     t.parameters("theta_max", rg.theta_max.as_slice(), &THETA_UNITS, "Law 1: upper bounds of theta_hat (projection)");
     t.parameters("disturbance_gain", rg.disturbance_gain.as_slice(), &[], "Law 1: adaptation gain of the earth-frame disturbance estimate (north, east, down; N^2/(m/s)/s)");
     t.parameters("disturbance_max", &[rg.disturbance_max], &["N"], "Law 1: bound of each component of the disturbance estimate");
-    t.parameters("disturbance_band", &[rg.disturbance_band], &[], "Law 1: the disturbance estimate adapts where f >= -disturbance_band kappa_r^2 (0: outside the region only, 1: everywhere), in [0, 1]");
+    t.parameters(
+        "disturbance_band",
+        &[rg.disturbance_band],
+        &[],
+        "Law 1: the disturbance estimate adapts where f >= -disturbance_band kappa_r^2 (0: outside the region only, 1: everywhere), in [0, 1]",
+    );
     t.bound(vr::FADE_BAND, 2, Some(0.0), None);
     t.bound(vr::DISTURBANCE_GAIN, 4, Some(0.0), None);
     t.bound(vr::DISTURBANCE_BAND, 1, Some(0.0), Some(1.0));
     t.outputs("disturbance_hat", 3, &["N"; 3], "Law 1: estimated steady disturbance force in the earth frame (north, east, down), compensated in tau; 0 with law 0");
+    t.parameters("region_margin", &[rg.region_margin], &[], "Law 1: the law's boundary lies this fraction of kappa_r inside the region (kappa_law = kappa_r (1 - region_margin)), so that the vehicle, which rides the law's boundary, stays inside the region; in [0, 0.5]");
+    t.bound(vr::REGION_MARGIN, 1, Some(0.0), Some(0.5));
     debug_assert_eq!(t.next_vr() as usize, vr::N_VR);
     t.into_vec()
 }

@@ -2,9 +2,7 @@
 //! the same name: small enough that every FMI call can be checked against the closed form,
 //! so the shell is tested end to end independently of the vehicle physics.
 
-use fmi_shell::{
-    Causality, Initial, Model, ModelError, ModelInfo, ModelResult, Start, Unit, Variability, Variable,
-};
+use fmi_shell::{Causality, Initial, Model, ModelError, ModelInfo, ModelResult, Start, Unit, Variability, Variable};
 use std::sync::OnceLock;
 
 pub const VR_X: u32 = 0;
@@ -51,15 +49,9 @@ fn variables() -> Vec<Variable> {
     use Variability::*;
     vec![
         var("x", VR_X, Output, Continuous, Some(Initial::Calculated), Start::Real(None), "state, x(start) = x0"),
-        Variable {
-            feedthrough: true,
-            ..var("y", VR_Y, Output, Continuous, Some(Initial::Calculated), Start::Real(None), "y = x + u")
-        },
+        Variable { feedthrough: true, ..var("y", VR_Y, Output, Continuous, Some(Initial::Calculated), Start::Real(None), "y = x + u") },
         var("u", VR_U, Input, Continuous, None, Start::Real(Some(0.0)), "input, held over a step"),
-        Variable {
-            unit: Some("1/s"),
-            ..var("k", VR_K, Parameter, Fixed, Some(Initial::Exact), Start::Real(Some(1.0)), "decay rate")
-        },
+        Variable { unit: Some("1/s"), ..var("k", VR_K, Parameter, Fixed, Some(Initial::Exact), Start::Real(Some(1.0)), "decay rate") },
         var("x0", VR_X0, Parameter, Fixed, Some(Initial::Exact), Start::Real(Some(1.0)), "initial state"),
         Variable {
             min: Some(1.0),

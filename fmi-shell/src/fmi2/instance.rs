@@ -23,18 +23,12 @@ pub struct Instance<M> {
     pub filter: LogFilter,
 }
 
-pub use crate::shared::refusal::{CallResult, Refusal};
 pub(crate) use crate::shared::refusal::c_string;
+pub use crate::shared::refusal::{CallResult, Refusal};
 
 impl<M: Model> Instance<M> {
     pub fn new(name: &str, callbacks: fmi2CallbackFunctions, logging_on: bool) -> Self {
-        Self {
-            tag: INSTANCE_TAG,
-            core: Core::fresh(),
-            name: c_string(name),
-            callbacks,
-            filter: LogFilter::new(logging_on),
-        }
+        Self { tag: INSTANCE_TAG, core: Core::fresh(), name: c_string(name), callbacks, filter: LogFilter::new(logging_on) }
     }
 
     pub fn state(&self) -> State {
@@ -77,14 +71,7 @@ pub(crate) fn log_raw(callbacks: &fmi2CallbackFunctions, name: &CString, status:
     // SAFETY: the logger was checked non-null at instantiate and the environment promises it
     // stays callable for the life of the instance; all strings outlive the call.
     unsafe {
-        logger(
-            callbacks.componentEnvironment,
-            name.as_ptr(),
-            fmi2Status::from(status),
-            category.as_ptr(),
-            c"%s".as_ptr(),
-            text.as_ptr(),
-        );
+        logger(callbacks.componentEnvironment, name.as_ptr(), fmi2Status::from(status), category.as_ptr(), c"%s".as_ptr(), text.as_ptr());
     }
 }
 

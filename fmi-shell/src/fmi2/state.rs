@@ -40,9 +40,7 @@ impl crate::shared::MachineState for State {
     }
     fn from_byte(b: u8) -> Option<State> {
         use State::*;
-        [Instantiated, InitializationMode, StepComplete, StepFailed, StepCanceled, Terminated, Error, Fatal]
-            .get(b as usize)
-            .copied()
+        [Instantiated, InitializationMode, StepComplete, StepFailed, StepCanceled, Terminated, Error, Fatal].get(b as usize).copied()
     }
 }
 

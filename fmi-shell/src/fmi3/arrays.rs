@@ -221,7 +221,16 @@ mod tests {
         assert_eq!(view.variables[2].unit, Some("m"));
         assert_eq!(view.time_vr, Some(7));
         // Independent check of the map: element k of variable i is the scalar vr first + k.
-        for (vr, expect) in [(0, Target::Variable(0)), (1, Target::Element(0, 1)), (2, Target::Element(0, 2)), (3, Target::Variable(1)), (4, Target::Variable(2)), (5, Target::Element(2, 1)), (6, Target::Variable(3)), (7, Target::Time)] {
+        for (vr, expect) in [
+            (0, Target::Variable(0)),
+            (1, Target::Element(0, 1)),
+            (2, Target::Element(0, 2)),
+            (3, Target::Variable(1)),
+            (4, Target::Variable(2)),
+            (5, Target::Element(2, 1)),
+            (6, Target::Variable(3)),
+            (7, Target::Time),
+        ] {
             assert_eq!(view.target(vr), Some(expect), "vr {vr}");
         }
         assert_eq!(view.target(8), None);
@@ -230,13 +239,7 @@ mod tests {
 
     #[test]
     fn a_gap_or_a_different_kind_ends_a_run() {
-        let table = vec![
-            var("a[1]", 0, None),
-            var("a[2]", 1, None),
-            Variable { min: Some(0.0), ..var("a[3]", 2, None) },
-            var("x[1]", 3, None),
-            var("y[2]", 4, None),
-        ];
+        let table = vec![var("a[1]", 0, None), var("a[2]", 1, None), Variable { min: Some(0.0), ..var("a[3]", 2, None) }, var("x[1]", 3, None), var("y[2]", 4, None)];
         let view = View::build(&table);
         let names: Vec<(&str, usize)> = view.variables.iter().map(|v| (v.name.as_str(), v.len)).collect();
         assert_eq!(names, [("a", 2), ("a[3]", 1), ("x", 1), ("y[2]", 1)]);

@@ -49,11 +49,7 @@ pub struct Outcomes<S> {
 /// Runs a model function that moves the state machine (exit initialization, a step) and
 /// moves it. `Ok(Some(text))` is a warning the adapter logs; an error is a refusal with the
 /// model's status.
-pub fn transition<M: Model, S: MachineState>(
-    core: &mut Core<M, S>,
-    f: impl FnOnce(&mut M) -> crate::ModelResult<()>,
-    to: Outcomes<S>,
-) -> super::CallResult<Option<String>> {
+pub fn transition<M: Model, S: MachineState>(core: &mut Core<M, S>, f: impl FnOnce(&mut M) -> crate::ModelResult<()>, to: Outcomes<S>) -> super::CallResult<Option<String>> {
     match f(&mut core.model) {
         Ok(()) => {
             core.state = to.ok;

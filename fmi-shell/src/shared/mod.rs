@@ -5,9 +5,9 @@
 //! which call is allowed where).
 
 pub mod checks;
+pub mod ffi;
 pub(crate) mod guard;
 pub mod machine;
-pub mod ffi;
 pub mod refusal;
 pub mod snapshot;
 

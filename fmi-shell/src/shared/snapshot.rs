@@ -57,11 +57,7 @@ impl<M: Model, S: MachineState> Snapshot<M, S> {
         }
         let tag = *(p as *const u64);
         if tag != snapshot_tag::<M, S>() {
-            let other = if tag ^ snapshot_tag::<M, S>() == TAG_FMI2 ^ TAG_FMI3 {
-                " (it is an FMU state of the other FMI version's interface of this library)"
-            } else {
-                ""
-            };
+            let other = if tag ^ snapshot_tag::<M, S>() == TAG_FMI2 ^ TAG_FMI3 { " (it is an FMU state of the other FMI version's interface of this library)" } else { "" };
             return Err(Refusal::error(format!("{name} is not an FMU state of this model and FMI version{other}")));
         }
         Ok(&mut *p)

@@ -30,10 +30,7 @@ pub fn steps(t: f64) -> (Thrust, Thrust) {
     let k = (t / 10.0).floor() as i32;
     let s = if k % 2 == 0 { 1.0 } else { -1.0 };
     let a = 1.0 + 0.5 * k as f64;
-    (
-        Thrust::from([a * s, 2.0, -a, 1.0 * s, 0.5 + s, 1.0, -0.5 * s, a * 0.5]),
-        healthy(),
-    )
+    (Thrust::from([a * s, 2.0, -a, 1.0 * s, 0.5 + s, 1.0, -0.5 * s, a * 0.5]), healthy())
 }
 
 /// Like the controller's output on the scenario path: sinusoids of a few newtons with the

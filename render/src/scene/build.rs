@@ -80,7 +80,11 @@ fn arrow_scale(traj: &Trajectory, opts: &SceneOptions) -> f64 {
         return s;
     }
     let fmax = traj.thrust.iter().flatten().fold(0.0f64, |m, f| if f.is_finite() { m.max(f.abs()) } else { m });
-    if fmax > 0.0 { 0.6 / fmax } else { 0.0 }
+    if fmax > 0.0 {
+        0.6 / fmax
+    } else {
+        0.0
+    }
 }
 
 pub(crate) fn frame(traj: &Trajectory, opts: &SceneOptions, cam: &Camera) -> (Globals, FrameGeometry) {
@@ -109,8 +113,7 @@ pub(crate) fn frame(traj: &Trajectory, opts: &SceneOptions, cam: &Camera) -> (Gl
     // NED axes from a corner AXIS_M above the floor, so D ends on it.
     let o = [s.x.0, s.y.0, s.floor - AXIS_M];
     let (right, up) = cam.screen_axes();
-    let axes: [([f64; 3], &[[f64; 2]]); 3] =
-        [([1.0, 0.0, 0.0], GLYPH_N), ([0.0, 1.0, 0.0], GLYPH_E), ([0.0, 0.0, 1.0], GLYPH_D)];
+    let axes: [([f64; 3], &[[f64; 2]]); 3] = [([1.0, 0.0, 0.0], GLYPH_N), ([0.0, 1.0, 0.0], GLYPH_E), ([0.0, 0.0, 1.0], GLYPH_D)];
     for (d, glyph) in axes {
         let tip = [0, 1, 2].map(|i| o[i] + AXIS_M * d[i]);
         opaque.arrow(r3(o), r3(tip), tube_r * 1.6, pal::AXES);
@@ -215,9 +218,6 @@ pub(crate) fn frame(traj: &Trajectory, opts: &SceneOptions, cam: &Camera) -> (Gl
 
 // Stroke letters in a unit box (x right, y up), as pairs of segment ends.
 const GLYPH_N: &[[f64; 2]] = &[[0.0, 0.0], [0.0, 1.0], [0.0, 1.0], [0.7, 0.0], [0.7, 0.0], [0.7, 1.0]];
-const GLYPH_E: &[[f64; 2]] =
-    &[[0.0, 0.0], [0.0, 1.0], [0.0, 1.0], [0.6, 1.0], [0.0, 0.5], [0.5, 0.5], [0.0, 0.0], [0.6, 0.0]];
-const GLYPH_D: &[[f64; 2]] = &[
-    [0.0, 0.0], [0.0, 1.0], [0.0, 1.0], [0.4, 1.0], [0.4, 1.0], [0.65, 0.75], [0.65, 0.75], [0.65, 0.25],
-    [0.65, 0.25], [0.4, 0.0], [0.4, 0.0], [0.0, 0.0],
-];
+const GLYPH_E: &[[f64; 2]] = &[[0.0, 0.0], [0.0, 1.0], [0.0, 1.0], [0.6, 1.0], [0.0, 0.5], [0.5, 0.5], [0.0, 0.0], [0.6, 0.0]];
+const GLYPH_D: &[[f64; 2]] =
+    &[[0.0, 0.0], [0.0, 1.0], [0.0, 1.0], [0.4, 1.0], [0.4, 1.0], [0.65, 0.75], [0.65, 0.75], [0.65, 0.25], [0.65, 0.25], [0.4, 0.0], [0.4, 0.0], [0.0, 0.0]];

@@ -77,8 +77,7 @@ fn ensure_xdg_runtime_dir() {
         let Ok(uid) = std::fs::metadata("/proc/self").map(|m| m.uid()) else { return };
         let dir = std::env::temp_dir().join(format!("odin-runtime-{uid}"));
         let _ = std::fs::DirBuilder::new().mode(0o700).create(&dir);
-        let ours = std::fs::symlink_metadata(&dir)
-            .is_ok_and(|m| m.is_dir() && m.uid() == uid && m.permissions().mode() & 0o077 == 0);
+        let ours = std::fs::symlink_metadata(&dir).is_ok_and(|m| m.is_dir() && m.uid() == uid && m.permissions().mode() & 0o077 == 0);
         if ours && dir.is_absolute() {
             std::env::set_var("XDG_RUNTIME_DIR", &dir);
         }
@@ -138,10 +137,7 @@ impl Gpu {
         let depth_flags = adapter.get_texture_format_features(DEPTH_FORMAT).flags;
         let samples = if flags.sample_count_supported(4) && depth_flags.sample_count_supported(4) { 4 } else { 1 };
 
-        let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some("scene"),
-            source: wgpu::ShaderSource::Wgsl(include_str!("shader.wgsl").into()),
-        });
+        let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor { label: Some("scene"), source: wgpu::ShaderSource::Wgsl(include_str!("shader.wgsl").into()) });
         let uniforms = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("globals"),
             size: std::mem::size_of::<Globals>() as u64,
@@ -153,11 +149,7 @@ impl Gpu {
             entries: &[wgpu::BindGroupLayoutEntry {
                 binding: 0,
                 visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
-                ty: wgpu::BindingType::Buffer {
-                    ty: wgpu::BufferBindingType::Uniform,
-                    has_dynamic_offset: false,
-                    min_binding_size: None,
-                },
+                ty: wgpu::BindingType::Buffer { ty: wgpu::BufferBindingType::Uniform, has_dynamic_offset: false, min_binding_size: None },
                 count: None,
             }],
         });
@@ -166,11 +158,7 @@ impl Gpu {
             layout: &bgl,
             entries: &[wgpu::BindGroupEntry { binding: 0, resource: uniforms.as_entire_binding() }],
         });
-        let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some("scene"),
-            bind_group_layouts: &[Some(&bgl)],
-            immediate_size: 0,
-        });
+        let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor { label: Some("scene"), bind_group_layouts: &[Some(&bgl)], immediate_size: 0 });
         let attrs = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x4];
         let make = |topology, blend: Option<wgpu::BlendState>, depth_write: bool| {
             device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
@@ -180,11 +168,7 @@ impl Gpu {
                     module: &shader,
                     entry_point: Some("vs_main"),
                     compilation_options: Default::default(),
-                    buffers: &[Some(wgpu::VertexBufferLayout {
-                        array_stride: std::mem::size_of::<Vertex>() as u64,
-                        step_mode: wgpu::VertexStepMode::Vertex,
-                        attributes: &attrs,
-                    })],
+                    buffers: &[Some(wgpu::VertexBufferLayout { array_stride: std::mem::size_of::<Vertex>() as u64, step_mode: wgpu::VertexStepMode::Vertex, attributes: &attrs })],
                 },
                 primitive: wgpu::PrimitiveState { topology, cull_mode: None, ..Default::default() },
                 depth_stencil: Some(wgpu::DepthStencilState {
@@ -199,11 +183,7 @@ impl Gpu {
                     module: &shader,
                     entry_point: Some("fs_main"),
                     compilation_options: Default::default(),
-                    targets: &[Some(wgpu::ColorTargetState {
-                        format: COLOR_FORMAT,
-                        blend,
-                        write_mask: wgpu::ColorWrites::ALL,
-                    })],
+                    targets: &[Some(wgpu::ColorTargetState { format: COLOR_FORMAT, blend, write_mask: wgpu::ColorWrites::ALL })],
                 }),
                 multiview_mask: None,
                 cache: None,
@@ -212,10 +192,7 @@ impl Gpu {
         let opaque = make(wgpu::PrimitiveTopology::TriangleList, None, true);
         let lines = make(wgpu::PrimitiveTopology::LineList, None, true);
         let translucent = make(wgpu::PrimitiveTopology::TriangleList, Some(wgpu::BlendState::ALPHA_BLENDING), false);
-        let gpu = Gpu {
-            device, queue, adapter_name, samples, uniforms, bind_group, opaque, lines, translucent,
-            targets: None, errors,
-        };
+        let gpu = Gpu { device, queue, adapter_name, samples, uniforms, bind_group, opaque, lines, translucent, targets: None, errors };
         gpu.take_errors()?;
         Ok(gpu)
     }
@@ -253,8 +230,7 @@ impl Gpu {
                 })
             };
             let att = wgpu::TextureUsages::RENDER_ATTACHMENT;
-            let msaa = (self.samples > 1)
-                .then(|| tex("msaa", COLOR_FORMAT, self.samples, att).create_view(&Default::default()));
+            let msaa = (self.samples > 1).then(|| tex("msaa", COLOR_FORMAT, self.samples, att).create_view(&Default::default()));
             let resolve = tex("resolve", COLOR_FORMAT, 1, att | wgpu::TextureUsages::COPY_SRC);
             let resolve_view = resolve.create_view(&Default::default());
             let depth = tex("depth", DEPTH_FORMAT, self.samples, att).create_view(&Default::default());
@@ -281,17 +257,13 @@ impl Gpu {
             if m.vertices.is_empty() {
                 return None;
             }
-            let vb = self.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                label: None,
-                contents: bytemuck::cast_slice(&m.vertices),
-                usage: wgpu::BufferUsages::VERTEX,
-            });
+            let vb =
+                self.device
+                    .create_buffer_init(&wgpu::util::BufferInitDescriptor { label: None, contents: bytemuck::cast_slice(&m.vertices), usage: wgpu::BufferUsages::VERTEX });
             if with_index {
-                let ib = self.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                    label: None,
-                    contents: bytemuck::cast_slice(&m.indices),
-                    usage: wgpu::BufferUsages::INDEX,
-                });
+                let ib =
+                    self.device
+                        .create_buffer_init(&wgpu::util::BufferInitDescriptor { label: None, contents: bytemuck::cast_slice(&m.indices), usage: wgpu::BufferUsages::INDEX });
                 Some((vb, Some(ib), m.indices.len() as u32))
             } else {
                 Some((vb, None, m.vertices.len() as u32))
@@ -317,10 +289,7 @@ impl Gpu {
                     view,
                     depth_slice: None,
                     resolve_target,
-                    ops: wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(wgpu::Color { r: bg[0], g: bg[1], b: bg[2], a: bg[3] }),
-                        store: wgpu::StoreOp::Store,
-                    },
+                    ops: wgpu::Operations { load: wgpu::LoadOp::Clear(wgpu::Color { r: bg[0], g: bg[1], b: bg[2], a: bg[3] }), store: wgpu::StoreOp::Store },
                 })],
                 depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
                     view: &t.depth,
@@ -347,12 +316,7 @@ impl Gpu {
             }
         }
         enc.copy_texture_to_buffer(
-            wgpu::TexelCopyTextureInfo {
-                texture: &t.resolve,
-                mip_level: 0,
-                origin: wgpu::Origin3d::ZERO,
-                aspect: wgpu::TextureAspect::All,
-            },
+            wgpu::TexelCopyTextureInfo { texture: &t.resolve, mip_level: 0, origin: wgpu::Origin3d::ZERO, aspect: wgpu::TextureAspect::All },
             wgpu::TexelCopyBufferInfo {
                 buffer: &t.readback,
                 layout: wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(t.padded_row), rows_per_image: Some(height) },
@@ -365,9 +329,7 @@ impl Gpu {
         slice.map_async(wgpu::MapMode::Read, move |r| {
             let _ = tx.send(r);
         });
-        device
-            .poll(wgpu::PollType::wait_indefinitely())
-            .map_err(|e| RenderError::Gpu(format!("waiting for the frame: {e}")))?;
+        device.poll(wgpu::PollType::wait_indefinitely()).map_err(|e| RenderError::Gpu(format!("waiting for the frame: {e}")))?;
         rx.recv()
             .map_err(|_| RenderError::Gpu("readback callback dropped".into()))?
             .map_err(|e| RenderError::Gpu(format!("mapping the frame: {e}")))?;

@@ -146,7 +146,10 @@ fn run(args: &RunArgs) -> Result<ExitCode> {
 
 fn campaign(args: &[std::ffi::OsString]) -> Result<ExitCode> {
     let exe = std::env::current_exe()?.with_file_name("odin-campaign");
-    let status = std::process::Command::new(&exe).args(args).status().with_context(|| format!("cannot start {} (build it with `cargo build -p campaign`)", exe.display()))?;
+    let status = std::process::Command::new(&exe)
+        .args(args)
+        .status()
+        .with_context(|| format!("cannot start {} (build it with `cargo build -p campaign`)", exe.display()))?;
     Ok(ExitCode::from(status.code().map_or(1, |c| c.clamp(0, 255) as u8)))
 }
 

@@ -23,12 +23,7 @@ pub fn get_version() -> *const c_char {
 /// # Safety
 /// Pointer arguments must be NULL or valid for reads (strings NUL-terminated).
 pub unsafe fn instantiate<M: Model>(
-    instance_name: fmi2String,
-    fmu_type: fmi2Type,
-    fmu_guid: fmi2String,
-    _fmu_resource_location: fmi2String,
-    functions: *const fmi2CallbackFunctions,
-    _visible: fmi2Boolean,
+    instance_name: fmi2String, fmu_type: fmi2Type, fmu_guid: fmi2String, _fmu_resource_location: fmi2String, functions: *const fmi2CallbackFunctions, _visible: fmi2Boolean,
     logging_on: fmi2Boolean,
 ) -> fmi2Component {
     // Without callbacks and a logger the environment could never learn why a call failed.
@@ -43,11 +38,7 @@ pub unsafe fn instantiate<M: Model>(
         let name = read_str(instance_name, "instanceName").map_err(|r| ("?".to_string(), r.message))?;
         let info = M::info();
         if fmu_type != fmi2Type::fmi2CoSimulation {
-            let what = if fmu_type == fmi2Type::fmi2ModelExchange {
-                "fmi2ModelExchange".to_string()
-            } else {
-                format!("fmuType {}", fmu_type.0)
-            };
+            let what = if fmu_type == fmi2Type::fmi2ModelExchange { "fmi2ModelExchange".to_string() } else { format!("fmuType {}", fmu_type.0) };
             return Err((name, format!("{what} is not supported: {} is a co-simulation FMU only", info.model_identifier)));
         }
         let guid = read_str(fmu_guid, "fmuGUID").map_err(|r| (name.clone(), r.message))?;
@@ -84,12 +75,7 @@ pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
 
 /// # Safety
 /// `c` a component of this model; `categories` NULL or `n_categories` valid C strings.
-pub unsafe fn set_debug_logging<M: Model>(
-    c: fmi2Component,
-    logging_on: fmi2Boolean,
-    n_categories: usize,
-    categories: *const fmi2String,
-) -> fmi2Status {
+pub unsafe fn set_debug_logging<M: Model>(c: fmi2Component, logging_on: fmi2Boolean, n_categories: usize, categories: *const fmi2String) -> fmi2Status {
     with_instance::<M>(c, "fmi2SetDebugLogging", |inst| {
         inst.check_state(Call::SetDebugLogging)?;
         let names = read_slice(categories, n_categories, "categories")?
@@ -105,12 +91,7 @@ pub unsafe fn set_debug_logging<M: Model>(
 /// # Safety
 /// `c` must be NULL or a live component of this model.
 pub unsafe fn setup_experiment<M: Model>(
-    c: fmi2Component,
-    _tolerance_defined: fmi2Boolean,
-    _tolerance: fmi2Real,
-    start_time: fmi2Real,
-    stop_time_defined: fmi2Boolean,
-    stop_time: fmi2Real,
+    c: fmi2Component, _tolerance_defined: fmi2Boolean, _tolerance: fmi2Real, start_time: fmi2Real, stop_time_defined: fmi2Boolean, stop_time: fmi2Real,
 ) -> fmi2Status {
     with_instance::<M>(c, "fmi2SetupExperiment", |inst| {
         inst.check_state(Call::SetupExperiment)?;
@@ -155,12 +136,7 @@ pub unsafe fn exit_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status
 
 /// Runs a model function that moves the state machine: to `ok` on success (or a warning),
 /// to `discarded` on fmi2Discard, `error` on fmi2Error, `fatal` on fmi2Fatal.
-pub(crate) fn model_transition<M: Model>(
-    inst: &mut Instance<M>,
-    f: impl FnOnce(&mut M) -> crate::ModelResult<()>,
-    ok: State,
-    discarded: State,
-) -> CallResult<Status> {
+pub(crate) fn model_transition<M: Model>(inst: &mut Instance<M>, f: impl FnOnce(&mut M) -> crate::ModelResult<()>, ok: State, discarded: State) -> CallResult<Status> {
     let to = crate::shared::Outcomes { ok, discarded, error: State::Error, fatal: State::Fatal };
     match crate::shared::transition(&mut inst.core, f, to)? {
         None => Ok(Status::Ok),

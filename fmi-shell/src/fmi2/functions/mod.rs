@@ -16,8 +16,8 @@ pub use stepping::*;
 pub use values::*;
 
 use super::instance::{CallResult, Instance, INSTANCE_TAG};
-use crate::shared::guarded;
 use super::types::*;
+use crate::shared::guarded;
 use crate::{Model, Status};
 
 pub(crate) use crate::shared::ffi::{read_slice, read_str, write_slice};
@@ -41,11 +41,7 @@ pub(crate) unsafe fn instance_mut<'a, M: Model>(c: fmi2Component) -> Option<&'a 
 ///
 /// # Safety
 /// `c` must be NULL or a component returned by [`instantiate`] of the same `M` and not freed.
-pub(crate) unsafe fn with_instance<M: Model>(
-    c: fmi2Component,
-    function: &str,
-    body: impl FnOnce(&mut Instance<M>) -> CallResult<Status>,
-) -> fmi2Status {
+pub(crate) unsafe fn with_instance<M: Model>(c: fmi2Component, function: &str, body: impl FnOnce(&mut Instance<M>) -> CallResult<Status>) -> fmi2Status {
     // Without an instance there is no logger to tell: the status is all the caller gets.
     let Some(inst) = instance_mut::<M>(c) else { return fmi2Status::fmi2Error };
     guarded(inst, function, body).into()

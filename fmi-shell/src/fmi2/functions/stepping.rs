@@ -44,12 +44,7 @@ unsafe fn not_provided<M: Model>(c: fmi2Component, function: &str, call: Call, w
 /// # Safety
 /// `c` must be NULL or a live component of this model.
 pub unsafe fn get_directional_derivative<M: Model>(
-    c: fmi2Component,
-    _v_unknown_ref: *const fmi2ValueReference,
-    _n_unknown: usize,
-    _v_known_ref: *const fmi2ValueReference,
-    _n_known: usize,
-    _dv_known: *const fmi2Real,
+    c: fmi2Component, _v_unknown_ref: *const fmi2ValueReference, _n_unknown: usize, _v_known_ref: *const fmi2ValueReference, _n_known: usize, _dv_known: *const fmi2Real,
     _dv_unknown: *mut fmi2Real,
 ) -> fmi2Status {
     not_provided::<M>(c, "fmi2GetDirectionalDerivative", Call::GetDirectionalDerivative, "not provided (providesDirectionalDerivative=\"false\")")
@@ -58,11 +53,7 @@ pub unsafe fn get_directional_derivative<M: Model>(
 /// # Safety
 /// `c` must be NULL or a live component of this model.
 pub unsafe fn set_real_input_derivatives<M: Model>(
-    c: fmi2Component,
-    _vr: *const fmi2ValueReference,
-    _nvr: usize,
-    _order: *const fmi2Integer,
-    _value: *const fmi2Real,
+    c: fmi2Component, _vr: *const fmi2ValueReference, _nvr: usize, _order: *const fmi2Integer, _value: *const fmi2Real,
 ) -> fmi2Status {
     not_provided::<M>(c, "fmi2SetRealInputDerivatives", Call::SetRealInputDerivatives, "not supported (canInterpolateInputs=\"false\"): inputs are held over a step")
 }
@@ -70,11 +61,7 @@ pub unsafe fn set_real_input_derivatives<M: Model>(
 /// # Safety
 /// `c` must be NULL or a live component of this model.
 pub unsafe fn get_real_output_derivatives<M: Model>(
-    c: fmi2Component,
-    _vr: *const fmi2ValueReference,
-    _nvr: usize,
-    _order: *const fmi2Integer,
-    _value: *mut fmi2Real,
+    c: fmi2Component, _vr: *const fmi2ValueReference, _nvr: usize, _order: *const fmi2Integer, _value: *mut fmi2Real,
 ) -> fmi2Status {
     not_provided::<M>(c, "fmi2GetRealOutputDerivatives", Call::GetRealOutputDerivatives, "not supported (maxOutputDerivativeOrder=\"0\")")
 }
@@ -83,10 +70,7 @@ pub unsafe fn get_real_output_derivatives<M: Model>(
 /// `c` must be NULL or a live component of this model.
 pub unsafe fn cancel_step<M: Model>(c: fmi2Component) -> fmi2Status {
     with_instance::<M>(c, "fmi2CancelStep", |inst| {
-        Err(Refusal::error(format!(
-            "no step to cancel: fmi2DoStep is synchronous, it never returns fmi2Pending (state is {})",
-            inst.state()
-        )))
+        Err(Refusal::error(format!("no step to cancel: fmi2DoStep is synchronous, it never returns fmi2Pending (state is {})", inst.state())))
     })
 }
 

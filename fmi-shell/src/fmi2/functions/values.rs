@@ -2,12 +2,12 @@
 //! checked against `M::variables()` before the model sees any of them, and a Set call is
 //! validated in full before its first element is applied.
 
-use std::mem::MaybeUninit;
 use super::{read_slice, with_instance, write_slice};
 use crate::fmi2::instance::{CallResult, Instance, Refusal};
 use crate::fmi2::state::{Call, State};
 use crate::fmi2::types::*;
 use crate::{Model, ModelResult, Status, VarType, Variable};
+use std::mem::MaybeUninit;
 
 fn type_name(t: VarType) -> &'static str {
     match t {
@@ -23,12 +23,7 @@ pub(crate) use crate::shared::checks::{check_range, find_variable};
 pub(crate) fn lookup<M: Model>(vr: u32, t: VarType) -> CallResult<&'static Variable> {
     match find_variable(M::variables(), vr) {
         None => Err(Refusal::error(format!("unknown value reference {vr}: no {} variable has it", type_name(t)))),
-        Some(v) if v.var_type() != t => Err(Refusal::error(format!(
-            "value reference {vr} ({}) is a {} variable, not {}",
-            v.name,
-            type_name(v.var_type()),
-            type_name(t)
-        ))),
+        Some(v) if v.var_type() != t => Err(Refusal::error(format!("value reference {vr} ({}) is a {} variable, not {}", v.name, type_name(v.var_type()), type_name(t)))),
         Some(v) => Ok(v),
     }
 }
@@ -42,14 +37,7 @@ pub(crate) fn may_set(v: &Variable, state: State) -> CallResult {
 
 #[allow(clippy::too_many_arguments)]
 unsafe fn get_values<M: Model, T: Copy, C>(
-    c: fmi2Component,
-    function: &str,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    value: *mut C,
-    t: VarType,
-    get: impl Fn(&mut M, u32) -> ModelResult<T>,
-    to_c: impl Fn(T) -> C,
+    c: fmi2Component, function: &str, vr: *const fmi2ValueReference, nvr: usize, value: *mut C, t: VarType, get: impl Fn(&mut M, u32) -> ModelResult<T>, to_c: impl Fn(T) -> C,
 ) -> fmi2Status {
     with_instance::<M>(c, function, |inst| {
         inst.check_state(Call::Get)?;
@@ -67,15 +55,8 @@ unsafe fn get_values<M: Model, T: Copy, C>(
 
 #[allow(clippy::too_many_arguments)]
 unsafe fn set_values<M: Model, T: Copy, C: Copy>(
-    c: fmi2Component,
-    function: &str,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    value: *const C,
-    t: VarType,
-    from_c: impl Fn(&Variable, C) -> CallResult<T>,
-    check: impl Fn(&M, u32, T) -> ModelResult<()>,
-    set: impl Fn(&mut M, u32, T) -> ModelResult<()>,
+    c: fmi2Component, function: &str, vr: *const fmi2ValueReference, nvr: usize, value: *const C, t: VarType, from_c: impl Fn(&Variable, C) -> CallResult<T>,
+    check: impl Fn(&M, u32, T) -> ModelResult<()>, set: impl Fn(&mut M, u32, T) -> ModelResult<()>,
 ) -> fmi2Status {
     with_instance::<M>(c, function, |inst: &mut Instance<M>| {
         inst.check_state(Call::Set)?;
@@ -128,30 +109,48 @@ pub unsafe fn get_integer<M: Model>(c: fmi2Component, vr: *const fmi2ValueRefere
 /// # Safety
 /// As [`get_real`].
 pub unsafe fn get_boolean<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Boolean) -> fmi2Status {
-    get_values::<M, bool, fmi2Boolean>(c, "fmi2GetBoolean", vr, nvr, value, VarType::Boolean, M::get_boolean, |b| {
-        if b { fmi2True } else { fmi2False }
-    })
+    get_values::<M, bool, fmi2Boolean>(c, "fmi2GetBoolean", vr, nvr, value, VarType::Boolean, M::get_boolean, |b| if b { fmi2True } else { fmi2False })
 }
 
 /// # Safety
 /// As [`get_real`].
 pub unsafe fn set_real<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Real) -> fmi2Status {
-    set_values::<M, f64, fmi2Real>(c, "fmi2SetReal", vr, nvr, value, VarType::Real, |v, x| {
-        if !x.is_finite() {
-            return Err(Refusal::error(format!("value {x} for value reference {} ({}) is not finite", v.value_reference, v.name)));
-        }
-        check_range(v, x)?;
-        Ok(x)
-    }, M::check_real, M::set_real)
+    set_values::<M, f64, fmi2Real>(
+        c,
+        "fmi2SetReal",
+        vr,
+        nvr,
+        value,
+        VarType::Real,
+        |v, x| {
+            if !x.is_finite() {
+                return Err(Refusal::error(format!("value {x} for value reference {} ({}) is not finite", v.value_reference, v.name)));
+            }
+            check_range(v, x)?;
+            Ok(x)
+        },
+        M::check_real,
+        M::set_real,
+    )
 }
 
 /// # Safety
 /// As [`get_real`].
 pub unsafe fn set_integer<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Integer) -> fmi2Status {
-    set_values::<M, i32, fmi2Integer>(c, "fmi2SetInteger", vr, nvr, value, VarType::Integer, |v, x| {
-        check_range(v, f64::from(x))?;
-        Ok(x)
-    }, M::check_integer, M::set_integer)
+    set_values::<M, i32, fmi2Integer>(
+        c,
+        "fmi2SetInteger",
+        vr,
+        nvr,
+        value,
+        VarType::Integer,
+        |v, x| {
+            check_range(v, f64::from(x))?;
+            Ok(x)
+        },
+        M::check_integer,
+        M::set_integer,
+    )
 }
 
 /// Any non-zero fmi2Boolean is true (the C convention).

@@ -25,29 +25,16 @@ pub fn get_version() -> *const c_char {
 /// `required_intermediate` for `n_required` elements).
 #[allow(clippy::too_many_arguments)]
 pub unsafe fn instantiate_co_simulation<M: Model>(
-    instance_name: fmi3String,
-    instantiation_token: fmi3String,
-    _resource_path: fmi3String,
-    _visible: fmi3Boolean,
-    logging_on: fmi3Boolean,
-    event_mode_used: fmi3Boolean,
-    _early_return_allowed: fmi3Boolean,
-    required_intermediate: *const fmi3ValueReference,
-    n_required: usize,
-    environment: fmi3InstanceEnvironment,
-    log_message: fmi3LogMessageCallback,
-    _intermediate_update: fmi3IntermediateUpdateCallback,
+    instance_name: fmi3String, instantiation_token: fmi3String, _resource_path: fmi3String, _visible: fmi3Boolean, logging_on: fmi3Boolean, event_mode_used: fmi3Boolean,
+    _early_return_allowed: fmi3Boolean, required_intermediate: *const fmi3ValueReference, n_required: usize, environment: fmi3InstanceEnvironment,
+    log_message: fmi3LogMessageCallback, _intermediate_update: fmi3IntermediateUpdateCallback,
 ) -> fmi3Instance {
     let outcome = catch_unwind(AssertUnwindSafe(|| -> CallResult<Box<Instance<M>>> {
         read_str(instance_name, "instanceName")?;
         let info = M::info();
         let token = read_str(instantiation_token, "instantiationToken")?;
         if token != info.guid {
-            return Err(Refusal::error(format!(
-                "instantiationToken mismatch: the importer expects {token}, this binary of {} is {}",
-                info.fmi3_identifier(),
-                info.guid
-            )));
+            return Err(Refusal::error(format!("instantiationToken mismatch: the importer expects {token}, this binary of {} is {}", info.fmi3_identifier(), info.guid)));
         }
         if event_mode_used != fmi3False {
             return Err(Refusal::error("eventModeUsed = true, but this FMU has no Event Mode (hasEventMode=\"false\")"));
@@ -77,13 +64,8 @@ pub unsafe fn instantiate_co_simulation<M: Model>(
 /// `log_message` NULL or callable.
 #[allow(clippy::too_many_arguments)]
 pub unsafe fn instantiate_model_exchange<M: Model>(
-    _instance_name: fmi3String,
-    _instantiation_token: fmi3String,
-    _resource_path: fmi3String,
-    _visible: fmi3Boolean,
-    _logging_on: fmi3Boolean,
-    environment: fmi3InstanceEnvironment,
-    log_message: fmi3LogMessageCallback,
+    _instance_name: fmi3String, _instantiation_token: fmi3String, _resource_path: fmi3String, _visible: fmi3Boolean, _logging_on: fmi3Boolean,
+    environment: fmi3InstanceEnvironment, log_message: fmi3LogMessageCallback,
 ) -> fmi3Instance {
     let text = format!("fmi3InstantiateModelExchange: not supported: {} is a co-simulation FMU only", M::info().fmi3_identifier());
     log_raw(log_message, environment, Status::Error, "logStatusError", &text);
@@ -96,15 +78,8 @@ pub unsafe fn instantiate_model_exchange<M: Model>(
 /// `log_message` NULL or callable.
 #[allow(clippy::too_many_arguments)]
 pub unsafe fn instantiate_scheduled_execution<M: Model>(
-    _instance_name: fmi3String,
-    _instantiation_token: fmi3String,
-    _resource_path: fmi3String,
-    _visible: fmi3Boolean,
-    _logging_on: fmi3Boolean,
-    environment: fmi3InstanceEnvironment,
-    log_message: fmi3LogMessageCallback,
-    _clock_update: fmi3ClockUpdateCallback,
-    _lock_preemption: fmi3LockPreemptionCallback,
+    _instance_name: fmi3String, _instantiation_token: fmi3String, _resource_path: fmi3String, _visible: fmi3Boolean, _logging_on: fmi3Boolean,
+    environment: fmi3InstanceEnvironment, log_message: fmi3LogMessageCallback, _clock_update: fmi3ClockUpdateCallback, _lock_preemption: fmi3LockPreemptionCallback,
     _unlock_preemption: fmi3UnlockPreemptionCallback,
 ) -> fmi3Instance {
     let text = format!("fmi3InstantiateScheduledExecution: not supported: {} is a co-simulation FMU only", M::info().fmi3_identifier());
@@ -147,12 +122,7 @@ pub unsafe fn set_debug_logging<M: Model>(c: fmi3Instance, logging_on: fmi3Boole
 /// # Safety
 /// `c` must be NULL or a live instance of this model.
 pub unsafe fn enter_initialization_mode<M: Model>(
-    c: fmi3Instance,
-    _tolerance_defined: fmi3Boolean,
-    _tolerance: fmi3Float64,
-    start_time: fmi3Float64,
-    stop_time_defined: fmi3Boolean,
-    stop_time: fmi3Float64,
+    c: fmi3Instance, _tolerance_defined: fmi3Boolean, _tolerance: fmi3Float64, start_time: fmi3Float64, stop_time_defined: fmi3Boolean, stop_time: fmi3Float64,
 ) -> fmi3Status {
     with_instance::<M>(c, "fmi3EnterInitializationMode", |inst| {
         inst.check_state(Call::EnterInitializationMode)?;

@@ -40,11 +40,7 @@ pub(crate) unsafe fn instance_mut<'a, M: Model>(c: fmi3Instance) -> Option<&'a m
 ///
 /// # Safety
 /// `c` must be NULL or a instance returned by [`instantiate_co_simulation`] of the same `M` and not freed.
-pub(crate) unsafe fn with_instance<M: Model>(
-    c: fmi3Instance,
-    function: &str,
-    body: impl FnOnce(&mut Instance<M>) -> CallResult<Status>,
-) -> fmi3Status {
+pub(crate) unsafe fn with_instance<M: Model>(c: fmi3Instance, function: &str, body: impl FnOnce(&mut Instance<M>) -> CallResult<Status>) -> fmi3Status {
     // Without an instance there is no logger to tell: the status is all the caller gets.
     let Some(inst) = instance_mut::<M>(c) else { return fmi3Status::fmi3Error };
     guarded(inst, function, body).into()

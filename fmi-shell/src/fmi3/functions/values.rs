@@ -80,16 +80,8 @@ fn resolve_all<M: Model>(inst: &Instance<M>, vrs: &[u32], n_values: usize, t: Va
 
 #[allow(clippy::too_many_arguments)]
 unsafe fn get_values<M: Model, T: Copy, C>(
-    c: fmi3Instance,
-    function: &str,
-    vr: *const fmi3ValueReference,
-    nvr: usize,
-    values: *mut C,
-    n_values: usize,
-    t: VarType,
-    get: impl Fn(&mut M, u32) -> ModelResult<T>,
-    time: impl Fn(f64) -> C,
-    to_c: impl Fn(T) -> C,
+    c: fmi3Instance, function: &str, vr: *const fmi3ValueReference, nvr: usize, values: *mut C, n_values: usize, t: VarType, get: impl Fn(&mut M, u32) -> ModelResult<T>,
+    time: impl Fn(f64) -> C, to_c: impl Fn(T) -> C,
 ) -> fmi3Status {
     with_instance::<M>(c, function, |inst| {
         inst.check_state(Call::Get)?;
@@ -117,16 +109,8 @@ unsafe fn get_values<M: Model, T: Copy, C>(
 
 #[allow(clippy::too_many_arguments)]
 unsafe fn set_values<M: Model, T: Copy, C: Copy>(
-    c: fmi3Instance,
-    function: &str,
-    vr: *const fmi3ValueReference,
-    nvr: usize,
-    values: *const C,
-    n_values: usize,
-    t: VarType,
-    from_c: impl Fn(&Variable, C) -> CallResult<T>,
-    check: impl Fn(&M, u32, T) -> ModelResult<()>,
-    set: impl Fn(&mut M, u32, T) -> ModelResult<()>,
+    c: fmi3Instance, function: &str, vr: *const fmi3ValueReference, nvr: usize, values: *const C, n_values: usize, t: VarType, from_c: impl Fn(&Variable, C) -> CallResult<T>,
+    check: impl Fn(&M, u32, T) -> ModelResult<()>, set: impl Fn(&mut M, u32, T) -> ModelResult<()>,
 ) -> fmi3Status {
     with_instance::<M>(c, function, |inst: &mut Instance<M>| {
         inst.check_state(Call::Set)?;
@@ -187,30 +171,67 @@ pub unsafe fn get_int32<M: Model>(c: fmi3Instance, vr: *const fmi3ValueReference
 /// # Safety
 /// As [`get_float64`].
 pub unsafe fn get_boolean<M: Model>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *mut fmi3Boolean, n_values: usize) -> fmi3Status {
-    get_values::<M, bool, fmi3Boolean>(c, "fmi3GetBoolean", vr, nvr, values, n_values, VarType::Boolean, M::get_boolean, |_| unreachable!("time is Float64"), |b| {
-        if b { fmi3True } else { fmi3False }
-    })
+    get_values::<M, bool, fmi3Boolean>(
+        c,
+        "fmi3GetBoolean",
+        vr,
+        nvr,
+        values,
+        n_values,
+        VarType::Boolean,
+        M::get_boolean,
+        |_| unreachable!("time is Float64"),
+        |b| {
+            if b {
+                fmi3True
+            } else {
+                fmi3False
+            }
+        },
+    )
 }
 
 /// # Safety
 /// As [`get_float64`] (values read).
 pub unsafe fn set_float64<M: Model>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3Float64, n_values: usize) -> fmi3Status {
-    set_values::<M, f64, fmi3Float64>(c, "fmi3SetFloat64", vr, nvr, values, n_values, VarType::Real, |v, x| {
-        if !x.is_finite() {
-            return Err(Refusal::error(format!("value {x} for value reference {} ({}) is not finite", v.value_reference, v.name)));
-        }
-        check_range(v, x)?;
-        Ok(x)
-    }, M::check_real, M::set_real)
+    set_values::<M, f64, fmi3Float64>(
+        c,
+        "fmi3SetFloat64",
+        vr,
+        nvr,
+        values,
+        n_values,
+        VarType::Real,
+        |v, x| {
+            if !x.is_finite() {
+                return Err(Refusal::error(format!("value {x} for value reference {} ({}) is not finite", v.value_reference, v.name)));
+            }
+            check_range(v, x)?;
+            Ok(x)
+        },
+        M::check_real,
+        M::set_real,
+    )
 }
 
 /// # Safety
 /// As [`set_float64`].
 pub unsafe fn set_int32<M: Model>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3Int32, n_values: usize) -> fmi3Status {
-    set_values::<M, i32, fmi3Int32>(c, "fmi3SetInt32", vr, nvr, values, n_values, VarType::Integer, |v, x| {
-        check_range(v, f64::from(x))?;
-        Ok(x)
-    }, M::check_integer, M::set_integer)
+    set_values::<M, i32, fmi3Int32>(
+        c,
+        "fmi3SetInt32",
+        vr,
+        nvr,
+        values,
+        n_values,
+        VarType::Integer,
+        |v, x| {
+            check_range(v, f64::from(x))?;
+            Ok(x)
+        },
+        M::check_integer,
+        M::set_integer,
+    )
 }
 
 /// Any non-zero byte is true (read as `u8`, see [`crate::fmi3::types`]).
