@@ -412,7 +412,7 @@
     <ScalarVariable name="inside_region" valueReference="115" description="True when region_f &lt;= 0" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="law" valueReference="116" description="Control law: 0 = the paper&apos;s law (21)-(22); 1 = the robust region law (feed-forward faded inside the region, bounded region error, projected estimates, adaptation frozen while tau is not delivered, commands within F_max, estimated steady disturbance; docs/controller.md)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="law" valueReference="116" description="Control law: 0 = the paper&apos;s law (21)-(22); 1 = the robust region law (feed-forward faded inside the region, bounded region error, projected estimates, adaptation conditionally integrated while tau is not delivered, commands within F_max, estimated steady disturbance; docs/controller.md)" causality="parameter" variability="fixed" initial="exact">
       <Integer start="0" min="0" max="1"/>
     </ScalarVariable>
     <ScalarVariable name="fade_band" valueReference="117" description="Law 1: the path feed-forward fades from full at the region boundary (f = 0) to none at f = -fade_band (units of f: m2 for positions); &gt; 0" causality="parameter" variability="fixed" initial="exact">

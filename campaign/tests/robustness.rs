@@ -82,3 +82,20 @@ fn law_1_reaches_its_region_from_3_m_off_within_60_s_and_stays() {
     let inside = metric(m, "fraction_inside_after_60s");
     assert!(inside >= 0.99, "{}: inside {inside:.4} of the samples after 60 s", run.label);
 }
+
+#[test]
+fn law_1_holds_a_0_3_m_s_current_with_15_n_thrusters_instead_of_running_away() {
+    // A 0.3 m/s current drags 22–38.5 N along the path; 15 N thrusters give 37–42 N against it at
+    // ψ = 0, so the margin is a few newtons. With the adaptation frozen whenever τ was not
+    // delivered, ŵ overshot in the first seconds, stayed frozen there and drove the vehicle 55 m
+    // away (inside 0 % after 60 s); the conditional integration takes it back.
+    let runs = run_checked(
+        "duration = 150.0\n[faults]\nsets = [\"none\"]\n[parameters]\nlaw = [1]\nallocator = [3]\nf_max = [15.0]\n\
+         current_speed = [0.3]\ncurrent_direction_deg = [0.0]\n",
+    );
+    let (run, m) = &runs[0];
+    let inside = metric(m, "fraction_inside_after_60s");
+    assert!(inside >= 0.99, "{}: inside {inside:.4} of the samples after 60 s", run.label);
+    // The estimate found the drag (more than half of the 22 N at rest in the current).
+    assert!(metric(m, "max_abs_disturbance_hat_N") > 11.0, "{}: {m:?}", run.label);
+}

@@ -3,7 +3,7 @@
 //! time inside the region after 60 s, the largest command and the estimates' ranges.
 //! `cargo run --release -p controller-fmu --example law_study -- [key=value ...]`
 //! keys: law, kappa, fault (0/1), x0, y0, psi0, cx, cy, f_max, allocator, duration, fade, emax,
-//! gw, band, wmax, margin.
+//! gw, band, wmax, margin, trace (print every T s).
 
 use controller_fmu::allocation::AllocatorKind;
 use controller_fmu::controller::{Controller, Inputs, ReferenceSource};
@@ -40,6 +40,8 @@ fn main() {
     let mut s = State { eta: Vec6::new(get("x0", 1.5), get("y0", 0.0), -1.2, 0.0, 0.0, get("psi0", 0.0)), nu: Vec6::zeros() };
     let (dt, duration) = (0.01, get("duration", 300.0));
     let fault = get("fault", 0.0) == 1.0;
+    // trace=T: one line every T seconds (pose, f, estimates, demanded wrench, freeze).
+    let trace = get("trace", 0.0);
     let n = (duration / dt).round() as usize;
     let (mut in_h, mut in_v, mut max_f, mut inside, mut after, mut max_err) = (0.0, 0.0, 0.0f64, 0usize, 0usize, 0.0f64);
     let mut first_inside = f64::NAN;
@@ -73,6 +75,19 @@ fn main() {
             hi = hi.max(rel);
         }
         wmax = wmax.max(c.w_hat.amax());
+        if trace > 0.0 && k % ((trace / dt).round() as usize).max(1) == 0 {
+            let frozen = out.robust.map(|r| r.1).unwrap_or(false);
+            let th: Vec<f64> = (0..8).map(|i| c.theta_hat[i] / theta[i]).collect();
+            println!(
+                "t {t:6.1} eta {:7.3?} f {:8.4} w_hat {:6.2?} th/th {:4.2?} tau {:6.1?} err {:6.2} frozen {frozen}",
+                s.eta.as_slice(),
+                out.law.region.f,
+                c.w_hat.as_slice(),
+                th,
+                out.law.tau.as_slice(),
+                out.allocation.wrench_error
+            );
+        }
         if k == n {
             break;
         }

@@ -5,9 +5,10 @@ use crate::allocation::{Allocation, AllocationStatus, Allocator, AllocatorKind, 
 use crate::law::{evaluate, Gains, LawKind, LawOutput};
 use crate::reference::{Reference, ScenarioPath};
 use crate::robust::{evaluate_robust, RobustTerms};
+use vehicle::kinematics::rotation;
 use vehicle::{ConfigMatrix, Theta, Thrust, Vec3, Vec6};
 
-/// Law 1 freezes its adaptation while the allocation misses τ by more than this, relative to
+/// Law 1 restricts its adaptation (`undelivered_descent`) while the allocation misses τ by more than this, relative to
 /// max(1, ‖τ‖): rounding of an exact allocation stays far below it.
 pub const DELIVERY_TOLERANCE: f64 = 1e-9;
 
@@ -176,7 +177,9 @@ impl Controller {
             self.allocator.commit(&out.allocation);
         }
         let (terms, frozen) = out.robust.expect("law 1 outputs");
-        if frozen {
+        // While τ is not delivered only the components that shrink the undelivered demand move.
+        let (keep_theta, keep_w) = if frozen { undelivered_descent(&out, &inputs.eta) } else { (Theta::repeat(1.0), Vec3::repeat(1.0)) };
+        if keep_theta.iter().chain(keep_w.iter()).all(|k| *k == 0.0) {
             return;
         }
         let rg = self.gains.robust;
@@ -195,6 +198,7 @@ impl Controller {
                 let (a4, b4) = rates(t0 + dt, self);
                 ((a1 + a2 * 4.0 + a4) * (dt / 6.0), (b1 + b2 * 4.0 + b4) * (dt / 6.0))
             };
+            let (d_theta, d_w) = (d_theta.component_mul(&keep_theta), d_w.component_mul(&keep_w));
             self.theta_hat = rg.project_theta(&(self.theta_hat + d_theta));
             self.w_hat = rg.project_disturbance(&(self.w_hat + d_w));
         }
@@ -252,6 +256,28 @@ impl Controller {
         }
         Ok(())
     }
+}
+
+/// Which components of θ̂ and ŵ may move while τ is not delivered (1) and which stay frozen (0):
+/// conditional integration, the usual anti-windup of an integrator under saturation. A component
+/// moves only where its own rate shrinks the undelivered part e = τ − τ_delivered of the demand,
+/// to first order with τ_delivered held: ∂τ/∂θ̂ = Y, so θ̂ᵢ may move when (Yᵀe)ᵢ θ̂̇ᵢ < 0, and
+/// ∂τ_{1:3}/∂ŵ = −Rᵀ, so ŵ_k may move when (R e_{1:3})_k ŵ̇_k > 0. Freezing every component
+/// instead can lock in a wrong estimate: a ŵ that overshot in a transient demands a wrench beyond
+/// the thrusters, the adaptation that would take it back is frozen, the bounded region error cannot
+/// outweigh it, and the vehicle is driven away from its region for good (a 0.3 m/s current with
+/// 15 N thrusters: 55 m away after 300 s, docs/controller.md).
+fn undelivered_descent(out: &Outputs, eta: &Vec6) -> (Theta, Vec3) {
+    let e = out.law.tau - out.allocation.tau_delivered;
+    let w_hat_dot = out.robust.expect("law 1 outputs").0.w_hat_dot;
+    if !e.iter().chain(w_hat_dot.iter()).all(|x| x.is_finite()) {
+        return (Theta::zeros(), Vec3::zeros());
+    }
+    let g_theta = out.law.y.transpose() * e;
+    let keep_theta = Theta::from_fn(|i, _| f64::from(g_theta[i] * out.law.theta_hat_dot[i] < 0.0));
+    let g_w = rotation(eta[3], eta[4], eta[5]) * Vec3::new(e[0], e[1], e[2]);
+    let keep_w = Vec3::from_fn(|k, _| f64::from(g_w[k] * w_hat_dot[k] > 0.0));
+    (keep_theta, keep_w)
 }
 
 #[cfg(test)]
@@ -389,7 +415,7 @@ mod law1_cache_tests {
     }
 
     #[test]
-    fn commands_stay_within_f_max_and_adaptation_freezes_when_tau_is_not_delivered() {
+    fn commands_stay_within_f_max_and_only_the_adaptation_that_shrinks_an_undelivered_demand_moves() {
         // Far off the path and fast, with 5 N thrusters: the demand cannot be delivered.
         let mut c = controller(ReferenceSource::Inputs).with_allocator(AllocatorKind::Pseudoinverse, 5.0).unwrap();
         let far = Inputs { nu: Vec6::new(1.5, -1.0, 0.5, 0.1, 0.0, 0.2), ..inputs(3.0) };
@@ -398,8 +424,25 @@ mod law1_cache_tests {
         assert_eq!(out.allocation.status, AllocationStatus::Saturated);
         assert!(out.robust.unwrap().1, "frozen");
         let (theta, w) = (c.theta_hat, c.w_hat);
+        let undelivered = |o: &Outputs| (o.law.tau - out.allocation.tau_delivered).norm();
         c.advance(0.0, 0.01, &far).unwrap();
-        assert_eq!((c.theta_hat, c.w_hat), (theta, w), "no adaptation while tau is not delivered");
+        // Conditional integration: what moved shrinks the undelivered demand (recomputed from
+        // scratch at the same state); a component whose rate would grow it did not move.
+        let fresh = controller(ReferenceSource::Inputs).with_allocator(AllocatorKind::Pseudoinverse, 5.0).unwrap();
+        let mut after = Controller { theta_hat: c.theta_hat, w_hat: c.w_hat, ..fresh };
+        let again = after.outputs(0.0, &far);
+        assert!(undelivered(&again) < undelivered(&out), "{} -> {}", undelivered(&out), undelivered(&again));
+        let g_theta = out.law.y.transpose() * (out.law.tau - out.allocation.tau_delivered);
+        assert!(c.theta_hat != theta || c.w_hat != w, "nothing moved: the rule froze every component");
+        let growing: Vec<usize> = (0..8).filter(|&i| out.law.theta_hat_dot[i] * g_theta[i] > 0.0).collect();
+        assert!(!growing.is_empty(), "no rate grows the demand here: the test does not exercise the freeze");
+        for i in 0..8 {
+            let moved = c.theta_hat[i] - theta[i];
+            assert!(moved * g_theta[i] <= 0.0, "theta_hat[{}] moved by {moved} against the undelivered demand", i + 1);
+            if growing.contains(&i) {
+                assert_eq!(c.theta_hat[i], theta[i], "theta_hat[{}] moved although its rate grows the demand", i + 1);
+            }
+        }
         // With 100 N thrusters the same state is delivered and the estimates move.
         let mut free = controller(ReferenceSource::Inputs);
         assert!(!free.outputs(0.0, &far).robust.unwrap().1);

@@ -8,8 +8,9 @@
 //! 2. the region error is the gradient of a potential Ψ(ρ), ρ = √(f + κ_r²), whose slope saturates
 //!    at `region_error_max` (ẽ_B = Ψ'(ρ)/ρ · δη, ‖ẽ_B‖ ≤ region_error_max for B = I);
 //! 3. θ̂ is kept in the box [θ_min, θ_max] by the projection operator;
-//! 4. (in [`crate::controller::Controller`]) the adaptation is frozen while the allocation does not
-//!    deliver τ, and thrust commands are scaled into |F_i| ≤ F_max;
+//! 4. (in [`crate::controller::Controller`]) while the allocation does not deliver τ only the
+//!    components of θ̂ and ŵ whose rate shrinks the undelivered demand move (conditional
+//!    integration), and thrust commands are scaled into |F_i| ≤ F_max;
 //! 5. a steady earth-frame force ŵ (the current's drag, a buoyancy error) is estimated with its own
 //!    gain and bound, and adapted only near or beyond the region's boundary;
 //! 6. the law works with a boundary a little inside the user's region, κ_law = κ_r (1 − margin),
@@ -249,7 +250,7 @@ pub fn fade(f: f64, band: f64) -> (f64, f64) {
 pub struct RobustTerms {
     /// σ(f), the share of the path feed-forward in force.
     pub feedforward: f64,
-    /// ŵ̇ (earth frame, N/s), before the freeze under saturation.
+    /// ŵ̇ (earth frame, N/s), before the conditional integration under saturation.
     pub w_hat_dot: Vec3,
 }
 

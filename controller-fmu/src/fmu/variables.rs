@@ -217,7 +217,7 @@ fn build() -> Vec<Variable> {
         min: Some(0.0),
         max: Some(1.0),
         description: "Control law: 0 = the paper's law (21)-(22); 1 = the robust region law (feed-forward faded inside the region, \
-                      bounded region error, projected estimates, adaptation frozen while tau is not delivered, commands within F_max, \
+                      bounded region error, projected estimates, adaptation conditionally integrated while tau is not delivered, commands within F_max, \
                       estimated steady disturbance; docs/controller.md)"
             .into(),
         feedthrough: false,
