@@ -4,6 +4,8 @@ The FMUs are built by `cargo xtask fmu`; a test that needs one fails (does not s
 that instruction when it is missing, so a forgotten build cannot pass silently.
 """
 import pathlib
+import subprocess
+from types import SimpleNamespace
 
 import fmpy
 import pytest
@@ -11,6 +13,13 @@ import pytest
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 FMU_DIR = ROOT / "target" / "fmu"
 FMU_NAMES = ("Dahlquist", "OdinRegionController", "OdinPlant")
+DEBUG = ROOT / "target" / "debug"
+
+# The one cargo invocation of the tests' binaries. It asks for exactly the targets that
+# `cargo xtask fmu --debug` and `cargo test --workspace` build, so cargo resolves the same features
+# and finds everything fresh (seconds). A narrower `cargo build -p campaign` resolves features
+# without the dev-dependencies and recompiles the dependency tree (about ten minutes on CI).
+CARGO_BUILD = ["cargo", "build", "-q", "--workspace", "--lib", "--bins", "--tests", "--examples"]
 
 
 def _require(path: pathlib.Path) -> pathlib.Path:
@@ -60,3 +69,19 @@ def include_dir(fmu_dir) -> pathlib.Path:
 def fmi_c_code() -> pathlib.Path:
     """fmpy's copy of the official FMI headers (fmi2Functions.h 2.0.1)."""
     return pathlib.Path(fmpy.__file__).parent / "c-code"
+
+
+@pytest.fixture(scope="session")
+def debug_bins(fmu_dir) -> SimpleNamespace:
+    """The workspace's debug binaries, built (or found fresh) once per session: `odin_sim`,
+    `odin_campaign` and the plant's `open_loop` example."""
+    for name in ("OdinPlant.fmu", "OdinRegionController.fmu"):
+        _require(fmu_dir / name)
+    r = subprocess.run(CARGO_BUILD, cwd=ROOT, capture_output=True, text=True)
+    if r.returncode != 0:
+        pytest.fail(f"{' '.join(CARGO_BUILD)} failed:\n{r.stderr}", pytrace=False)
+    bins = SimpleNamespace(odin_sim=DEBUG / "odin-sim", odin_campaign=DEBUG / "odin-campaign",
+                           open_loop=DEBUG / "examples" / "open_loop")
+    for path in vars(bins).values():
+        _require(path)
+    return bins

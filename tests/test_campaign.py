@@ -19,14 +19,8 @@ ENV = dict(os.environ, ODIN_CAMPAIGN=str(BIN / "odin-campaign"))
 
 
 @pytest.fixture(scope="module")
-def built():
-    for f in ("OdinPlant.fmu", "OdinRegionController.fmu"):
-        if not (FMU / f).is_file():
-            pytest.fail(f"{FMU / f} is missing: run `cargo xtask fmu` first", pytrace=False)
-    r = subprocess.run(["cargo", "build", "-q", "-p", "campaign", "--bin", "odin-campaign"], cwd=ROOT,
-                       capture_output=True, text=True)
-    assert r.returncode == 0, r.stderr
-    return BIN / "odin-campaign"
+def built(debug_bins):
+    return debug_bins.odin_campaign
 
 
 def rows(path):

@@ -4,7 +4,6 @@ import csv
 import os
 import pathlib
 import signal
-import subprocess
 
 import pytest
 
@@ -21,13 +20,10 @@ kappa_r = [0.25, 0.1]
 """
 
 
-def test_killed_worker_loses_no_run_and_counts_none_twice(tmp_path):
+def test_killed_worker_loses_no_run_and_counts_none_twice(tmp_path, debug_bins):
     from distributed import Client, LocalCluster
     from odin_campaign import cli, plan
-    r = subprocess.run(["cargo", "build", "-q", "-p", "campaign", "--bin", "odin-campaign"], cwd=ROOT,
-                       capture_output=True, text=True)
-    assert r.returncode == 0, r.stderr
-    os.environ["ODIN_CAMPAIGN"] = str(ROOT / "target" / "debug" / "odin-campaign")
+    os.environ["ODIN_CAMPAIGN"] = str(debug_bins.odin_campaign)
     campaign = tmp_path / "c.toml"
     campaign.write_text(CAMPAIGN)
     p = plan.load(campaign)

@@ -33,14 +33,8 @@ PAPER_FILES = ["no_fault_region.csv", "no_fault_conventional.csv", "fault_region
 
 
 @pytest.fixture(scope="module")
-def bins():
-    for f in ("OdinPlant.fmu", "OdinRegionController.fmu"):
-        if not (FMU / f).is_file():
-            pytest.fail(f"{FMU / f} is missing: run `cargo xtask fmu` first", pytrace=False)
-    r = subprocess.run(["cargo", "build", "-q", "-p", "sim", "--bin", "odin-sim", "-p", "campaign", "--bin", "odin-campaign"],
-                       cwd=ROOT, capture_output=True, text=True)
-    assert r.returncode == 0, r.stderr
-    return BIN / "odin-sim", BIN / "odin-campaign"
+def bins(debug_bins):
+    return debug_bins.odin_sim, debug_bins.odin_campaign
 
 
 def env(tmp_path):

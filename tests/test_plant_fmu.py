@@ -1,5 +1,5 @@
 """The OdinPlant FMU through fmpy: validation, and an open-loop run compared with
-(1) the Rust plant run directly (`cargo run --example open_loop`), and
+(1) the Rust plant run directly (the `open_loop` example), and
 (2) an independent numpy RK4 of Fossen's model (A.1) written here from the paper's appendix.
 
 Tolerances:
@@ -87,13 +87,13 @@ def test_starts_at_the_scenario_pose(fmu_path):
     assert np.allclose([res[0][f"eta[{i}]"] for i in range(1, 7)], ETA0, atol=0, rtol=0)
 
 
-def test_same_eta_as_the_rust_plant(fmu_run, tmp_path):
+def test_same_eta_as_the_rust_plant(fmu_run, tmp_path, debug_bins):
     res, t, f, h = fmu_run
     table = tmp_path / "inputs.csv"
     header = "t," + ",".join(f"F{i}" for i in range(1, 9)) + "," + ",".join(f"h{i}" for i in range(1, 9))
     np.savetxt(table, np.column_stack([t, f, h]), delimiter=",", header=header, comments="", fmt="%.17g")
     out = subprocess.run(
-        ["cargo", "run", "--quiet", "-p", "plant-rapier", "--example", "open_loop", "--", str(table)],
+        [str(debug_bins.open_loop), str(table)],
         cwd=ROOT, check=True, capture_output=True, text=True, timeout=1800,
     ).stdout
     rust = np.loadtxt(out.splitlines()[1:], delimiter=",")

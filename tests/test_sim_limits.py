@@ -16,14 +16,8 @@ FMU = ROOT / "target" / "fmu"
 
 
 @pytest.fixture(scope="module")
-def bins():
-    for f in ("OdinPlant.fmu", "OdinRegionController.fmu"):
-        if not (FMU / f).is_file():
-            pytest.fail(f"{FMU / f} is missing: run `cargo xtask fmu` first", pytrace=False)
-    r = subprocess.run(["cargo", "build", "-q", "-p", "sim", "--bin", "odin-sim", "-p", "campaign", "--bin", "odin-campaign"],
-                       cwd=ROOT, capture_output=True, text=True)
-    assert r.returncode == 0, r.stderr
-    return BIN / "odin-sim", BIN / "odin-campaign"
+def bins(debug_bins):
+    return debug_bins.odin_sim, debug_bins.odin_campaign
 
 
 def odin_sim(bins, tmp_path, *args, timeout=60):

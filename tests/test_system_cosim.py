@@ -75,7 +75,7 @@ def lc_block(r, sim, base, n):
 
 def odin_sim(out, *flags):
     if not ODIN_SIM.exists():
-        pytest.fail(f"{ODIN_SIM} is missing: run `cargo build -p sim` (scripts/test.sh does)", pytrace=False)
+        pytest.fail(f"{ODIN_SIM} is missing: build the workspace (scripts/test.sh does)", pytrace=False)
     subprocess.run([str(ODIN_SIM), "--out", str(out), "--no-images", "--quiet", "--duration", str(DURATION), *flags],
                    check=True, cwd=ROOT, stdout=subprocess.DEVNULL)
     return {f"{c}_{k}": read_csv(out / f"{c}_{k}.csv") for c, k, _ in RUNS}
