@@ -95,15 +95,62 @@ impl Default for RobustGains {
 /// The default of [`RobustGains::region_margin`] (docs/controller.md, "Boundary margin").
 pub const REGION_MARGIN_DEFAULT: f64 = 0.02;
 
+/// The values a scalar parameter of law 1 admits: one definition for [`RobustGains::validate`],
+/// the FMU's check when a parameter is set and the model description's min and max.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Admissible {
+    Positive,
+    NonNegative,
+    Within(f64, f64),
+}
+
+impl Admissible {
+    /// Ok, or the error naming `name` (the FMU variable) and what it admits.
+    pub fn check(self, name: &str, value: f64) -> Result<(), String> {
+        let ok = value.is_finite()
+            && match self {
+                Self::Positive => value > 0.0,
+                Self::NonNegative => value >= 0.0,
+                Self::Within(lo, hi) => (lo..=hi).contains(&value),
+            };
+        if ok {
+            Ok(())
+        } else {
+            Err(format!("{name} must be {}, got {value}", self.describe()))
+        }
+    }
+
+    pub fn describe(self) -> String {
+        match self {
+            Self::Positive => "finite and > 0".into(),
+            Self::NonNegative => "finite and >= 0".into(),
+            Self::Within(lo, hi) => format!("in [{lo}, {hi}]"),
+        }
+    }
+
+    /// (min, max) of the model description.
+    pub fn bounds(self) -> (Option<f64>, Option<f64>) {
+        match self {
+            Self::Positive | Self::NonNegative => (Some(0.0), None),
+            Self::Within(lo, hi) => (Some(lo), Some(hi)),
+        }
+    }
+}
+
+/// What each scalar parameter of law 1 admits (the FMU's names).
+pub const FADE_BAND: Admissible = Admissible::Positive;
+pub const REGION_ERROR_MAX: Admissible = Admissible::Positive;
+pub const DISTURBANCE_GAIN: Admissible = Admissible::NonNegative;
+pub const DISTURBANCE_MAX: Admissible = Admissible::NonNegative;
+pub const DISTURBANCE_BAND: Admissible = Admissible::Within(0.0, 1.0);
+/// A margin of half the region leaves the law a region of half the size; more is not a margin.
+pub const REGION_MARGIN: Admissible = Admissible::Within(0.0, 0.5);
+
 impl RobustGains {
     /// Why the parameters cannot be used, naming the FMU variable, if they cannot.
     pub fn validate(&self, theta_hat_start: &Theta) -> Result<(), String> {
-        if !(self.fade_band.is_finite() && self.fade_band > 0.0) {
-            return Err(format!("fade_band must be finite and > 0, got {}", self.fade_band));
-        }
-        if !(self.region_error_max.is_finite() && self.region_error_max > 0.0) {
-            return Err(format!("region_error_max must be finite and > 0, got {}", self.region_error_max));
-        }
+        FADE_BAND.check("fade_band", self.fade_band)?;
+        REGION_ERROR_MAX.check("region_error_max", self.region_error_max)?;
         for i in 0..theta_hat_start.len() {
             let (lo, hi, t0) = (self.theta_min[i], self.theta_max[i], theta_hat_start[i]);
             if !(lo.is_finite() && hi.is_finite() && lo < hi) {
@@ -113,18 +160,12 @@ impl RobustGains {
                 return Err(format!("theta_hat_start[{}] = {t0} is outside [theta_min, theta_max] = [{lo}, {hi}]", i + 1));
             }
         }
-        if let Some(k) = self.disturbance_gain.iter().position(|g| !(g.is_finite() && *g >= 0.0)) {
-            return Err(format!("disturbance_gain[{}] must be finite and >= 0, got {}", k + 1, self.disturbance_gain[k]));
+        for (k, g) in self.disturbance_gain.iter().enumerate() {
+            DISTURBANCE_GAIN.check(&format!("disturbance_gain[{}]", k + 1), *g)?;
         }
-        if !(self.disturbance_max.is_finite() && self.disturbance_max >= 0.0) {
-            return Err(format!("disturbance_max must be finite and >= 0, got {}", self.disturbance_max));
-        }
-        if !(0.0..=1.0).contains(&self.disturbance_band) {
-            return Err(format!("disturbance_band must be in [0, 1], got {}", self.disturbance_band));
-        }
-        if !(0.0..=0.5).contains(&self.region_margin) {
-            return Err(format!("region_margin must be in [0, 0.5], got {}", self.region_margin));
-        }
+        DISTURBANCE_MAX.check("disturbance_max", self.disturbance_max)?;
+        DISTURBANCE_BAND.check("disturbance_band", self.disturbance_band)?;
+        REGION_MARGIN.check("region_margin", self.region_margin)?;
         Ok(())
     }
 
@@ -328,6 +369,33 @@ pub fn evaluate_robust(eta: &Vec6, nu: &Vec6, reference: &Reference, theta_hat: 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn each_parameter_admits_its_interval_and_the_error_names_it() {
+        let above = |x: f64| f64::from_bits(x.to_bits() + 1);
+        assert!(REGION_MARGIN.check("region_margin", 0.0).is_ok() && REGION_MARGIN.check("region_margin", 0.5).is_ok());
+        let e = REGION_MARGIN.check("region_margin", above(0.5)).unwrap_err();
+        assert!(e.starts_with("region_margin must be in [0, 0.5], got 0.5000000000000001"), "{e}");
+        assert!(DISTURBANCE_BAND.check("disturbance_band", 1.0).is_ok() && DISTURBANCE_BAND.check("disturbance_band", above(1.0)).is_err());
+        assert!(FADE_BAND.check("fade_band", 0.0).unwrap_err().contains("fade_band must be finite and > 0"));
+        assert!(FADE_BAND.check("fade_band", f64::MIN_POSITIVE).is_ok());
+        assert!(DISTURBANCE_MAX.check("disturbance_max", 0.0).is_ok() && DISTURBANCE_MAX.check("disturbance_max", -0.0).is_ok());
+        assert!(DISTURBANCE_GAIN.check("disturbance_gain[2]", -1e-300).unwrap_err().starts_with("disturbance_gain[2] must be"));
+        for a in [FADE_BAND, REGION_ERROR_MAX, DISTURBANCE_GAIN, DISTURBANCE_MAX, DISTURBANCE_BAND, REGION_MARGIN] {
+            assert!(a.check("x", f64::NAN).is_err() && a.check("x", f64::INFINITY).is_err(), "{a:?} admits a non-finite value");
+            // The model description's bounds are the interval the check applies.
+            let (min, max) = a.bounds();
+            assert!(a.check("x", min.unwrap()).is_ok() != (a == FADE_BAND || a == REGION_ERROR_MAX));
+            if let Some(max) = max {
+                assert!(a.check("x", max).is_ok() && a.check("x", above(max)).is_err());
+            }
+        }
+        // validate() applies the same checks to RobustGains.
+        let theta0 = crate::law::default_theta_hat_start();
+        let bad = RobustGains { region_margin: above(0.5), ..RobustGains::default() };
+        assert!(bad.validate(&theta0).unwrap_err().starts_with("region_margin must be in [0, 0.5]"));
+        assert!(RobustGains::default().validate(&theta0).is_ok());
+    }
     use crate::law::Gains;
 
     fn robust_gains(kappa_r: f64) -> Gains {

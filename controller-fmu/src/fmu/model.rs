@@ -7,6 +7,7 @@ use crate::allocation::{validate_f_max, AllocationStatus, Allocator, AllocatorKi
 use crate::controller::{Controller, Inputs, ReferenceSource};
 use crate::law::{Gains, LawKind, RobustGains};
 use crate::reference::{Reference, ScenarioPath};
+use crate::robust;
 use fmi_shell::{Message, Model, ModelError, ModelInfo, ModelResult, Start, Status, Variable};
 mod checks;
 
@@ -164,17 +165,18 @@ impl ControllerModel {
         if vr == vr::F_MAX {
             validate_f_max(value).map_err(ModelError::error)?;
         }
-        let positive = |name: &str| if value > 0.0 { Ok(()) } else { Err(ModelError::error(format!("{name} must be > 0, got {value}"))) };
-        match vr {
-            vr::FADE_BAND => positive("fade_band")?,
-            vr::REGION_ERROR_MAX => positive("region_error_max")?,
-            vr::DISTURBANCE_MAX if value < 0.0 => return Err(ModelError::error(format!("disturbance_max must be >= 0, got {value}"))),
-            vr::DISTURBANCE_BAND if !(0.0..=1.0).contains(&value) => return Err(ModelError::error(format!("disturbance_band must be in [0, 1], got {value}"))),
-            vr::REGION_MARGIN if !(0.0..=0.5).contains(&value) => return Err(ModelError::error(format!("region_margin must be in [0, 0.5], got {value}"))),
-            _ if in_block(vr::DISTURBANCE_GAIN, 3) && value < 0.0 => {
-                return Err(ModelError::error(format!("disturbance_gain[{}] must be >= 0, got {value}", vr - vr::DISTURBANCE_GAIN + 1)));
-            }
-            _ => {}
+        // Law 1's scalar parameters: the ranges RobustGains::validate applies (crate::robust).
+        let law1 = match vr {
+            vr::FADE_BAND => Some((robust::FADE_BAND, "fade_band".to_string())),
+            vr::REGION_ERROR_MAX => Some((robust::REGION_ERROR_MAX, "region_error_max".to_string())),
+            vr::DISTURBANCE_MAX => Some((robust::DISTURBANCE_MAX, "disturbance_max".to_string())),
+            vr::DISTURBANCE_BAND => Some((robust::DISTURBANCE_BAND, "disturbance_band".to_string())),
+            vr::REGION_MARGIN => Some((robust::REGION_MARGIN, "region_margin".to_string())),
+            _ if in_block(vr::DISTURBANCE_GAIN, 3) => Some((robust::DISTURBANCE_GAIN, format!("disturbance_gain[{}]", vr - vr::DISTURBANCE_GAIN + 1))),
+            _ => None,
+        };
+        if let Some((admissible, name)) = law1 {
+            admissible.check(&name, value).map_err(ModelError::error)?;
         }
         if in_block(vr::THRUSTER_HEALTH, 8) && !(0.0..=1.0).contains(&value) {
             return Err(ModelError::error(format!("thruster_health[{}] must be in [0, 1], got {value}", vr - vr::THRUSTER_HEALTH + 1)));

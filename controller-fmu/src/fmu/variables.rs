@@ -3,6 +3,7 @@
 
 use crate::allocation::F_MAX_DEFAULT;
 use crate::law::{default_theta_hat_start, Gains};
+use crate::robust;
 use fmi_shell::{Causality, Initial, ModelInfo, Start, Table, Unit, Variability, Variable};
 use std::sync::LazyLock;
 
@@ -239,12 +240,29 @@ fn build() -> Vec<Variable> {
         &[],
         "Law 1: the disturbance estimate adapts where f >= -disturbance_band kappa_r^2 (0: outside the region only, 1: everywhere), in [0, 1]",
     );
-    t.bound(vr::FADE_BAND, 2, Some(0.0), None);
-    t.bound(vr::DISTURBANCE_GAIN, 4, Some(0.0), None);
-    t.bound(vr::DISTURBANCE_BAND, 1, Some(0.0), Some(1.0));
+    for (first, n, admissible) in [
+        (vr::FADE_BAND, 1, robust::FADE_BAND),
+        (vr::REGION_ERROR_MAX, 1, robust::REGION_ERROR_MAX),
+        (vr::DISTURBANCE_GAIN, 3, robust::DISTURBANCE_GAIN),
+        (vr::DISTURBANCE_MAX, 1, robust::DISTURBANCE_MAX),
+        (vr::DISTURBANCE_BAND, 1, robust::DISTURBANCE_BAND),
+    ] {
+        let (min, max) = admissible.bounds();
+        t.bound(first, n, min, max);
+    }
     t.outputs("disturbance_hat", 3, &["N"; 3], "Law 1: estimated steady disturbance force in the earth frame (north, east, down), compensated in tau; 0 with law 0");
-    t.parameters("region_margin", &[rg.region_margin], &[], "Law 1: the law's boundary lies this fraction of kappa_r inside the region (kappa_law = kappa_r (1 - region_margin)), so that the vehicle, which rides the law's boundary, stays inside the region; in [0, 0.5]");
-    t.bound(vr::REGION_MARGIN, 1, Some(0.0), Some(0.5));
+    t.parameters(
+        "region_margin",
+        &[rg.region_margin],
+        &[],
+        &format!(
+            "Law 1: the law's boundary lies this fraction of kappa_r inside the region (kappa_law = kappa_r (1 - region_margin)), so that the vehicle, \
+             which rides the law's boundary, stays inside the region; {}",
+            robust::REGION_MARGIN.describe()
+        ),
+    );
+    let (min, max) = robust::REGION_MARGIN.bounds();
+    t.bound(vr::REGION_MARGIN, 1, min, max);
     debug_assert_eq!(t.next_vr() as usize, vr::N_VR);
     t.into_vec()
 }
