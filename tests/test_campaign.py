@@ -74,9 +74,10 @@ allocator = [0, 2]
 FAULT_PAIRS = (ROOT / "campaigns" / "fault-pairs.toml").read_text()
 
 
-def compare_runners(built, tmp_path, text, n_runs):
+def compare_runners(built, tmp_path, text, n_runs, engine="fmpy"):
     """Runs `text` with the Rust runner and with Dask on a LocalCluster of 2 workers and checks
-    that every run has the same metrics in both (to 1e-9; NaN exactly where both have NaN)."""
+    that every run has the same metrics in both (to 1e-9; NaN exactly where both have NaN). The
+    Dask runner's engine is fmpy unless told: its lockstep loop is the independent cross-check."""
     from distributed import Client, LocalCluster
     from odin_campaign import cli, plan
     campaign = tmp_path / "campaign.toml"
@@ -87,7 +88,7 @@ def compare_runners(built, tmp_path, text, n_runs):
     with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
             Client(cluster) as client:
         ran, skipped, failed, _ = cli.execute(p, tmp_path / "dask", client, FMU / "OdinPlant.fmu",
-                                              FMU / "OdinRegionController.fmu")
+                                              FMU / "OdinRegionController.fmu", engine=engine)
     assert (ran, skipped, failed) == (n_runs, 0, 0)
     rust = {r["id"]: r for r in rows(tmp_path / "rust" / "results.csv")}
     dask = {r["id"]: r for r in rows(tmp_path / "dask" / "results.csv")}
@@ -124,6 +125,44 @@ def test_rust_and_dask_agree_on_every_fault_pair_with_both_controllers(built, tm
     rust = compare_runners(built, tmp_path, FAULT_PAIRS, 74)
     assert {r["kappa_r"] for r in rust.values()} == {"0.25", "0.001"}
     assert sum(r["lost_rank"] == "true" for r in rust.values()) == 2 * 12
+
+
+def csv_lines(path):
+    """{id: the row's text as results.csv holds it, without its wall time}, and the header."""
+    lines = pathlib.Path(path).read_text().splitlines()
+    body = {line.split(",", 1)[0]: line.rsplit(",", 1)[0] for line in lines[1:]}
+    assert len(body) == len(lines) - 1, "one row per id"
+    return lines[0], body
+
+
+def test_native_and_fmpy_dask_rows_are_the_local_runners_rows_as_text(built, tmp_path):
+    """The local runner, then Dask with each engine on the same 8-run campaign: every row (but its
+    wall time) is the same text in all three files, NaN cells included."""
+    from distributed import Client, LocalCluster
+    from odin_campaign import cli, plan
+    campaign = tmp_path / "campaign.toml"
+    campaign.write_text(SMALL)
+    subprocess.run([str(built), str(campaign), "--out", str(tmp_path / "local"), "--quiet", "--fmu",
+                    str(FMU / "OdinRegionController.fmu")], check=True, cwd=ROOT)
+    p = plan.load(campaign)
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
+            Client(cluster) as client:
+        for engine in cli.ENGINES:
+            # Two runs per native task: several tasks, so that rows arrive from both workers.
+            outcome = cli.execute(p, tmp_path / engine, client, FMU / "OdinPlant.fmu", FMU / "OdinRegionController.fmu",
+                                  engine=engine, per_task=2 if engine == "native" else None)
+            assert tuple(outcome)[:3] == (8, 0, 0), engine
+    head, local = csv_lines(tmp_path / "local" / "results.csv")
+    assert len(local) == 8
+    for engine in cli.ENGINES:
+        h, rows_ = csv_lines(tmp_path / engine / "results.csv")
+        assert h == head, engine
+        assert set(rows_) == set(local), engine
+        for rid, line in local.items():
+            assert rows_[rid] == line, (engine, rid, line, rows_[rid])
+    # Rows that differ, with NaN cells (the fault-free run's after-fault metrics; nothing after 60 s).
+    assert len({line.split(",")[12] for line in local.values()}) == 8
+    assert all(",NaN," in line for line in local.values())
 
 
 # Both laws x three start offsets x (no fault, 1+5 at 40 s), 65 s (the after-60 s metrics are

@@ -1,7 +1,8 @@
-//! `odin-sim campaign FILE --out DIR [--resume [--skip-failed]] [--threads N]` (and `--plan` for the
-//! Dask runner). Exit status: 0 every run of the plan ok, 2 some run failed, 1 an error.
+//! `odin-sim campaign FILE --out DIR [--resume [--skip-failed]] [--threads N]` (and `--plan` and
+//! `--run-json` for the Dask runner). Exit status: 0 every run of the plan ok, 2 some run failed,
+//! 1 an error; with `--run-json` (run_json.rs): 0 every run answered, 2 bad input, 1 an error.
 
-use crate::{file, plan, runner};
+use crate::{file, plan, run_json, runner};
 use anyhow::Result;
 use clap::Args;
 use std::path::PathBuf;
@@ -10,7 +11,8 @@ use std::process::ExitCode;
 #[derive(Args, Clone, Debug)]
 pub struct CampaignArgs {
     /// Campaign file (TOML; docs/campaigns.md).
-    pub file: PathBuf,
+    #[arg(required_unless_present = "run_json")]
+    pub file: Option<PathBuf>,
     /// Output folder: results.csv (one row per run) and plan.json.
     #[arg(long, default_value = "out/campaign")]
     pub out: PathBuf,
@@ -32,20 +34,38 @@ pub struct CampaignArgs {
     /// No progress bar.
     #[arg(long)]
     pub quiet: bool,
+    /// Run the runs given on stdin (one run object of `--plan`'s "runs" per line) one after the
+    /// other and print one JSON line per run: id, metrics, results.csv row, wall time, error.
+    /// The Dask runner's engine (docs/campaigns.md).
+    #[arg(long, conflicts_with_all = ["file", "resume", "threads", "plan", "check"])]
+    pub run_json: bool,
+    /// With --run-json: the metrics to compute, comma-separated, in column order (a plan's
+    /// "metrics"; default: all).
+    #[arg(long, requires = "run_json", value_delimiter = ',')]
+    pub metrics: Option<Vec<String>>,
     /// The controller FMU.
     #[arg(long, default_value = "target/fmu/OdinRegionController.fmu", env = "ODIN_CONTROLLER_FMU")]
     pub fmu: PathBuf,
 }
 
 pub fn run(a: &CampaignArgs) -> Result<ExitCode> {
-    let campaign = file::load(&a.file)?;
+    if a.run_json {
+        run_json::die_with_parent();
+        let all: Vec<String> = crate::metrics::METRICS.iter().map(|m| m.to_string()).collect();
+        let metrics = a.metrics.as_ref().unwrap_or(&all);
+        return run_json::serve(&a.fmu, metrics, std::io::stdin().lock(), std::io::stdout().lock());
+    }
+    let Some(path) = &a.file else {
+        anyhow::bail!("a campaign FILE is needed (or --run-json)");
+    };
+    let campaign = file::load(path)?;
     let plan = plan::expand(&campaign);
     if a.plan {
         println!("{}", serde_json::to_string(&plan)?);
         return Ok(ExitCode::SUCCESS);
     }
     if a.check {
-        println!("{}: {} runs", a.file.display(), plan.runs.len());
+        println!("{}: {} runs", path.display(), plan.runs.len());
         return Ok(ExitCode::SUCCESS);
     }
     if a.threads == Some(0) {

@@ -122,9 +122,65 @@ pub fn start_pose(o: &crate::file::StartOffset) -> [f64; 6] {
     eta0
 }
 
+/// The axis values of one run: everything else in a [`Run`] is computed from them
+/// ([`Run::from_axes`]), by the expander and when `--run-json` checks a run it is given.
+#[derive(Clone, Copy, Debug)]
+pub struct Axes<'a> {
+    pub fault_set: &'a FaultSet,
+    pub fault_time: Option<f64>,
+    pub kappa_r: f64,
+    pub theta_hat_fraction: f64,
+    pub current_speed: f64,
+    pub current_direction_deg: f64,
+    pub f_max: f64,
+    pub allocator: i32,
+    pub law: i32,
+    pub start_offset: &'a crate::file::StartOffset,
+    pub duration: f64,
+    pub step: f64,
+}
+
+impl Run {
+    /// The run of these axis values, its id and every derived value included.
+    pub fn from_axes(a: &Axes) -> Run {
+        let theta = vehicle::OdinParams::paper().theta();
+        let (theta_min, theta_max) = theta_bounds();
+        // Without current its direction means nothing: one run, not one per direction.
+        let dir = if a.current_speed == 0.0 { 0.0 } else { a.current_direction_deg };
+        let rad = dir.to_radians();
+        let mut start = [0.0; 8];
+        for (s, t) in start.iter_mut().zip(theta.iter()) {
+            *s = t * a.theta_hat_fraction;
+        }
+        let mut run = Run {
+            id: String::new(),
+            label: String::new(),
+            fault_set: a.fault_set.clone(),
+            fault_time: a.fault_time,
+            kappa_r: a.kappa_r,
+            theta_hat_fraction: a.theta_hat_fraction,
+            theta_hat_start: start,
+            current_speed: a.current_speed,
+            current_direction_deg: dir,
+            current_ned: [a.current_speed * rad.cos(), a.current_speed * rad.sin(), 0.0],
+            f_max: a.f_max,
+            allocator: a.allocator,
+            law: a.law,
+            start_offset: a.start_offset.canonical(),
+            eta0: start_pose(a.start_offset),
+            theta_min,
+            theta_max,
+            duration: a.duration,
+            step: a.step,
+            lost_rank: lost_rank(a.fault_set),
+        };
+        run.label = run.canonical();
+        run.id = format!("{:016x}", fnv1a(&run.label));
+        run
+    }
+}
+
 pub fn expand(c: &Campaign) -> Plan {
-    let theta = vehicle::OdinParams::paper().theta();
-    let (theta_min, theta_max) = theta_bounds();
     let mut faults: Vec<(FaultSet, Option<f64>)> = Vec::new();
     for set in &c.fault_sets {
         if set.is_empty() {
@@ -141,38 +197,21 @@ pub fn expand(c: &Campaign) -> Plan {
                 for &speed in &c.current_speed {
                     for &dir in &c.current_direction_deg {
                         for (&f_max, &allocator) in c.f_max.iter().flat_map(|f| c.allocator.iter().map(move |a| (f, a))) {
-                            // Without current its direction means nothing: one run, not one per direction.
-                            let dir = if speed == 0.0 { 0.0 } else { dir };
-                            let a = dir.to_radians();
-                            let mut start = [0.0; 8];
-                            for (s, t) in start.iter_mut().zip(theta.iter()) {
-                                *s = t * th;
-                            }
                             for (&law, offset) in c.law.iter().flat_map(|l| c.start_offset.iter().map(move |o| (l, o))) {
-                                let mut run = Run {
-                                    id: String::new(),
-                                    label: String::new(),
-                                    fault_set: set.clone(),
+                                let run = Run::from_axes(&Axes {
+                                    fault_set: set,
                                     fault_time: *time,
                                     kappa_r: k,
                                     theta_hat_fraction: th,
-                                    theta_hat_start: start,
                                     current_speed: speed,
                                     current_direction_deg: dir,
-                                    current_ned: [speed * a.cos(), speed * a.sin(), 0.0],
                                     f_max,
                                     allocator,
                                     law,
-                                    start_offset: offset.canonical(),
-                                    eta0: start_pose(offset),
-                                    theta_min,
-                                    theta_max,
+                                    start_offset: offset,
                                     duration: c.duration,
                                     step: c.step,
-                                    lost_rank: lost_rank(set),
-                                };
-                                run.label = run.canonical();
-                                run.id = format!("{:016x}", fnv1a(&run.label));
+                                });
                                 if seen.insert(run.id.clone()) {
                                     runs.push(run);
                                 }

@@ -3,7 +3,7 @@
 //! the number of runs).
 
 use crate::metrics::{compute, METRICS};
-use crate::plan::Plan;
+use crate::plan::{Plan, Run};
 use crate::results;
 use anyhow::{Context, Result};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
@@ -43,6 +43,57 @@ impl Outcome {
     }
 }
 
+/// The positions in [`METRICS`] of the metrics a plan records, in its order.
+pub fn pick(metrics: &[String]) -> Result<Vec<usize>> {
+    metrics
+        .iter()
+        .map(|m| METRICS.iter().position(|k| k == m).with_context(|| format!("unknown metric '{m}' (known: {})", METRICS.join(", "))))
+        .collect()
+}
+
+/// What one run gave: its results.csv row and the chosen metrics' values or its error.
+#[derive(Debug, Clone)]
+pub struct Done {
+    pub row: Vec<String>,
+    pub values: std::result::Result<Vec<f64>, String>,
+    /// Wall time of the run (s), as its row's `wall_time_s` before rounding.
+    pub wall_s: f64,
+}
+
+/// Runs one run through the controller FMU and the rapier plant and computes its row. Both the
+/// local runner and `--run-json` (the Dask runner's engine) go through here, so that their rows
+/// are the same text for the same run. An FMU or plant error, or a panic in the master, fails
+/// this run only (its row says why); the samples are dropped before it returns.
+pub fn run_one(fmu: &Arc<Fmu>, run: &Run, pick: &[usize]) -> Done {
+    let t0 = Instant::now();
+    // The wall time is the loop's (as before), not the metrics'.
+    let mut wall_s = f64::NAN;
+    let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+        let r = sim::master::run(fmu.clone(), &run.spec(), |_, _| {});
+        wall_s = t0.elapsed().as_secs_f64();
+        r.map(|r| {
+            let all = compute(&r.samples, run.step, run.fault_time, &run.theta_min, &run.theta_max);
+            pick.iter().map(|&i| all[i]).collect::<Vec<f64>>()
+        })
+    }));
+    if wall_s.is_nan() {
+        wall_s = t0.elapsed().as_secs_f64();
+    }
+    let values = match result {
+        Ok(Ok(values)) => Ok(values),
+        Ok(Err(e)) => Err(format!("{e:#}")),
+        Err(panic) => {
+            let what = panic.downcast_ref::<&str>().map(|s| s.to_string()).or_else(|| panic.downcast_ref::<String>().cloned());
+            Err(format!("the run panicked: {}", what.unwrap_or_else(|| "(no message)".into())))
+        }
+    };
+    let row = match &values {
+        Ok(v) => results::row(run, Ok(v), pick.len(), wall_s),
+        Err(e) => results::row(run, Err(e), pick.len(), wall_s),
+    };
+    Done { row, values, wall_s }
+}
+
 pub fn execute(plan: &Plan, o: &Options) -> Result<Outcome> {
     let started = Instant::now();
     // The folder's lock first: a second process on it fails here and writes nothing.
@@ -52,7 +103,7 @@ pub fn execute(plan: &Plan, o: &Options) -> Result<Outcome> {
     let todo: Vec<_> = plan.runs.iter().filter(|r| !done.contains(&r.id)).collect();
     let skipped = plan.runs.len() - todo.len();
     let fmu = Arc::new(Fmu::load(o.fmu).with_context(|| format!("loading {}", o.fmu.display()))?);
-    let pick: Vec<usize> = plan.metrics.iter().map(|m| METRICS.iter().position(|k| k == m).expect("validated metric")).collect();
+    let pick = pick(&plan.metrics)?;
     let writer = Mutex::new(writer);
     let bar = ProgressBar::new(todo.len() as u64);
     if !o.progress {
@@ -71,20 +122,10 @@ pub fn execute(plan: &Plan, o: &Options) -> Result<Outcome> {
     let failed = pool.install(|| {
         todo.par_iter()
             .map(|run| -> Result<bool> {
-                let t0 = Instant::now();
-                let result = sim::master::run(fmu.clone(), &run.spec(), |_, _| {});
-                let wall = t0.elapsed().as_secs_f64();
-                let (row, ok) = match result {
-                    Ok(r) => {
-                        let all = compute(&r.samples, run.step, run.fault_time, &run.theta_min, &run.theta_max);
-                        let values: Vec<f64> = pick.iter().map(|&i| all[i]).collect();
-                        (results::row(run, Ok(&values), pick.len(), wall), true)
-                    }
-                    Err(e) => (results::row(run, Err(&format!("{e:#}")), pick.len(), wall), false),
-                };
-                results::append(&mut writer.lock().expect("writer lock"), &row)?;
+                let done = run_one(&fmu, run, &pick);
+                results::append(&mut writer.lock().expect("writer lock"), &done.row)?;
                 bar.inc(1);
-                Ok(!ok)
+                Ok(done.values.is_err())
             })
             .try_fold(|| 0usize, |n, f| f.map(|f| n + f as usize))
             .try_reduce(|| 0, |a, b| Ok(a + b))

@@ -1,29 +1,109 @@
 """python -m odin_campaign FILE --out DIR [--scheduler tcp://host:port] [--workers N] [--resume [--skip-failed]]
+    [--engine native|fmpy] [--runs-per-task N]
 
-Each run is one task keyed by its run id. A worker that dies takes its tasks with it; the
-scheduler reruns them elsewhere (distributed's allowed-failures), and results are written once
-per id, so nothing is lost or counted twice. Workers of a remote scheduler must see the FMUs at
-the same paths (a shared file system). Exit status: 0 every run of the plan ok; 2 some run failed, or
---resume on a folder without its plan.json; 1 another error (a bad file, a missing FMU, a folder
-another campaign process holds)."""
+Each task runs a few runs of the plan (native engine) or one (fmpy), keyed by its first run's id.
+A worker that dies takes its tasks with it; the scheduler reruns them elsewhere (distributed's
+allowed-failures), and results are written once per id, so nothing is lost or counted twice.
+
+Engines: `native` (default) runs a task's runs through `odin-campaign --run-json` (the local
+runner's code: the same rows, at the local runner's speed); `fmpy` drives OdinPlant.fmu and
+OdinRegionController.fmu from a Python lockstep loop (loop.py), an independent implementation the
+tests compare with the native runner bit for bit. Workers of a remote scheduler must see the FMUs
+and the odin-campaign binary at the same paths (a shared file system). Exit status: 0 every run
+of the plan ok; 2 some run failed, or --resume on a folder without its plan.json; 1 another error
+(a bad file, a missing FMU, a folder another campaign process holds)."""
 import argparse
+import math
 import pathlib
 import sys
 import time
 
+from . import native
 from . import plan as plans
-from .loop import simulate
 from .results import FolderError, PlanMissing, Writer, row
 
 ROOT = plans.ROOT
+ENGINES = ("native", "fmpy")
+
+# Native tasks are sized by simulated steps: up to about TASK_STEPS per task (four runs of 300 s at
+# 0.01 s: 1.3-1.6 s of a release build at ~11 us a step; the tests' debug build takes ~3x longer),
+# which makes the cost of a task's process (start, the FMU unpacked and loaded, the answers read:
+# 15-30 ms, docs/campaigns.md) 2 % of it, while a killed worker loses at most that much work. The
+# tasks get smaller towards the end of a campaign (guided_chunks), so that when the last tasks
+# leave a worker idle, they are short, but not below about TAIL_STEPS (one run of 300 s, five of
+# 60 s), where the process's cost would grow to 7 % and more.
+TASK_STEPS = 120_000
+TAIL_STEPS = 30_000
+TASKS_PER_THREAD = 4
+
+# The LocalCluster's housekeeping, lighter than distributed's defaults: where every core runs a
+# campaign task, the workers' statistical profiler (a stack sample every 10 ms), the event-loop
+# tick (every 20 ms) and the resource monitors took about 3 s of CPU from a 19 s campaign on 2
+# cores (about 1 s with these; an idle cluster 1.6 s of CPU in 10 s, 0.2 s with these:
+# docs/campaigns.md), time the runs lost. They change nothing a task computes, only the
+# dashboard's profile and how soon a blocked event loop or a worker over its memory limit is
+# noticed. And a worker holds one task, the one it runs (not one more queued behind it, which
+# could wait there at the end while another worker idles). A remote scheduler's cluster keeps its
+# own configuration.
+QUIET_CLUSTER = {
+    "distributed.worker.profile.enabled": False,
+    "distributed.admin.tick.interval": "1s",
+    "distributed.admin.system-monitor.interval": "5s",
+    "distributed.worker.memory.monitor-interval": "1s",
+    "distributed.scheduler.worker-saturation": 1.0,
+}
 
 
 def task(run, metrics, plant, controller):
+    """fmpy engine: one run; returns (id, row, ok)."""
+    # Here, not at the top: fmpy takes 0.2 s to import, which a native worker need not pay.
+    from .loop import simulate
+
     try:
         values, wall = simulate(run, plant, controller)
         return run["id"], row(run, metrics, values, wall), True
     except Exception as e:  # an FMU error ends this run only, as in the Rust runner
         return run["id"], row(run, metrics, None, 0.0, error=f"{type(e).__name__}: {e}"), False
+
+
+def runs_per_task(runs, steps_per_task=None):
+    """How many runs make about `steps_per_task` (default TASK_STEPS) simulated steps; at least
+    one."""
+    if not runs:
+        return 1
+    steps = max(round(r["duration"] / r["step"]) + 1 for r in runs)
+    return max(1, round((steps_per_task or TASK_STEPS) / steps))
+
+
+def chunks(runs, size):
+    """`runs` in consecutive slices of `size` or fewer, as even as possible (sizes differ by at
+    most one), so that no short slice is left for the end (`--runs-per-task`)."""
+    if not runs:
+        return []
+    n = math.ceil(len(runs) / max(1, size))
+    q, extra = divmod(len(runs), n)
+    out, i = [], 0
+    for k in range(n):
+        j = i + q + (k < extra)
+        out.append(runs[i:j])
+        i = j
+    return out
+
+
+def guided_chunks(runs, size, threads, least=1):
+    """`runs` in consecutive slices of at most `size` runs, smaller towards the end (guided
+    self-scheduling): each is a TASKS_PER_THREAD x `threads`-th of the runs left, or `size`
+    if that is less, but at least `least` runs (the last slice: what is left); the scheduler hands
+    them out in this order, so that the last ones, run while the other workers have nothing left,
+    are short."""
+    out, i = [], 0
+    least = max(1, min(least, size))
+    while i < len(runs):
+        left = len(runs) - i
+        n = max(least, min(size, math.ceil(left / (TASKS_PER_THREAD * max(1, threads)))))
+        out.append(runs[i:i + n])
+        i += n
+    return out
 
 
 class Outcome(tuple):
@@ -36,30 +116,49 @@ class Outcome(tuple):
         return t
 
 
-def execute(plan, out, client, plant, controller, resume=False, on_row=None, skip_failed=False, writer=None):
+def execute(plan, out, client, plant, controller, resume=False, on_row=None, skip_failed=False, writer=None,
+            engine="native", per_task=None, binary=None):
     """Runs the plan's missing runs (and, on resume, its failed ones unless `skip_failed`) on a
     dask client; returns an Outcome (ran, skipped, failed, wall s). `writer`: a Writer already
-    open on `out` (closed here), else one is opened."""
+    open on `out` (closed here), else one is opened. `engine`: "native" (`binary`, default the
+    odin-campaign of `plan.expander()`; `per_task` runs per task, default `guided_chunks`) or
+    "fmpy" (one run per task; `plant` is used by it only)."""
     from distributed import as_completed
 
+    if engine not in ENGINES:
+        raise ValueError(f"engine {engine!r} is not one of {', '.join(ENGINES)}")
+    if per_task is not None and per_task < 1:
+        raise ValueError(f"runs per task must be at least 1, not {per_task}")
     started = time.perf_counter()
     if writer is None:
         writer = Writer(out, plan, resume, retry_failed=not skip_failed)
     try:
         todo = [r for r in plan["runs"] if r["id"] not in writer.done]
-        futures = [client.submit(task, r, plan["metrics"], str(plant), str(controller), key=f"run-{r['id']}",
-                                 pure=False) for r in todo]
+        metrics = plan["metrics"]
+        if engine == "fmpy":
+            futures = [client.submit(task, r, metrics, str(plant), str(controller), key=f"run-{r['id']}",
+                                     pure=False) for r in todo]
+        else:
+            binary = str(binary or plans.expander())
+            threads = sum(w.get("nthreads", 1) for w in client.scheduler_info()["workers"].values())
+            slices = (chunks(todo, per_task) if per_task else
+                      guided_chunks(todo, runs_per_task(todo), threads, runs_per_task(todo, TAIL_STEPS)))
+            # Submitted in order, with priorities to keep it: the big slices first, the small last.
+            # native.task, not a function of this module: a worker then imports no fmpy.
+            futures = [client.submit(native.task, c, metrics, str(controller), binary, key=f"runs-{c[0]['id']}-{len(c)}",
+                                     pure=False, priority=len(slices) - k) for k, c in enumerate(slices)]
         failed = 0
         seen = set(writer.done)
         for fut in as_completed(futures):
-            rid, r, ok = fut.result()
-            if rid in seen:
-                continue
-            seen.add(rid)
-            writer.write(r)
-            failed += not ok
-            if on_row:
-                on_row(len(seen) - len(writer.done), len(todo))
+            result = fut.result()
+            for rid, r, ok in ([result] if engine == "fmpy" else result):
+                if rid in seen:
+                    continue
+                seen.add(rid)
+                writer.write(r)
+                failed += not ok
+                if on_row:
+                    on_row(len(seen) - len(writer.done), len(todo))
     finally:
         writer.close()
     return Outcome(len(todo), len(plan["runs"]) - len(todo), failed, time.perf_counter() - started,
@@ -78,16 +177,28 @@ def main(argv=None):
                     help="with --resume: keep the failed runs as they are instead of running them again")
     ap.add_argument("--plant", type=pathlib.Path, default=ROOT / "target/fmu/OdinPlant.fmu")
     ap.add_argument("--controller", type=pathlib.Path, default=ROOT / "target/fmu/OdinRegionController.fmu")
+    ap.add_argument("--engine", choices=ENGINES, default="native",
+                    help="native: each task runs its runs through `odin-campaign --run-json` (the local runner's "
+                         "code); fmpy: the Python lockstep loop through both FMUs (default: native)")
+    ap.add_argument("--runs-per-task", type=int, default=None, metavar="N",
+                    help="native engine: N runs per task (default: up to about %d simulated steps per task, "
+                         "fewer towards the end of the campaign, down to about %d)" % (TASK_STEPS, TAIL_STEPS))
     ap.add_argument("--quiet", action="store_true")
     a = ap.parse_args(argv)
     if a.skip_failed and not a.resume:
         ap.error("--skip-failed needs --resume")
+    if a.runs_per_task is not None and a.runs_per_task < 1:
+        ap.error(f"--runs-per-task must be at least 1, not {a.runs_per_task}")
+    if a.runs_per_task is not None and a.engine != "native":
+        ap.error("--runs-per-task is for --engine native (fmpy runs one run per task)")
     try:
         plan = plans.load(a.file)
     except plans.PlanError as e:
         print(f"error: {e}", file=sys.stderr)
         return 1
-    for p in (a.plant, a.controller):
+    # The native engine steps the rapier plant in process (the one OdinPlant.fmu holds): it needs
+    # the controller FMU only.
+    for p in (a.plant, a.controller) if a.engine == "fmpy" else (a.controller,):
         if not p.is_file():
             print(f"error: {p} not found: run `cargo xtask fmu` first", file=sys.stderr)
             return 1
@@ -100,25 +211,29 @@ def main(argv=None):
     except (FolderError, FileExistsError, ValueError) as e:
         print(f"error: {e}", file=sys.stderr)
         return 1
+    import dask
     from distributed import Client, LocalCluster
-
-    if a.scheduler:
-        client, cluster = Client(a.scheduler), None
-    else:
-        cluster = LocalCluster(n_workers=a.workers, threads_per_worker=1, processes=True, dashboard_address=None)
-        client = Client(cluster)
 
     def progress(done, total):
         if not a.quiet:
             print(f"\r{done}/{total} runs", end="", file=sys.stderr, flush=True)
 
-    try:
-        r = execute(plan, a.out, client, a.plant.resolve(), a.controller.resolve(), a.resume, progress,
-                    skip_failed=a.skip_failed, writer=writer)
-    finally:
-        client.close()
-        if cluster:
-            cluster.close()
+    # For the cluster's whole life: a nanny restarting a killed worker gives it the configuration
+    # in force then.
+    with dask.config.set({} if a.scheduler else QUIET_CLUSTER):
+        if a.scheduler:
+            client, cluster = Client(a.scheduler), None
+        else:
+            cluster = LocalCluster(n_workers=a.workers, threads_per_worker=1, processes=True, dashboard_address=None)
+            client = Client(cluster)
+        try:
+            r = execute(plan, a.out, client, a.plant.resolve(), a.controller.resolve(), a.resume, progress,
+                        skip_failed=a.skip_failed, writer=writer, engine=a.engine, per_task=a.runs_per_task,
+                        binary=plans.expander().resolve())
+        finally:
+            client.close()
+            if cluster:
+                cluster.close()
     ran, skipped, failed, wall = r
     rate = ran / wall if wall > 0 else 0.0
     retried = f", {r.retried} of them failed before" if r.retried else ""
