@@ -24,7 +24,7 @@ pub const METRICS: [&str; 16] = [
     "max_abs_disturbance_hat_N",
 ];
 
-/// The time after which `fraction_inside_after_60s` counts (the and Table 1's 60 s).
+/// The time after which `fraction_inside_after_60s` counts (the 60 s of Table 1 and of the robustness targets, docs/results.md).
 pub const SETTLED_AFTER_S: f64 = 60.0;
 
 /// All metrics of one run, in [`METRICS`] order. The `_after_fault` ones cover the samples at and

@@ -1,6 +1,6 @@
 //! A small subset of `campaigns/robustness.toml` through the real controller FMU (built by
 //! `cargo xtask fmu`) and the rapier plant, with the campaign's own plan and metrics: the
-//! properties issue 16 asks of law 1 with the box-constrained allocator (3).
+//! properties law 1 must have with the box-constrained allocator (3) (docs/controller.md, docs/results.md).
 
 use campaign::{file, metrics, plan};
 use std::path::PathBuf;
