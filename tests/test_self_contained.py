@@ -1,5 +1,6 @@
 """The repository is self-contained: no tracked file points at the folder of notes the project
-started from (its scenario page, notes, paper copy) instead of the project's own docs/scenario.md.
+started from (its scenario page, notes, paper copy) instead of the project's own docs/scenario.md,
+nor at the tracker's issues (a clone has neither: say what is meant, or point at a doc).
 fmi-shell's module folder `fmi-shell/src/shared/` is a real folder of this repository and is not
 such a reference.
 """
@@ -15,8 +16,12 @@ OUTSIDE = re.compile("|".join(re.escape(p) for p in (
     "../" + _S, "/work/" + _S, _S + "scenario.md", _S + "notes", _S + "paper", _S + "design.md")))
 
 
+# A numbered issue or "the"/"this" one: work items of a tracker that a clone does not have.
+ISSUE = re.compile(r"\b[Ii]ssue #?[0-9]+|\b[Tt]h(?:e|is) issue\b")
+
+
 def outside_references(text: str) -> list[str]:
-    return [m.group(0) for m in OUTSIDE.finditer(text)]
+    return [m.group(0) for m in OUTSIDE.finditer(text)] + [m.group(0) for m in ISSUE.finditer(text)]
 
 
 def tracked_files() -> list[pathlib.Path]:
@@ -38,7 +43,7 @@ def test_no_tracked_file_points_outside_the_repository():
         for n, line in enumerate(text.splitlines(), 1):
             if outside_references(line):
                 hits.append(f"{path.relative_to(ROOT)}:{n}: {line.strip()}")
-    assert not hits, "references to files outside the repository (use docs/scenario.md):\n" + "\n".join(hits)
+    assert not hits, "references to files or issues outside the repository (use docs/scenario.md, or say what is meant):\n" + "\n".join(hits)
 
 
 def test_the_check_sees_such_a_reference_and_spares_the_module_folder():
@@ -46,3 +51,6 @@ def test_the_check_sees_such_a_reference_and_spares_the_module_folder():
     assert outside_references("see ../" + _S + "x")
     assert not outside_references("the guard in `fmi-shell/src/" + _S + "guard.rs`")
     assert not outside_references("every default follows docs/scenario.md")
+    assert outside_references("the properties " + "iss" + "ue 16 asks of law 1")
+    assert outside_references("(see the " + "issue)")
+    assert not outside_references("a known tissue 3 model; issues of rounding")
