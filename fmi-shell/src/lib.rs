@@ -4,6 +4,7 @@
 //! ABI, the standard's state machine, argument checks, logging, FMU-state handling and
 //! `modelDescription.xml` for FMI 2.0 and 3.0.
 
+pub mod compat;
 pub mod fmi2;
 pub mod fmi3;
 pub mod logging;

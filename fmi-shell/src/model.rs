@@ -161,6 +161,15 @@ pub trait Model: Clone + Send + 'static {
     /// The variable table, sorted by value reference.
     fn variables() -> &'static [Variable];
 
+    /// The value reference of the independent variable `time` that the FMI 3.0 face adds (FMI 3.0
+    /// wants one; FMI 2.0 descriptions have none). None: one past the largest in
+    /// [`Model::variables`]. A published FMU names it, so that adding a variable later does not
+    /// move `time`: importers keep value references, and a model description changes only by
+    /// what is added.
+    fn fmi3_time_value_reference() -> Option<u32> {
+        None
+    }
+
     /// A fresh instance with every start value applied (used by instantiate and reset).
     fn new() -> Self;
 

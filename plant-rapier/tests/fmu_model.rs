@@ -122,3 +122,12 @@ fn serialized_state_continues_identically() {
     let fresh = PlantModel::new();
     assert!(PlantModel::deserialize(&fresh.serialize().unwrap()).unwrap().plant().is_none());
 }
+
+/// As the controller's check: the published plant description (tests/landed/) keeps every
+/// variable's value reference, type, causality, variability, unit, start and bounds.
+#[test]
+fn the_published_variables_keep_their_value_references_and_types() {
+    let landed = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/tests/landed/OdinPlant-fmi2.xml")).expect("landed plant description");
+    let kept = fmi_shell::compat::keeps_promises(&landed, &fmi_shell::model_description::<PlantModel>());
+    assert!(kept.is_ok(), "FMI 2.0 plant:\n{}", kept.unwrap_err());
+}

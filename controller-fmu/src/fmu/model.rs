@@ -194,6 +194,10 @@ impl Model for ControllerModel {
         &VARIABLES
     }
 
+    fn fmi3_time_value_reference() -> Option<u32> {
+        Some(vr::FMI3_TIME)
+    }
+
     fn new() -> Self {
         // Indexed by value reference; the slots of the Integer and Boolean variables stay unused.
         let mut reals = vec![0.0; vr::N_VR];

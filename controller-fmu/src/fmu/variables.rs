@@ -57,6 +57,9 @@ pub mod vr {
     pub const REGION_MARGIN: u32 = 143;
     /// Number of value references (0..N_VR); Reals are 0..N_REAL and FADE_BAND..N_VR.
     pub const N_VR: usize = 144;
+    /// The FMI 3.0 face's independent variable `time`, where the published
+    /// OdinRegionController3.fmu has it. A variable added later takes N_VR + 1 or beyond.
+    pub const FMI3_TIME: u32 = 144;
 
     /// Whether a Real value reference is an output (computed by the model).
     pub fn is_real_output(vr: u32) -> bool {

@@ -96,6 +96,11 @@ fn same_kind(a: &Variable, b: &Variable) -> bool {
 
 impl View {
     pub fn build(table: &[Variable]) -> View {
+        Self::build_with_time(table, None)
+    }
+
+    /// As [`View::build`], with `time` at `time_vr` when given (it must not be in `table`).
+    pub fn build_with_time(table: &[Variable], time_vr: Option<u32>) -> View {
         let mut variables = Vec::new();
         let mut i = 0;
         while i < table.len() {
@@ -130,7 +135,14 @@ impl View {
         }
         let has_independent = table.iter().any(|v| v.causality == Causality::Independent);
         let max_vr = table.iter().map(|v| v.value_reference).max();
-        let time_vr = if has_independent { None } else { Some(max_vr.map_or(0, |m| m.checked_add(1).expect("value reference u32::MAX is in use: no room for time"))) };
+        let time_vr = match (has_independent, time_vr) {
+            (true, _) => None,
+            (false, Some(vr)) => {
+                assert!(table.iter().all(|v| v.value_reference != vr), "the value reference {vr} chosen for time is in use");
+                Some(vr)
+            }
+            (false, None) => Some(max_vr.map_or(0, |m| m.checked_add(1).expect("value reference u32::MAX is in use: no room for time"))),
+        };
 
         let mut dense = Vec::new();
         let mut sparse = Vec::new();
@@ -159,7 +171,7 @@ impl View {
         if let Some((_, v)) = views.iter().find(|(t, _)| *t == TypeId::of::<M>()) {
             return v;
         }
-        let view: &'static View = Box::leak(Box::new(View::build(M::variables())));
+        let view: &'static View = Box::leak(Box::new(View::build_with_time(M::variables(), M::fmi3_time_value_reference())));
         views.push((TypeId::of::<M>(), view));
         view
     }
@@ -235,6 +247,18 @@ mod tests {
         }
         assert_eq!(view.target(8), None);
         assert_eq!(view.target(u32::MAX), None);
+    }
+
+    #[test]
+    fn a_named_time_reference_stays_put_when_variables_are_added_after_it() {
+        // A published table 0..=1 with time at 2, then a variable added at 3.
+        let view = View::build_with_time(&[var("a", 0, None), var("b", 1, None), var("c", 3, None)], Some(2));
+        assert_eq!(view.time_vr, Some(2));
+        assert_eq!(view.target(2), Some(Target::Time));
+        assert_eq!(view.target(3), Some(Target::Variable(2)));
+        assert_eq!(View::build(&[var("a", 0, None), var("b", 1, None), var("c", 3, None)]).time_vr, Some(4));
+        let taken = std::panic::catch_unwind(|| View::build_with_time(&[var("a", 0, None), var("b", 1, None)], Some(1)));
+        assert!(taken.is_err(), "a time reference that a variable holds is refused");
     }
 
     #[test]
