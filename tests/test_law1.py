@@ -234,16 +234,20 @@ def test_law_1_converges_from_far_and_never_exceeds_15_n_thrusters(plant_fmu, co
     assert np.abs(run["F"]).max() <= 15.0 + 1e-9
     assert np.all(run["theta_hat"] >= run["theta_min"]) and np.all(run["theta_hat"] <= run["theta_max"])
     assert inside_after(run) >= 0.99, f"15 N: inside {100 * inside_after(run):.2f} % after 60 s"
-    # The same from 3 m off: the approach saturates the thrusters; afterwards the vehicle rides the
-    # law's boundary, which region_margin puts 2 % of kappa_r (5 mm) inside the region: inside in
-    # >= 99 % of the samples after 60 s. Without the margin it rides the region's own boundary and
-    # spends a few per cent of the time within the C1 smoothing band just outside it (measured
-    # 97.4 % inside, max f 6.3e-4): the margin is what keeps it inside.
+    # The same from 3 m off: the approach saturates the thrusters and ends on the braking curve of
+    # approach_deceleration; the vehicle then rides the law's boundary, which region_margin puts 2 %
+    # of kappa_r (5 mm) inside the region.
     far = dict(f_max=15.0, allocator=3, fault=True, eta0=[4.5, 0.0, -1.2, 0.0, 0.0, 0.0])
     run = closed_loop(plant_fmu, controller_fmu, 1, 0.25, **far)
     assert np.abs(run["F"]).max() <= 15.0 + 1e-9
     assert np.all(run["theta_hat"] >= run["theta_min"]) and np.all(run["theta_hat"] <= run["theta_max"])
     assert inside_after(run) >= 0.99, f"15 N from 3 m: inside {100 * inside_after(run):.2f} % after 60 s"
+    # What the margin does, from 3 m with 40 N thrusters: with it, inside in every sample after
+    # 60 s; without it the vehicle rides the region's own boundary and spends a few per cent of the
+    # time within the C1 smoothing band just outside it (measured 98.5 % inside, max f 6.2e-4).
+    far["f_max"] = 40.0
+    held = closed_loop(plant_fmu, controller_fmu, 1, 0.25, **far)
+    assert inside_after(held) == 1.0, inside_after(held)
     bare = closed_loop(plant_fmu, controller_fmu, 1, 0.25, controller_reals={"region_margin": 0.0}, **far)
     after = bare["t"] >= 60.0
     assert inside_after(bare) < 0.99 and bare["f"][after].max() <= 0.0025, (inside_after(bare), bare["f"][after].max())

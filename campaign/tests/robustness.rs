@@ -99,3 +99,19 @@ fn law_1_holds_a_0_3_m_s_current_with_15_n_thrusters_instead_of_running_away() {
     // The estimate found the drag (more than half of the 22 N at rest in the current).
     assert!(metric(m, "max_abs_disturbance_hat_N") > 11.0, "{}: {m:?}", run.label);
 }
+
+#[test]
+fn law_1_brakes_into_its_region_after_a_10_m_approach_with_15_n_thrusters() {
+    // From 10 m the region term demands its bound e_max all the way in. Without the approach cap
+    // the demand fell to zero within centimetres of the boundary, which 15 N thrusters cannot
+    // brake: the vehicle overshot through the region, ŵ and θ̂ rang for a minute, and it was
+    // outside 3 % of the samples after 60 s. With the braking curve √(2 a d) it stops at the
+    // boundary (docs/controller.md, item 7).
+    let runs = run_checked("duration = 150.0\n[faults]\nsets = [\"none\"]\n[parameters]\nlaw = [1]\nallocator = [3]\nf_max = [15.0]\nstart_offset = [\"10m\"]\n");
+    let (run, m) = &runs[0];
+    assert_eq!(run.eta0[0], 11.5);
+    let t = metric(m, "first_inside_s");
+    assert!(t > 40.0 && t <= 60.0, "{}: first inside at {t} s", run.label);
+    let inside = metric(m, "fraction_inside_after_60s");
+    assert!(inside >= 0.99, "{}: inside {inside:.4} of the samples after 60 s", run.label);
+}

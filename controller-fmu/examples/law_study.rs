@@ -3,7 +3,7 @@
 //! time inside the region after 60 s, the largest command and the estimates' ranges.
 //! `cargo run --release -p controller-fmu --example law_study -- [key=value ...]`
 //! keys: law, kappa, fault (0/1), x0, y0, psi0, cx, cy, f_max, allocator, duration, fade, emax,
-//! gw, band, wmax, margin, trace (print every T s).
+//! gw, band, wmax, margin, decel, trace (print every T s).
 
 use controller_fmu::allocation::AllocatorKind;
 use controller_fmu::controller::{Controller, Inputs, ReferenceSource};
@@ -28,6 +28,7 @@ fn main() {
     gains.robust.disturbance_band = get("band", gains.robust.disturbance_band);
     gains.robust.disturbance_max = get("wmax", gains.robust.disturbance_max);
     gains.robust.region_margin = get("margin", gains.robust.region_margin);
+    gains.robust.approach_deceleration = get("decel", gains.robust.approach_deceleration);
     gains.k_v *= get("kv", 1.0);
     let f_max = get("f_max", 100.0);
     let allocator = AllocatorKind::from_i32(get("allocator", 0.0) as i32).unwrap();

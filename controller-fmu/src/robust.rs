@@ -1,5 +1,5 @@
 //! Law 1, the robust region law (docs/controller.md, "Law 1"): the paper's structure (12), (13),
-//! (21), (22) with five changes, each chosen so that the Lyapunov argument of (26)–(28) survives:
+//! (21), (22) with seven changes, each chosen so that the Lyapunov argument of (26)–(28) survives:
 //!
 //! 1. the path feed-forward η̇_d (and its derivative) is faded by σ(f) ∈ [0, 1] inside the region,
 //!    σ = 1 on and outside the boundary, so the cross term ẽ_Bᵀ B (σ − 1) η̇_d is identically zero
@@ -15,7 +15,9 @@
 //!    gain and bound, and adapted only near or beyond the region's boundary;
 //! 6. the law works with a boundary a little inside the user's region, κ_law = κ_r (1 − margin),
 //!    so that riding the law's boundary keeps the vehicle strictly inside the region it was given
-//!    (the output f stays the user's region's).
+//!    (the output f stays the user's region's);
+//! 7. the region term's demanded approach speed is capped by a braking curve √(2 a d), so that the
+//!    vehicle can stop at the boundary instead of overshooting into the region.
 
 use crate::reference::Reference;
 use crate::region::RegionError;
@@ -72,6 +74,11 @@ pub struct RobustGains {
     /// band just outside it (of the order of a millimetre), so without a margin the vehicle spends a
     /// few per cent of its time that far outside the region the user set.
     pub region_margin: f64,
+    /// The deceleration (m/s², for region_scale = 1) from which the region term's demanded approach
+    /// speed, √(2 a d) at a distance d outside the law's boundary, would stop the vehicle at the
+    /// boundary. Without it the demand falls from e_max to 0 within a few centimetres, a braking
+    /// that weak thrusters cannot do: the vehicle overshoots into the region and the estimates ring.
+    pub approach_deceleration: f64,
 }
 
 impl Default for RobustGains {
@@ -88,12 +95,15 @@ impl Default for RobustGains {
             disturbance_max: 60.0,
             disturbance_band: 1.0,
             region_margin: REGION_MARGIN_DEFAULT,
+            approach_deceleration: APPROACH_DECELERATION_DEFAULT,
         }
     }
 }
 
 /// The default of [`RobustGains::region_margin`] (docs/controller.md, "Boundary margin").
 pub const REGION_MARGIN_DEFAULT: f64 = 0.02;
+/// The default of [`RobustGains::approach_deceleration`] (docs/controller.md, "Approach").
+pub const APPROACH_DECELERATION_DEFAULT: f64 = 0.05;
 
 /// The values a scalar parameter of law 1 admits: one definition for [`RobustGains::validate`],
 /// the FMU's check when a parameter is set and the model description's min and max.
@@ -145,6 +155,7 @@ pub const DISTURBANCE_MAX: Admissible = Admissible::NonNegative;
 pub const DISTURBANCE_BAND: Admissible = Admissible::Within(0.0, 1.0);
 /// A margin of half the region leaves the law a region of half the size; more is not a margin.
 pub const REGION_MARGIN: Admissible = Admissible::Within(0.0, 0.5);
+pub const APPROACH_DECELERATION: Admissible = Admissible::Positive;
 
 impl RobustGains {
     /// Why the parameters cannot be used, naming the FMU variable, if they cannot.
@@ -166,7 +177,13 @@ impl RobustGains {
         DISTURBANCE_MAX.check("disturbance_max", self.disturbance_max)?;
         DISTURBANCE_BAND.check("disturbance_band", self.disturbance_band)?;
         REGION_MARGIN.check("region_margin", self.region_margin)?;
+        APPROACH_DECELERATION.check("approach_deceleration", self.approach_deceleration)?;
         Ok(())
+    }
+
+    /// The potential of the region term, at the law's boundary.
+    pub fn shape(&self, kappa_r: f64, k_p: f64) -> RegionShape {
+        RegionShape { kappa: self.law_kappa(kappa_r), k_p, e_max: self.region_error_max, approach_deceleration: self.approach_deceleration }
     }
 
     /// κ_law = κ_r (1 − region_margin), the boundary the law works with.
@@ -202,56 +219,104 @@ pub fn smoothed_excess(f: f64, kappa_r: f64) -> (f64, f64) {
     }
 }
 
-/// The bounded region error: ẽ_B = c(ρ) δη with c = Ψ'(ρ)/ρ, Ψ'(ρ) = e_max tanh(2 k_p m(f) ρ / e_max),
-/// f = ρ² − κ_r², m of [`smoothed_excess`]. Near the boundary c = 2 k_p f (the paper's), far away
-/// Ψ' → e_max.
-pub fn bounded_region_error(eta: &Vec6, eta_dot: &Vec6, reference: &Reference, kappa_r: f64, k_p: f64, e_max: f64) -> RegionError {
-    let delta = eta - reference.eta_d;
-    let delta_dot = eta_dot - reference.eta_d_dot;
-    let s = &reference.scale;
-    let f = s.component_mul(&delta).dot(&delta) - kappa_r * kappa_r;
-    if f <= 0.0 {
-        return RegionError { delta, delta_dot, f, e: Vec6::zeros(), e_dot: Vec6::zeros() };
-    }
-    let f_dot = reference.scale_dot.component_mul(&delta).dot(&delta) + 2.0 * s.component_mul(&delta).dot(&delta_dot);
-    let rho = (f + kappa_r * kappa_r).sqrt();
-    let (m, m_prime) = smoothed_excess(f, kappa_r);
-    let k = 2.0 * k_p / e_max;
-    let th = (k * m * rho).tanh();
-    let c = e_max * th / rho;
-    // dc/df with dρ/df = 1/(2ρ) and d(m ρ)/df = m' ρ + m/(2ρ).
-    let dc_df = e_max * ((1.0 - th * th) * k * (m_prime * rho + m / (2.0 * rho)) / rho - th / (2.0 * rho * rho * rho));
-    let e = delta * c;
-    let e_dot = delta * (dc_df * f_dot) + delta_dot * c;
-    RegionError { delta, delta_dot, f, e, e_dot }
+/// Law 1's potential Ψ(ρ) of the region term (docs/controller.md, items 1 and 7): its boundary
+/// (the law's κ), the paper's gain k_p, the slope bound e_max and the approach deceleration a.
+/// Ψ'(ρ) = c(d) tanh(2 k_p m(f) ρ / c(d)) with d = ρ − κ and the cap
+/// c(d) = e_max tanh(√(2 a d) / e_max) ≤ min(e_max, √(2 a d)): far away the region term demands
+/// e_max, and near the boundary no more than the speed from which a deceleration of about a stops
+/// the approach at the boundary (a = ∞: c = e_max).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RegionShape {
+    pub kappa: f64,
+    pub k_p: f64,
+    pub e_max: f64,
+    pub approach_deceleration: f64,
 }
 
-/// Ψ'(ρ), the slope of the bounded potential (0 inside the region).
-pub fn potential_slope(rho: f64, kappa_r: f64, k_p: f64, e_max: f64) -> f64 {
-    if rho <= kappa_r {
-        return 0.0;
-    }
-    let (m, _) = smoothed_excess(rho * rho - kappa_r * kappa_r, kappa_r);
-    e_max * (2.0 * k_p * m * rho / e_max).tanh()
-}
-
-/// Ψ(ρ_b) − Ψ(ρ_a) = ∫ Ψ'(x) dx, by 16-point Gauss–Legendre on panels of at most κ_r/4 (exact to
-/// rounding for the smooth integrand; for the Lyapunov checks, which take differences over a step).
-pub fn potential_change(rho_a: f64, rho_b: f64, kappa_r: f64, k_p: f64, e_max: f64) -> f64 {
-    let (a, b) = (rho_a.max(kappa_r), rho_b.max(kappa_r));
-    if a == b {
-        return 0.0;
-    }
-    let panels = (((b - a).abs() / (0.25 * kappa_r.max(1e-3))).ceil() as usize).clamp(1, 100_000);
-    let h = (b - a) / panels as f64;
-    let mut sum = 0.0;
-    for p in 0..panels {
-        let mid = a + (p as f64 + 0.5) * h;
-        for (x, w) in GAUSS_16 {
-            sum += w * potential_slope(mid + 0.5 * h * x, kappa_r, k_p, e_max);
+impl RegionShape {
+    /// The cap c(d) and dc/dd.
+    fn cap(&self, d: f64) -> (f64, f64) {
+        let (e_max, a) = (self.e_max, self.approach_deceleration);
+        if a == f64::INFINITY {
+            return (e_max, 0.0);
         }
+        let g = (2.0 * a * d).sqrt();
+        if g == 0.0 {
+            return (0.0, 0.0);
+        }
+        let q = (g / e_max).tanh();
+        (e_max * q, (1.0 - q * q) * a / g)
     }
-    0.5 * h * sum
+
+    /// Ψ'(ρ) and Ψ''(ρ) (both 0 inside the boundary).
+    pub fn slope_and_curvature(&self, rho: f64) -> (f64, f64) {
+        let d = rho - self.kappa;
+        if d <= 0.0 {
+            return (0.0, 0.0);
+        }
+        let (m, m_prime) = smoothed_excess(rho * rho - self.kappa * self.kappa, self.kappa);
+        let (c, c_prime) = self.cap(d);
+        if c == 0.0 || m == 0.0 {
+            return (0.0, 0.0);
+        }
+        // X = 2 k_p m ρ and dX/dρ, with dm/dρ = m'(f) 2ρ.
+        let x = 2.0 * self.k_p * m * rho;
+        let x_prime = 2.0 * self.k_p * (2.0 * m_prime * rho * rho + m);
+        let u = x / c;
+        let th = u.tanh();
+        let sech2 = 1.0 - th * th;
+        // tanh u − u sech² u, by its series where the difference cancels.
+        let bend = if u < 1e-3 { u * u * u * (2.0 / 3.0 - 8.0 / 15.0 * u * u) } else { th - u * sech2 };
+        (c * th, c_prime * bend + x_prime * sech2)
+    }
+
+    /// Ψ'(ρ), the slope of the bounded potential (0 inside the region).
+    pub fn slope(&self, rho: f64) -> f64 {
+        self.slope_and_curvature(rho).0
+    }
+
+    /// Ψ(ρ_b) − Ψ(ρ_a) = ∫ Ψ'(x) dx, by 16-point Gauss–Legendre on panels of at most κ/4 (exact
+    /// to rounding for the smooth integrand; for the Lyapunov checks, which take differences over a
+    /// step).
+    pub fn potential_change(&self, rho_a: f64, rho_b: f64) -> f64 {
+        let kappa = self.kappa;
+        let (a, b) = (rho_a.max(kappa), rho_b.max(kappa));
+        if a == b {
+            return 0.0;
+        }
+        let panels = (((b - a).abs() / (0.25 * kappa.max(1e-3))).ceil() as usize).clamp(1, 100_000);
+        let h = (b - a) / panels as f64;
+        let mut sum = 0.0;
+        for p in 0..panels {
+            let mid = a + (p as f64 + 0.5) * h;
+            for (x, w) in GAUSS_16 {
+                sum += w * self.slope(mid + 0.5 * h * x);
+            }
+        }
+        0.5 * h * sum
+    }
+
+    /// The region error ẽ_B = Ψ'(ρ)/ρ · δη of law 1 and its time derivative. Near the boundary
+    /// (small argument) Ψ'/ρ = 2 k_p m(f): the paper's 2 k_p f beyond the smoothing band.
+    pub fn region_error(&self, eta: &Vec6, eta_dot: &Vec6, reference: &Reference) -> RegionError {
+        let kappa_r = self.kappa;
+        let delta = eta - reference.eta_d;
+        let delta_dot = eta_dot - reference.eta_d_dot;
+        let s = &reference.scale;
+        let f = s.component_mul(&delta).dot(&delta) - kappa_r * kappa_r;
+        if f <= 0.0 {
+            return RegionError { delta, delta_dot, f, e: Vec6::zeros(), e_dot: Vec6::zeros() };
+        }
+        let f_dot = reference.scale_dot.component_mul(&delta).dot(&delta) + 2.0 * s.component_mul(&delta).dot(&delta_dot);
+        let rho = (f + kappa_r * kappa_r).sqrt();
+        let (slope, curvature) = self.slope_and_curvature(rho);
+        let c = slope / rho;
+        // dc/df = (Ψ''/ρ − Ψ'/ρ²) dρ/df with dρ/df = 1/(2ρ).
+        let dc_df = (curvature / rho - slope / (rho * rho)) / (2.0 * rho);
+        let e = delta * c;
+        let e_dot = delta * (dc_df * f_dot) + delta_dot * c;
+        RegionError { delta, delta_dot, f, e, e_dot }
+    }
 }
 
 /// Nodes and weights of 16-point Gauss–Legendre quadrature on [−1, 1].
@@ -303,7 +368,7 @@ pub fn evaluate_robust(eta: &Vec6, nu: &Vec6, reference: &Reference, theta_hat: 
     let j_inv = jacobian_inv(eta);
     let eta_dot = j * nu;
     let kappa = rg.law_kappa(gains.kappa_r);
-    let mut region = bounded_region_error(eta, &eta_dot, reference, kappa, gains.k_p, rg.region_error_max);
+    let mut region = rg.shape(gains.kappa_r, gains.k_p).region_error(eta, &eta_dot, reference);
     let (sigma, dsigma_df) = fade(region.f, rg.fade_band);
     let (s, s_dot, s_ddot) = (&reference.scale, &reference.scale_dot, &reference.scale_ddot);
     // ḟ, needed only where σ moves (inside the band, where ẽ_B = 0).
@@ -398,6 +463,11 @@ mod tests {
     }
     use crate::law::Gains;
 
+    /// The potential without the approach cap (a = ∞).
+    fn sh(kappa: f64, k_p: f64, e_max: f64) -> RegionShape {
+        RegionShape { kappa, k_p, e_max, approach_deceleration: f64::INFINITY }
+    }
+
     fn robust_gains(kappa_r: f64) -> Gains {
         Gains { law: LawKind::Robust, ..Gains::scenario(kappa_r) }
     }
@@ -408,7 +478,7 @@ mod tests {
         let (k_p, kappa, e_max) = (28.0, 0.25, 0.2);
         let reference = Reference { eta_d: Vec6::new(1.0, -0.5, 0.3, 0.0, 0.1, 0.2), scale: Vec6::new(1.5, 0.7, 2.0, 1.0, 1.2, 0.9), ..Reference::default() };
         for eta in [Vec6::new(1.3, -0.2, 0.5, 0.1, 0.05, 0.0), Vec6::new(4.0, 2.0, -3.0, 0.5, 0.1, 1.5)] {
-            let re = bounded_region_error(&eta, &Vec6::zeros(), &reference, kappa, k_p, e_max);
+            let re = sh(kappa, k_p, e_max).region_error(&eta, &Vec6::zeros(), &reference);
             let rho = |e: &Vec6| (reference.scale.component_mul(&(e - reference.eta_d)).dot(&(e - reference.eta_d))).sqrt();
             assert!(re.f > 0.0);
             let h = 1e-6;
@@ -416,7 +486,7 @@ mod tests {
                 let (mut ep, mut em) = (eta, eta);
                 ep[i] += h;
                 em[i] -= h;
-                let grad = potential_change(rho(&em), rho(&ep), kappa, k_p, e_max) / (2.0 * h);
+                let grad = sh(kappa, k_p, e_max).potential_change(rho(&em), rho(&ep)) / (2.0 * h);
                 assert!((grad / reference.scale[i] - re.e[i]).abs() < 1e-6 * re.e.norm().max(1e-3), "axis {i}: {} vs {}", grad / reference.scale[i], re.e[i]);
             }
         }
@@ -430,7 +500,7 @@ mod tests {
         for k in 1..2000 {
             let d = 0.0005 * k as f64 * (1.0 + k as f64 * 0.01);
             let eta = Vec6::new(d, 0.3 * d, -0.2 * d, 0.1 * d, 0.0, 0.05 * d);
-            let e = bounded_region_error(&eta, &Vec6::zeros(), &reference, kappa, k_p, e_max).e.norm();
+            let e = sh(kappa, k_p, e_max).region_error(&eta, &Vec6::zeros(), &reference).e.norm();
             largest = largest.max(e);
             assert!(e <= e_max * (1.0 + 1e-12), "d = {d}: {e}");
         }
@@ -439,7 +509,7 @@ mod tests {
         // ẽ_B = 2 k_p f δη (relative difference u²/3, u = 2 k_p f ρ / e_max ≈ 2e-4 with e_max = 100).
         let eta = Vec6::new(0.2525, 0.0, 0.0, 0.0, 0.0, 0.0);
         let paper = crate::region::region_error(&eta, &Vec6::zeros(), &reference, kappa, k_p).e;
-        let ours = bounded_region_error(&eta, &Vec6::zeros(), &reference, kappa, k_p, 100.0).e;
+        let ours = sh(kappa, k_p, 100.0).region_error(&eta, &Vec6::zeros(), &reference).e;
         assert!((paper - ours).norm() < 1e-6 * paper.norm(), "{paper} vs {ours}");
         // Inside the band the error and its slope in f start from 0 (C¹ at the boundary).
         let (m, m1) = smoothed_excess(1e-9, kappa);
@@ -461,13 +531,70 @@ mod tests {
             };
             let eta = Vec6::new(1.5 * t.cos(), 0.4 * t, 0.1, 0.2 * t, 0.0, -0.1 * t);
             let eta_dot = Vec6::new(-1.5 * t.sin(), 0.4, 0.0, 0.2, 0.0, -0.1);
-            bounded_region_error(&eta, &eta_dot, &reference, 0.25, 28.0, 0.2)
+            sh(0.25, 28.0, 0.2).region_error(&eta, &eta_dot, &reference)
         };
         for t in [0.3, 0.7, 2.0] {
             let h = 1e-6;
             let fd = (at(t + h).e - at(t - h).e) / (2.0 * h);
             assert!(at(t).f > 0.0);
             assert!((fd - at(t).e_dot).norm() < 1e-5 * fd.norm().max(1e-3), "t = {t}");
+        }
+    }
+
+    #[test]
+    fn the_approach_cap_bounds_the_demanded_speed_by_a_braking_curve_and_keeps_the_derivatives_exact() {
+        let (k_p, kappa, e_max, a) = (28.0, 0.245, 0.2, 0.05);
+        let capped = RegionShape { kappa, k_p, e_max, approach_deceleration: a };
+        // The demanded speed Ψ' against √(2 a d) and e_max, and the deceleration a vehicle that
+        // follows it at that speed needs, Ψ' dΨ'/dρ (for B = I, α = 1), against a. Ψ'' checked
+        // against central differences of Ψ' along the way.
+        let (mut worst_speed, mut worst_decel): (f64, f64) = (0.0, 0.0);
+        for k in 1..4000 {
+            let d = 1e-5 * 1.003f64.powi(k);
+            let (slope, curvature) = capped.slope_and_curvature(kappa + d);
+            worst_speed = worst_speed.max(slope / (2.0 * a * d).sqrt().min(e_max));
+            worst_decel = worst_decel.max(slope * curvature / a);
+            let h = 1e-4 * d;
+            let fd = (capped.slope(kappa + d + h) - capped.slope(kappa + d - h)) / (2.0 * h);
+            assert!((fd - curvature).abs() <= 1e-5 * curvature.abs().max(1e-6), "d = {d}: {fd} vs {curvature}");
+        }
+        assert!(worst_speed <= 1.0 + 1e-12, "the demand leaves the braking curve: {worst_speed}");
+        eprintln!("largest demanded speed / braking curve {worst_speed}, deceleration / a {worst_decel}");
+        assert!(worst_decel < 1.5, "following the demand needs {worst_decel} a");
+        // Far out it is the uncapped potential's e_max; without the cap the same approach needs
+        // decelerations ten times larger (the demand falls from e_max within centimetres).
+        let free = sh(kappa, k_p, e_max);
+        assert!((capped.slope(kappa + 10.0) - e_max).abs() < 1e-3 * e_max);
+        let free_decel = (1..4000).map(|k| 1e-5 * 1.003f64.powi(k)).map(|d| free.slope(kappa + d) * free.slope_and_curvature(kappa + d).1).fold(0.0, f64::max);
+        eprintln!("uncapped: deceleration / a {}", free_decel / a);
+        assert!(free_decel > 10.0 * a, "{free_decel}");
+        // The region error is still the gradient of the capped potential, and its time
+        // derivative still exact, where the cap acts (a few centimetres out, moving region).
+        let reference = Reference { eta_d: Vec6::new(1.0, -0.5, 0.3, 0.0, 0.1, 0.2), scale: Vec6::new(1.5, 0.7, 2.0, 1.0, 1.2, 0.9), ..Reference::default() };
+        let rho = |e: &Vec6| (reference.scale.component_mul(&(e - reference.eta_d)).dot(&(e - reference.eta_d))).sqrt();
+        let eta = reference.eta_d + Vec6::new(0.2, 0.05, 0.01, 0.02, 0.0, 0.01);
+        let re = capped.region_error(&eta, &Vec6::zeros(), &reference);
+        assert!(re.f > 0.0 && rho(&eta) - kappa < 0.1);
+        for i in 0..6 {
+            let (mut ep, mut em) = (eta, eta);
+            ep[i] += 1e-7;
+            em[i] -= 1e-7;
+            let grad = capped.potential_change(rho(&em), rho(&ep)) / 2e-7 / reference.scale[i];
+            assert!((grad - re.e[i]).abs() < 1e-6 * re.e.norm(), "axis {i}: {grad} vs {}", re.e[i]);
+        }
+        let at = |t: f64| {
+            let moving = Reference {
+                eta_d: Vec6::new(0.3 * t, 0.1 * t, 0.0, 0.0, 0.0, 0.0),
+                eta_d_dot: Vec6::new(0.3, 0.1, 0.0, 0.0, 0.0, 0.0),
+                ..Reference::default()
+            };
+            let eta = Vec6::new(0.28 + 0.2 * t, 0.05, 0.0, 0.0, 0.0, 0.0);
+            capped.region_error(&eta, &Vec6::new(0.2, 0.0, 0.0, 0.0, 0.0, 0.0), &moving)
+        };
+        for t in [0.0, 0.1, 0.2] {
+            assert!(at(t).f > 0.0);
+            let fd = (at(t + 1e-6).e - at(t - 1e-6).e) / 2e-6;
+            assert!((fd - at(t).e_dot).norm() < 1e-5 * fd.norm().max(1e-3), "t = {t}: {fd} vs {}", at(t).e_dot);
         }
     }
 

@@ -7,7 +7,7 @@
 use controller_fmu::allocation::PseudoinverseAllocator;
 use controller_fmu::law::{default_theta_hat_start, Gains, LawKind};
 use controller_fmu::reference::{Reference, ScenarioPath};
-use controller_fmu::robust::{evaluate_robust, potential_change};
+use controller_fmu::robust::evaluate_robust;
 use vehicle::kinematics::{jacobian, rotation};
 use vehicle::{Odin, Theta, Thrust, Vec3, Vec6};
 
@@ -107,10 +107,11 @@ fn run(setup: &Setup, eta0: Vec6, theta_hat0: Theta, fault_at: Option<f64>, dura
     let mut s = Loop { eta: eta0, nu: Vec6::zeros(), theta_hat: theta_hat0, w_hat: Vec3::zeros() };
     let g = &setup.gains;
     // The potential is the law's: its boundary is κ_law = κ_r (1 − region_margin).
-    let (k_p, kappa, e_max) = (g.k_p, g.robust.law_kappa(g.kappa_r), g.robust.region_error_max);
+    let shape = g.robust.shape(g.kappa_r, g.k_p);
+    let kappa = shape.kappa;
     let dt = 0.001;
     let (v_start, _, rho0, _) = setup.lyapunov(0.0, &s);
-    let v0 = v_start + g.alpha * potential_change(kappa, rho0, kappa, k_p, e_max);
+    let v0 = v_start + g.alpha * shape.potential_change(kappa, rho0);
     let (mut v_prev, mut rho_prev) = (v_start, rho0);
     let mut out = Outcome { worst_increase: f64::NEG_INFINITY, v0, v_end: v0, rate_mismatch: 0.0, projected_steps: 0, largest_region_error: 0.0 };
     let (mut free_decrease, mut mismatch) = (0.0, 0.0);
@@ -125,7 +126,7 @@ fn run(setup: &Setup, eta0: Vec6, theta_hat0: Theta, fault_at: Option<f64>, dura
         out.largest_region_error = out.largest_region_error.max(law.region.e.norm());
         s = rk4(setup, t, &s, dt, &alloc);
         let (v, rate_after, rho, bound_after) = setup.lyapunov(t + dt, &s);
-        let dv = (v - v_prev) + g.alpha * potential_change(rho_prev, rho, kappa, k_p, e_max);
+        let dv = (v - v_prev) + g.alpha * shape.potential_change(rho_prev, rho);
         out.worst_increase = out.worst_increase.max(dv / v0);
         v_total += dv;
         if bound_before || bound_after {
@@ -160,7 +161,11 @@ fn v_never_increases_far_start_with_disturbance_projection_and_fault() {
     assert!(o.worst_increase <= 1e-10, "V increased by {:e} of V(0) over one step", o.worst_increase);
     assert!(o.v_end < 0.5 * o.v0, "V should decay: {} -> {}", o.v0, o.v_end);
     assert!(o.projected_steps > 0, "the projection must act in this case");
-    assert!(o.largest_region_error <= gains.robust.region_error_max * (1.0 + 1e-12) && o.largest_region_error > 0.99 * gains.robust.region_error_max, "{}", o.largest_region_error);
+    // The start is ρ ≥ 1 m out (more with the yaw error): the region error starts at least at the
+    // (approach-capped) slope there, and never exceeds its bound.
+    let at_one_metre = gains.robust.shape(gains.kappa_r, gains.k_p).slope(1.0);
+    assert!(at_one_metre > 0.8 * gains.robust.region_error_max, "{at_one_metre}");
+    assert!(o.largest_region_error <= gains.robust.region_error_max * (1.0 + 1e-12) && o.largest_region_error > 0.99 * at_one_metre, "{}", o.largest_region_error);
     assert!(o.rate_mismatch < 2e-3, "V̇ differs from −rᵀ(D+K_v)r − α²‖ẽ‖² by {:e} of the decrease", o.rate_mismatch);
 }
 

@@ -16,6 +16,7 @@ pub struct Element {
 
 pub struct Table {
     vars: Vec<Variable>,
+    next: u32,
     outputs_feed_through: bool,
 }
 
@@ -24,12 +25,19 @@ impl Table {
     /// as dependencies in `<ModelStructure>`); true for a controller, false for a plant whose
     /// outputs are its states.
     pub fn new(outputs_feed_through: bool) -> Self {
-        Self { vars: Vec::new(), outputs_feed_through }
+        Self { vars: Vec::new(), next: 0, outputs_feed_through }
     }
 
     /// The value reference the next variable gets.
     pub fn next_vr(&self) -> u32 {
-        self.vars.len() as u32
+        self.next
+    }
+
+    /// Leaves the next value reference unused: a published FMU gave it to something outside the
+    /// table (the FMI 3.0 face's `time`), so the variables added after it must not take it.
+    pub fn reserve(&mut self) -> u32 {
+        self.next += 1;
+        self.next - 1
     }
 
     /// One Real per element, named `name[i]` (1-based), or `name` for a single element; returns
@@ -45,9 +53,10 @@ impl Table {
                 Causality::Output => Some(Initial::Calculated),
                 _ => None,
             };
+            self.next += 1;
             self.vars.push(Variable {
                 name,
-                value_reference: self.next_vr(),
+                value_reference: self.next - 1,
                 causality,
                 variability,
                 initial,
@@ -88,14 +97,16 @@ impl Table {
 
     /// A variable as given (an Integer or Boolean, say), with the next value reference.
     pub fn push(&mut self, mut v: Variable) -> u32 {
-        v.value_reference = self.next_vr();
+        v.value_reference = self.next;
+        self.next += 1;
         self.vars.push(v);
-        self.next_vr() - 1
+        self.next - 1
     }
 
     /// Sets min and max of the `n` variables from value reference `first` on.
     pub fn bound(&mut self, first: u32, n: usize, min: Option<f64>, max: Option<f64>) {
-        for v in &mut self.vars[first as usize..first as usize + n] {
+        let span = u64::from(first)..u64::from(first) + n as u64;
+        for v in self.vars.iter_mut().filter(|v| span.contains(&u64::from(v.value_reference))) {
             v.min = min;
             v.max = max;
         }

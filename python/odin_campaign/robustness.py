@@ -78,14 +78,12 @@ def aggregate(rows, key):
 
 
 def reason(r):
-    """What a flagged law-1 run lacked, where the campaign tells: the thrust budget, the arrival
-    after a long approach, or a failed run's error. A 0.3 m/s current drags 22 N (|d_t1| v^2), up to
+    """What a flagged law-1 run lacked, where the campaign tells: the thrust budget
+    or a failed run's error. A 0.3 m/s current drags 22 N (|d_t1| v^2), up to
     38.5 N with the path's own speed; 15 N thrusters give 30-42 N horizontally without a fault,
     depending on the heading, and 15-30 N with thruster 1 failed (a linear programme over E,
     docs/results.md). Against 0.3 m/s, 42.4 N closes at most sqrt(42.4/248) - 0.3 = 0.11 m/s, so a
-    10 m start needs at least 88 s. A 10 m start with 15 N thrusters approaches at full thrust and
-    arrives after about 49 s; the disturbance estimate then rings for a while (docs/controller.md,
-    items 4 and 5)."""
+    10 m start needs at least 88 s. Anything else is reported as not determined."""
     if r["status"] != "ok":
         return r["status"]
     why = []
@@ -95,8 +93,6 @@ def reason(r):
         why.append("thrust budget: 0.3 m/s drags 22-38.5 N; 15 N thrusters with thruster 1 failed give 15-30 N")
     elif ten_m_at_15 and float(r["current_speed"]) >= 0.3 and first > 60:
         why.append("thrust budget: against 0.3 m/s, 15 N thrusters close 10 m at 0.11 m/s at most (>= 88 s)")
-    elif ten_m_at_15 and first <= 60:
-        why.append("arrival transient: after the 10 m approach at full thrust the disturbance estimate rings")
     if _f(r, "max_abs_force_N") > float(r["f_max"]):
         why.append("command above F_max")
     if r["start_offset"] not in ("0",) and math.isnan(first):

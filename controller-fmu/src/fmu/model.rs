@@ -58,6 +58,7 @@ impl ControllerModel {
                 disturbance_max: self.reals[vr::DISTURBANCE_MAX as usize],
                 disturbance_band: self.reals[vr::DISTURBANCE_BAND as usize],
                 region_margin: self.reals[vr::REGION_MARGIN as usize],
+                approach_deceleration: self.reals[vr::APPROACH_DECELERATION as usize],
             },
         }
     }
@@ -172,6 +173,7 @@ impl ControllerModel {
             vr::DISTURBANCE_MAX => Some((robust::DISTURBANCE_MAX, "disturbance_max".to_string())),
             vr::DISTURBANCE_BAND => Some((robust::DISTURBANCE_BAND, "disturbance_band".to_string())),
             vr::REGION_MARGIN => Some((robust::REGION_MARGIN, "region_margin".to_string())),
+            vr::APPROACH_DECELERATION => Some((robust::APPROACH_DECELERATION, "approach_deceleration".to_string())),
             _ if in_block(vr::DISTURBANCE_GAIN, 3) => Some((robust::DISTURBANCE_GAIN, format!("disturbance_gain[{}]", vr - vr::DISTURBANCE_GAIN + 1))),
             _ => None,
         };

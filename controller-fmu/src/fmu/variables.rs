@@ -55,11 +55,13 @@ pub mod vr {
     pub const DISTURBANCE_BAND: u32 = 139;
     pub const DISTURBANCE_HAT: u32 = 140;
     pub const REGION_MARGIN: u32 = 143;
-    /// Number of value references (0..N_VR); Reals are 0..N_REAL and FADE_BAND..N_VR.
-    pub const N_VR: usize = 144;
     /// The FMI 3.0 face's independent variable `time`, where the published
-    /// OdinRegionController3.fmu has it. A variable added later takes N_VR + 1 or beyond.
+    /// OdinRegionController3.fmu has it; no variable of the table takes it.
     pub const FMI3_TIME: u32 = 144;
+    pub const APPROACH_DECELERATION: u32 = 145;
+    /// One past the largest value reference; Reals are 0..N_REAL and FADE_BAND..N_VR (with the
+    /// gap at FMI3_TIME).
+    pub const N_VR: usize = 146;
 
     /// Whether a Real value reference is an output (computed by the model).
     pub fn is_real_output(vr: u32) -> bool {
@@ -68,7 +70,7 @@ pub mod vr {
 
     /// Whether a Real value reference is a parameter (fixed after initialization).
     pub fn is_real_parameter(vr: u32) -> bool {
-        (KAPPA_R..F_TH).contains(&vr) || (FADE_BAND..DISTURBANCE_HAT).contains(&vr) || vr == REGION_MARGIN
+        (KAPPA_R..F_TH).contains(&vr) || (FADE_BAND..DISTURBANCE_HAT).contains(&vr) || vr == REGION_MARGIN || vr == APPROACH_DECELERATION
     }
 }
 
@@ -266,6 +268,18 @@ fn build() -> Vec<Variable> {
     );
     let (min, max) = robust::REGION_MARGIN.bounds();
     t.bound(vr::REGION_MARGIN, 1, min, max);
+    assert_eq!(t.reserve(), vr::FMI3_TIME);
+    t.parameters(
+        "approach_deceleration",
+        &[rg.approach_deceleration],
+        &["m/s2"],
+        &format!(
+            "Law 1: the region term demands at most the approach speed sqrt(2 a d) at a distance d outside the law's boundary, from which this deceleration a stops the vehicle at the boundary (for region_scale = 1); {}",
+            robust::APPROACH_DECELERATION.describe()
+        ),
+    );
+    let (min, max) = robust::APPROACH_DECELERATION.bounds();
+    t.bound(vr::APPROACH_DECELERATION, 1, min, max);
     debug_assert_eq!(t.next_vr() as usize, vr::N_VR);
     t.into_vec()
 }
@@ -320,11 +334,15 @@ mod tests {
             ("disturbance_band", vr::DISTURBANCE_BAND),
             ("disturbance_hat[1]", vr::DISTURBANCE_HAT),
             ("disturbance_hat[3]", vr::DISTURBANCE_HAT + 2),
+            ("region_margin", vr::REGION_MARGIN),
+            ("approach_deceleration", vr::APPROACH_DECELERATION),
         ] {
             assert_eq!(by_name(name).value_reference, vr, "{name}");
         }
-        for (i, v) in VARIABLES.iter().enumerate() {
-            assert_eq!(v.value_reference as usize, i, "value references are dense and sorted");
+        // Dense and sorted but for the FMI 3.0 face's time.
+        let expected = (0..vr::N_VR as u32).filter(|&r| r != vr::FMI3_TIME);
+        assert!(VARIABLES.iter().map(|v| v.value_reference).eq(expected), "value references are dense and sorted");
+        for v in VARIABLES.iter() {
             if let Some(u) = v.unit {
                 assert!(UNITS.iter().any(|d| d.name == u), "{}: unit {u} is not declared", v.name);
             }
