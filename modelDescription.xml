@@ -496,7 +496,7 @@
     <ScalarVariable name="region_margin" valueReference="143" description="Law 1: the law&apos;s boundary lies this fraction of kappa_r inside the region (kappa_law = kappa_r (1 - region_margin)), so that the vehicle, which rides the law&apos;s boundary, stays inside the region; in [0, 0.5]" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.02" min="0.0" max="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="approach_deceleration" valueReference="145" description="Law 1: the region term demands at most the approach speed sqrt(2 a d) at a distance d outside the law&apos;s boundary,              from which this deceleration a stops the vehicle at the boundary (for region_scale = 1); finite and &gt; 0" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="approach_deceleration" valueReference="145" description="Law 1: the region term demands at most the approach speed sqrt(2 a d) at a distance d outside the law&apos;s boundary, from which this deceleration a stops the vehicle at the boundary (for region_scale = 1); finite and &gt; 0" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" start="0.05" min="0.0"/>
     </ScalarVariable>
   </ModelVariables>
