@@ -7,18 +7,21 @@
     </Unit>
     <Unit name="rad">
       <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
     </Unit>
     <Unit name="m/s">
       <BaseUnit m="1" s="-1"/>
     </Unit>
     <Unit name="rad/s">
       <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232"/>
     </Unit>
     <Unit name="m/s2">
       <BaseUnit m="1" s="-2"/>
     </Unit>
     <Unit name="rad/s2">
       <BaseUnit s="-2" rad="1"/>
+      <DisplayUnit name="deg/s2" factor="57.29577951308232"/>
     </Unit>
     <Unit name="s-1">
       <BaseUnit s="-1"/>
@@ -74,13 +77,13 @@
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="eta[4]" valueReference="3" description="Measured pose [x, y, z, phi, theta, psi] in NED, ZYX Euler angles" causality="input" variability="continuous">
-      <Real unit="rad" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="eta[5]" valueReference="4" description="Measured pose [x, y, z, phi, theta, psi] in NED, ZYX Euler angles" causality="input" variability="continuous">
-      <Real unit="rad" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="eta[6]" valueReference="5" description="Measured pose [x, y, z, phi, theta, psi] in NED, ZYX Euler angles" causality="input" variability="continuous">
-      <Real unit="rad" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="nu[1]" valueReference="6" description="Measured body velocity [u, v, w, p, q, r]" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
@@ -92,13 +95,13 @@
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="nu[4]" valueReference="9" description="Measured body velocity [u, v, w, p, q, r]" causality="input" variability="continuous">
-      <Real unit="rad/s" start="0.0"/>
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="nu[5]" valueReference="10" description="Measured body velocity [u, v, w, p, q, r]" causality="input" variability="continuous">
-      <Real unit="rad/s" start="0.0"/>
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="nu[6]" valueReference="11" description="Measured body velocity [u, v, w, p, q, r]" causality="input" variability="continuous">
-      <Real unit="rad/s" start="0.0"/>
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="eta_d[1]" valueReference="12" description="Reference point of the region (used when reference = 0)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
@@ -110,13 +113,13 @@
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="eta_d[4]" valueReference="15" description="Reference point of the region (used when reference = 0)" causality="input" variability="continuous">
-      <Real unit="rad" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="eta_d[5]" valueReference="16" description="Reference point of the region (used when reference = 0)" causality="input" variability="continuous">
-      <Real unit="rad" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="eta_d[6]" valueReference="17" description="Reference point of the region (used when reference = 0)" causality="input" variability="continuous">
-      <Real unit="rad" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="eta_d_dot[1]" valueReference="18" description="Time derivative of eta_d (earth frame rates)" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
@@ -128,13 +131,13 @@
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="eta_d_dot[4]" valueReference="21" description="Time derivative of eta_d (earth frame rates)" causality="input" variability="continuous">
-      <Real unit="rad/s" start="0.0"/>
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="eta_d_dot[5]" valueReference="22" description="Time derivative of eta_d (earth frame rates)" causality="input" variability="continuous">
-      <Real unit="rad/s" start="0.0"/>
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="eta_d_dot[6]" valueReference="23" description="Time derivative of eta_d (earth frame rates)" causality="input" variability="continuous">
-      <Real unit="rad/s" start="0.0"/>
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="eta_d_ddot[1]" valueReference="24" description="Second time derivative of eta_d" causality="input" variability="continuous">
       <Real unit="m/s2" start="0.0"/>
@@ -146,31 +149,31 @@
       <Real unit="m/s2" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="eta_d_ddot[4]" valueReference="27" description="Second time derivative of eta_d" causality="input" variability="continuous">
-      <Real unit="rad/s2" start="0.0"/>
+      <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="eta_d_ddot[5]" valueReference="28" description="Second time derivative of eta_d" causality="input" variability="continuous">
-      <Real unit="rad/s2" start="0.0"/>
+      <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="eta_d_ddot[6]" valueReference="29" description="Second time derivative of eta_d" causality="input" variability="continuous">
-      <Real unit="rad/s2" start="0.0"/>
+      <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="region_scale[1]" valueReference="30" description="Diagonal of the region scaling B(t), each &gt; 0" causality="input" variability="continuous">
-      <Real start="1.0"/>
+      <Real start="1.0" min="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="region_scale[2]" valueReference="31" description="Diagonal of the region scaling B(t), each &gt; 0" causality="input" variability="continuous">
-      <Real start="1.0"/>
+      <Real start="1.0" min="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="region_scale[3]" valueReference="32" description="Diagonal of the region scaling B(t), each &gt; 0" causality="input" variability="continuous">
-      <Real start="1.0"/>
+      <Real start="1.0" min="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="region_scale[4]" valueReference="33" description="Diagonal of the region scaling B(t), each &gt; 0" causality="input" variability="continuous">
-      <Real start="1.0"/>
+      <Real start="1.0" min="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="region_scale[5]" valueReference="34" description="Diagonal of the region scaling B(t), each &gt; 0" causality="input" variability="continuous">
-      <Real start="1.0"/>
+      <Real start="1.0" min="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="region_scale[6]" valueReference="35" description="Diagonal of the region scaling B(t), each &gt; 0" causality="input" variability="continuous">
-      <Real start="1.0"/>
+      <Real start="1.0" min="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="region_scale_dot[1]" valueReference="36" description="Time derivative of region_scale" causality="input" variability="continuous">
       <Real unit="s-1" start="0.0"/>
@@ -209,79 +212,79 @@
       <Real unit="s-2" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="thruster_health[1]" valueReference="48" description="Thruster efficiency in [0, 1]: 1 healthy, 0 failed (gets exactly 0 N)" causality="input" variability="continuous">
-      <Real start="1.0"/>
+      <Real start="1.0" min="0.0" max="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="thruster_health[2]" valueReference="49" description="Thruster efficiency in [0, 1]: 1 healthy, 0 failed (gets exactly 0 N)" causality="input" variability="continuous">
-      <Real start="1.0"/>
+      <Real start="1.0" min="0.0" max="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="thruster_health[3]" valueReference="50" description="Thruster efficiency in [0, 1]: 1 healthy, 0 failed (gets exactly 0 N)" causality="input" variability="continuous">
-      <Real start="1.0"/>
+      <Real start="1.0" min="0.0" max="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="thruster_health[4]" valueReference="51" description="Thruster efficiency in [0, 1]: 1 healthy, 0 failed (gets exactly 0 N)" causality="input" variability="continuous">
-      <Real start="1.0"/>
+      <Real start="1.0" min="0.0" max="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="thruster_health[5]" valueReference="52" description="Thruster efficiency in [0, 1]: 1 healthy, 0 failed (gets exactly 0 N)" causality="input" variability="continuous">
-      <Real start="1.0"/>
+      <Real start="1.0" min="0.0" max="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="thruster_health[6]" valueReference="53" description="Thruster efficiency in [0, 1]: 1 healthy, 0 failed (gets exactly 0 N)" causality="input" variability="continuous">
-      <Real start="1.0"/>
+      <Real start="1.0" min="0.0" max="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="thruster_health[7]" valueReference="54" description="Thruster efficiency in [0, 1]: 1 healthy, 0 failed (gets exactly 0 N)" causality="input" variability="continuous">
-      <Real start="1.0"/>
+      <Real start="1.0" min="0.0" max="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="thruster_health[8]" valueReference="55" description="Thruster efficiency in [0, 1]: 1 healthy, 0 failed (gets exactly 0 N)" causality="input" variability="continuous">
-      <Real start="1.0"/>
+      <Real start="1.0" min="0.0" max="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="kappa_r" valueReference="56" description="Region half-size kappa_r of f = sum s_i (eta_i - eta_d,i)^2 - kappa_r^2 (0.001 = conventional tracking)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.25"/>
+      <Real start="0.25" min="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="k_p" valueReference="57" description="Gain k_p of the region potential P = k_p/2 max(0, f)^2" causality="parameter" variability="fixed" initial="exact">
-      <Real start="28.0"/>
+      <Real start="28.0" min="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="alpha" valueReference="58" description="Gain alpha of the region error in nu_r and tau" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1.0"/>
+      <Real start="1.0" min="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="K_v[1]" valueReference="59" description="Diagonal of the velocity gain K_v" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="1.08"/>
+      <Real unit="N.s/m" start="1.08" min="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="K_v[2]" valueReference="60" description="Diagonal of the velocity gain K_v" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="1.08"/>
+      <Real unit="N.s/m" start="1.08" min="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="K_v[3]" valueReference="61" description="Diagonal of the velocity gain K_v" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="1.08"/>
+      <Real unit="N.s/m" start="1.08" min="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="K_v[4]" valueReference="62" description="Diagonal of the velocity gain K_v" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s/rad" start="1.1"/>
+      <Real unit="N.m.s/rad" start="1.1" min="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="K_v[5]" valueReference="63" description="Diagonal of the velocity gain K_v" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s/rad" start="1.1"/>
+      <Real unit="N.m.s/rad" start="1.1" min="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="K_v[6]" valueReference="64" description="Diagonal of the velocity gain K_v" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s/rad" start="1.1"/>
+      <Real unit="N.m.s/rad" start="1.1" min="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="L_d[1]" valueReference="65" description="Diagonal of the adaptation gain L_d (units of theta^2 per unit of Y^T r)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="25371.71307942351"/>
+      <Real start="25371.71307942351" min="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="L_d[2]" valueReference="66" description="Diagonal of the adaptation gain L_d (units of theta^2 per unit of Y^T r)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="28.22265625"/>
+      <Real start="28.22265625" min="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="L_d[3]" valueReference="67" description="Diagonal of the adaptation gain L_d (units of theta^2 per unit of Y^T r)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="15.481271166776597"/>
+      <Real start="15.481271166776597" min="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="L_d[4]" valueReference="68" description="Diagonal of the adaptation gain L_d (units of theta^2 per unit of Y^T r)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="44436.63999999999"/>
+      <Real start="44436.63999999999" min="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="L_d[5]" valueReference="69" description="Diagonal of the adaptation gain L_d (units of theta^2 per unit of Y^T r)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="56644.0"/>
+      <Real start="56644.0" min="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="L_d[6]" valueReference="70" description="Diagonal of the adaptation gain L_d (units of theta^2 per unit of Y^T r)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="38220.25"/>
+      <Real start="38220.25" min="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="L_d[7]" valueReference="71" description="Diagonal of the adaptation gain L_d (units of theta^2 per unit of Y^T r)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="3.1176463100185776"/>
+      <Real start="3.1176463100185776" min="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="L_d[8]" valueReference="72" description="Diagonal of the adaptation gain L_d (units of theta^2 per unit of Y^T r)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="2716.038369140625"/>
+      <Real start="2716.038369140625" min="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="theta_hat_start[1]" valueReference="73" description="Initial estimate of theta = [m+X_udot, m z_G, I, |d_t1|, |d_r1|, |d_r2|, W-B, z_G W]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" start="159.28500582108634"/>
@@ -308,7 +311,7 @@
       <Real unit="N.m" start="52.115625"/>
     </ScalarVariable>
     <ScalarVariable name="F_max" valueReference="81" description="Thruster limit |F_i| &lt;= F_max used by allocators 1-3 (the pseudoinverse, allocator 0, ignores it); the plant&apos;s default is the same 100 N" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" start="100.0"/>
+      <Real unit="N" start="100.0" min="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="F_th[1]" valueReference="82" description="Commanded thruster forces (thrusters 1-4 horizontal, 5-8 vertical)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>

@@ -1,8 +1,9 @@
 //! Whether a model description keeps what a published one promised: every variable of the
 //! published description is still there under the same name with the same value reference,
-//! causality, variability, type, unit, start and bounds. Descriptions may be reworded and
-//! variables added; anything else breaks importers that stored value references (SSP files,
-//! libcosim connections, fmpy scripts) and is reported by name.
+//! causality, variability, type, unit, start and bounds. Descriptions may be reworded, variables
+//! added, and a range or a display unit declared where there was none; anything else breaks
+//! importers that stored value references (SSP files, libcosim connections, fmpy scripts) and is
+//! reported by name.
 //!
 //! Reads FMI 2.0 (`ScalarVariable` with a type child) and FMI 3.0 (`Float64`, `Int32`, ...)
 //! descriptions alike.
@@ -16,7 +17,10 @@ use quick_xml::Reader;
 type Promises = BTreeMap<String, BTreeMap<String, String>>;
 
 /// Attributes that are promises; `description` and the like are not.
-const KEPT: [&str; 10] = ["valueReference", "causality", "variability", "initial", "unit", "start", "min", "max", "declaredType", "type"];
+const KEPT: [&str; 11] = ["valueReference", "causality", "variability", "initial", "unit", "displayUnit", "start", "min", "max", "declaredType", "type"];
+
+/// Attributes that may be declared later where they were absent (a range, a display unit).
+const MAY_BE_ADDED: [&str; 3] = ["min", "max", "displayUnit"];
 
 fn attrs(e: &BytesStart) -> Result<BTreeMap<String, String>, String> {
     let mut out = BTreeMap::new();
@@ -93,7 +97,8 @@ pub fn keeps_promises(published: &str, current: &str) -> Result<(), String> {
             None => broken.push(format!("{name}: removed")),
             Some(now) => {
                 for key in was.keys().chain(now.keys().filter(|k| !was.contains_key(*k))) {
-                    if was.get(key) != now.get(key) {
+                    let added = !was.contains_key(key) && MAY_BE_ADDED.contains(&key.as_str());
+                    if was.get(key) != now.get(key) && !added {
                         broken.push(format!("{name}: {key} was {:?}, is {:?}", was.get(key), now.get(key)));
                     }
                 }
@@ -132,6 +137,10 @@ mod tests {
         assert_eq!(keeps_promises(FMI2, &moved).unwrap_err(), "n: valueReference was Some(\"1\"), is Some(\"5\")");
         let retyped = FMI2.replace("<Integer start=\"2\"/>", "<Real start=\"2\"/>");
         assert_eq!(keeps_promises(FMI2, &retyped).unwrap_err(), "n: type was Some(\"Integer\"), is Some(\"Real\")");
+        let ranged = FMI2.replace("<Integer start=\"2\"/>", "<Integer start=\"2\" min=\"0\"/>");
+        assert_eq!(keeps_promises(FMI2, &ranged), Ok(()), "a range may be declared later");
+        assert_eq!(keeps_promises(&ranged, FMI2).unwrap_err(), "n: min was Some(\"0\"), is None", "but not dropped");
+        assert!(keeps_promises(&ranged, &ranged.replace("min=\"0\"", "min=\"1\"")).is_err(), "nor changed");
         let unit = FMI2.replace("unit=\"m\" ", "");
         assert_eq!(keeps_promises(FMI2, &unit).unwrap_err(), "x: unit was Some(\"m\"), is None");
         let removed = FMI2.replace("name=\"x\"", "name=\"z\"");

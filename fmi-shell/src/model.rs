@@ -87,7 +87,8 @@ impl Variable {
     }
 }
 
-/// An SI unit for `<UnitDefinitions>`: exponents of the base units.
+/// An SI unit for `<UnitDefinitions>`: exponents of the base units, and the unit users read it
+/// in, if not this one (degrees for radians): importers show the variables of this unit in it.
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
 pub struct Unit {
     pub name: &'static str,
@@ -95,6 +96,27 @@ pub struct Unit {
     pub m: i32,
     pub s: i32,
     pub rad: i32,
+    pub display: Option<DisplayUnit>,
+}
+
+/// `<DisplayUnit>`: shown value = factor × value (+ 0: no unit here needs an offset).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DisplayUnit {
+    pub name: &'static str,
+    pub factor: f64,
+}
+
+/// Degrees for radians (per second, per second squared): factor 180/π.
+pub const DEGREES: f64 = 180.0 / std::f64::consts::PI;
+
+/// The generationTool of every FMU of the workspace.
+pub const GENERATION_TOOL: &str = concat!("odin-region fmi-shell ", env!("CARGO_PKG_VERSION"));
+
+impl Unit {
+    /// The unit's display unit for a unit name of `units`, if it has one.
+    pub fn display_of(units: &[Unit], name: &str) -> Option<DisplayUnit> {
+        units.iter().find(|u| u.name == name).and_then(|u| u.display)
+    }
 }
 
 /// Everything `modelDescription.xml` says besides the variables.

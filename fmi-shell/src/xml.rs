@@ -92,10 +92,13 @@ pub(crate) fn unit(w: &mut W, u: &Unit) {
     start(w, "Unit", &[("name", u.name.to_string())]);
     let exps: Vec<(&str, String)> = [("kg", u.kg), ("m", u.m), ("s", u.s), ("rad", u.rad)].into_iter().filter(|(_, e)| *e != 0).map(|(k, e)| (k, e.to_string())).collect();
     empty(w, "BaseUnit", &exps);
+    if let Some(d) = u.display {
+        empty(w, "DisplayUnit", &[("name", d.name.to_string()), ("factor", real_text(d.factor))]);
+    }
     end(w, "Unit");
 }
 
-fn variable(w: &mut W, v: &Variable) {
+fn variable(w: &mut W, v: &Variable, units: &[Unit]) {
     let mut attrs = vec![("name", v.name.clone()), ("valueReference", v.value_reference.to_string())];
     if !v.description.is_empty() {
         attrs.push(("description", v.description.clone()));
@@ -111,6 +114,9 @@ fn variable(w: &mut W, v: &Variable) {
         Start::Real(s) => {
             if let Some(u) = v.unit {
                 t.push(("unit", u.to_string()));
+                if let Some(d) = Unit::display_of(units, u) {
+                    t.push(("displayUnit", d.name.to_string()));
+                }
             }
             ("Real", s.map(real_text))
         }
@@ -218,7 +224,7 @@ pub fn model_description<M: Model>() -> String {
     empty(&mut w, "DefaultExperiment", &[("startTime", real_text(t0)), ("stopTime", real_text(t1)), ("stepSize", real_text(dt))]);
     start(&mut w, "ModelVariables", &[]);
     for v in vars {
-        variable(&mut w, v);
+        variable(&mut w, v, info.units);
     }
     end(&mut w, "ModelVariables");
     model_structure(&mut w, vars);

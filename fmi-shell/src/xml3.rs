@@ -24,7 +24,7 @@ fn start_text(elements: &[Variable]) -> Option<String> {
     texts.map(|t| t.join(" "))
 }
 
-fn variable(w: &mut W, table: &[Variable], fv: &Fmi3Variable) {
+fn variable(w: &mut W, table: &[Variable], fv: &Fmi3Variable, units: &[Unit]) {
     let elements = &table[fv.first..fv.first + fv.len];
     let v = &elements[0];
     let tag = match fv.var_type {
@@ -33,7 +33,12 @@ fn variable(w: &mut W, table: &[Variable], fv: &Fmi3Variable) {
         VarType::Boolean => "Boolean",
     };
     let mut attrs = vec![("name", fv.name.clone()), ("valueReference", fv.value_reference.to_string())];
-    let mut description = v.description.clone();
+    // Elements described one by one (thruster i, axis i) keep their words, numbered.
+    let mut description = if elements.iter().all(|e| e.description == v.description) {
+        v.description.clone()
+    } else {
+        elements.iter().enumerate().map(|(i, e)| format!("[{}] {}", i + 1, e.description)).collect::<Vec<_>>().join("; ")
+    };
     if let Some(units) = &fv.mixed_units {
         description += &format!(" [element units: {}]", units.join(", "));
     }
@@ -47,6 +52,9 @@ fn variable(w: &mut W, table: &[Variable], fv: &Fmi3Variable) {
     }
     if let (VarType::Real, Some(u)) = (fv.var_type, fv.unit) {
         attrs.push(("unit", u.to_string()));
+        if let Some(d) = Unit::display_of(units, u) {
+            attrs.push(("displayUnit", d.name.to_string()));
+        }
     }
     if let Some(s) = start_text(elements) {
         attrs.push(("start", s));
@@ -164,7 +172,7 @@ pub fn model_description3<M: Model>() -> String {
         );
     }
     for fv in &view.variables {
-        variable(&mut w, table, fv);
+        variable(&mut w, table, fv, info.units);
     }
     end(&mut w, "ModelVariables");
     model_structure(&mut w, table, view);

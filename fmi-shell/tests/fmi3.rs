@@ -42,7 +42,7 @@ static VEC_INFO: ModelInfo = ModelInfo {
     author: "tests",
     version: "1",
     generation_tool: "fmi-shell tests",
-    units: &[Unit { name: "m", kg: 0, m: 1, s: 0, rad: 0 }, Unit { name: "rad", kg: 0, m: 0, s: 0, rad: 1 }],
+    units: &[Unit { name: "m", kg: 0, m: 1, s: 0, rad: 0, display: None }, Unit { name: "rad", kg: 0, m: 0, s: 0, rad: 1, display: None }],
     default_experiment: (0.0, 1.0, 0.1),
     can_get_and_set_fmu_state: true,
     can_serialize_fmu_state: true,

@@ -3,7 +3,7 @@
 
 use crate::config::{PlantConfig, DEFAULT_F_MAX};
 use crate::plant::{RapierPlant, MAX_SUBSTEPS_PER_CALL, SNAPSHOT_LEN};
-use fmi_shell::{Causality, Element, Model, ModelError, ModelInfo, ModelResult, Table, Unit, Variability, Variable};
+use fmi_shell::{Causality, DisplayUnit, Element, Model, ModelError, ModelInfo, ModelResult, Table, Unit, Variability, Variable, DEGREES};
 use std::sync::OnceLock;
 use vehicle::{Thrust, Vec3, Vec6, N_THRUSTERS};
 
@@ -17,6 +17,8 @@ pub const VR_ETA_START: u32 = 31;
 pub const VR_NU_START: u32 = 37;
 pub const VR_F_MAX: u32 = 43;
 pub const VR_TIME_CONSTANT: u32 = 44;
+/// The independent variable `time` of OdinPlant3.fmu (FMI 3.0); no variable of the table takes it.
+pub const VR_FMI3_TIME: u32 = 45;
 
 static INFO: ModelInfo = ModelInfo {
     model_name: "OdinPlant",
@@ -26,19 +28,19 @@ static INFO: ModelInfo = ModelInfo {
         "ODIN AUV (Ismail et al. 2014, appendix) as a rapier3d-f64 rigid body with Fossen's damping, restoring forces, added mass and 8 thrusters (saturation, lag, health)",
     author: "odin-region",
     version: "0.1.0",
-    generation_tool: "fmi-shell",
+    generation_tool: fmi_shell::GENERATION_TOOL,
     units: &[
-        Unit { name: "m", kg: 0, m: 1, s: 0, rad: 0 },
-        Unit { name: "m/s", kg: 0, m: 1, s: -1, rad: 0 },
-        Unit { name: "rad", kg: 0, m: 0, s: 0, rad: 1 },
-        Unit { name: "rad/s", kg: 0, m: 0, s: -1, rad: 1 },
-        Unit { name: "N", kg: 1, m: 1, s: -2, rad: 0 },
-        Unit { name: "s", kg: 0, m: 0, s: 1, rad: 0 },
+        Unit { name: "m", kg: 0, m: 1, s: 0, rad: 0, display: None },
+        Unit { name: "m/s", kg: 0, m: 1, s: -1, rad: 0, display: None },
+        Unit { name: "rad", kg: 0, m: 0, s: 0, rad: 1, display: Some(DisplayUnit { name: "deg", factor: DEGREES }) },
+        Unit { name: "rad/s", kg: 0, m: 0, s: -1, rad: 1, display: Some(DisplayUnit { name: "deg/s", factor: DEGREES }) },
+        Unit { name: "N", kg: 1, m: 1, s: -2, rad: 0, display: None },
+        Unit { name: "s", kg: 0, m: 0, s: 1, rad: 0, display: None },
     ],
     default_experiment: (0.0, 300.0, 0.01),
     can_get_and_set_fmu_state: true,
     can_serialize_fmu_state: true,
-    fmi3_model_identifier: None,
+    fmi3_model_identifier: Some("OdinPlant3"),
 };
 
 const ETA_UNITS: [&str; 6] = ["m", "m", "m", "rad", "rad", "rad"];
@@ -94,6 +96,8 @@ fn variables() -> Vec<Variable> {
     let vr = t.reals("thruster_time_constant", Parameter, Fixed, [el(Some(d.time_constant), Some("s"), "first-order lag of the thrusters; 0 = none".into())]);
     debug_assert_eq!(vr, VR_TIME_CONSTANT);
     t.bound(VR_TIME_CONSTANT, 1, Some(0.0), None);
+    // The FMI 3.0 face's time: a variable added later goes after it.
+    assert_eq!(t.reserve(), VR_FMI3_TIME);
     t.into_vec()
 }
 
@@ -138,6 +142,10 @@ impl Model for PlantModel {
     fn variables() -> &'static [Variable] {
         static VARS: OnceLock<Vec<Variable>> = OnceLock::new();
         VARS.get_or_init(variables)
+    }
+
+    fn fmi3_time_value_reference() -> Option<u32> {
+        Some(VR_FMI3_TIME)
     }
 
     fn new() -> Self {
@@ -340,3 +348,6 @@ fn config_from_numbers(n: &[f64]) -> PlantConfig {
 
 #[cfg(feature = "fmi-export")]
 fmi_shell::export_fmi2!(PlantModel);
+// The same library as OdinPlant3.so in the FMI 3.0 FMU (arrays of the same table).
+#[cfg(feature = "fmi-export")]
+fmi_shell::export_fmi3!(PlantModel);

@@ -130,4 +130,7 @@ fn the_published_variables_keep_their_value_references_and_types() {
     let landed = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/tests/landed/OdinPlant-fmi2.xml")).expect("landed plant description");
     let kept = fmi_shell::compat::keeps_promises(&landed, &fmi_shell::model_description::<PlantModel>());
     assert!(kept.is_ok(), "FMI 2.0 plant:\n{}", kept.unwrap_err());
+    let landed3 = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/tests/landed/OdinPlant-fmi3.xml")).expect("landed FMI 3.0 plant description");
+    let kept3 = fmi_shell::compat::keeps_promises(&landed3, &fmi_shell::model_description3::<PlantModel>());
+    assert!(kept3.is_ok(), "FMI 3.0 plant:\n{}", kept3.unwrap_err());
 }

@@ -15,7 +15,32 @@ pub struct Fmu {
     /// Also written to `<repo>/modelDescription.xml` (the checked-in copy).
     pub top_level_description: bool,
     pub fmi: Fmi,
+    /// The opening of `documentation/index.html` (HTML): what the FMU is and how to wire it.
+    pub about: &'static str,
 }
+
+const CONTROLLER_ABOUT: &str = "<p>The adaptive <b>region tracking controller</b> of Ismail, Faudzi and Dunnigan (2014) for the \
+ODIN omnidirectional AUV (8 thrusters: 4 horizontal, 4 vertical) with its <b>fault-tolerant thrust allocation</b> (a weighted \
+pseudoinverse whose weights remove failed thrusters; allocators 1–3 respect a thrust limit F_max). Parameter <code>law</code>: \
+0 = the paper's law (21)–(22), the default; 1 = the robust region law (bounded region error, projected estimates, a steady \
+disturbance estimate, commands within F_max, energy saving inside the region).</p>\n\
+<h2>How to wire it</h2>\n<p>Inputs each step: the measured pose <code>eta</code> and body velocity <code>nu</code> (from the \
+plant: OdinPlant's outputs of the same names), <code>thruster_health</code> (1 healthy, 0 failed), and, with \
+<code>reference = 0</code>, the region's reference point <code>eta_d</code> with its first and second time derivatives (or set \
+<code>reference = 1</code> for the paper's built-in circular path). Output <code>F_th</code> (N) goes to the plant's \
+<code>F_th</code>. The outputs depend directly on the inputs (direct feedthrough); communication step 0.01 s as in the paper. \
+<code>region_f</code> ≤ 0 means inside the region.</p>";
+
+const PLANT_ABOUT: &str = "<p>The <b>ODIN AUV</b> (a sphere of 0.31 m radius with 8 thrusters) as a rapier3d-f64 rigid body with Fossen's \
+hydrodynamics (added mass, quadratic damping relative to the current, weight and buoyancy) applied as external forces; \
+thrusters saturate at F_max with an optional first-order lag.</p>\n\
+<h2>How to wire it</h2>\n<p>Inputs: thruster commands <code>F_th</code> (N, from OdinRegionController's <code>F_th</code>), \
+<code>thruster_health</code>, the earth-frame <code>current</code> (m/s). Outputs: pose <code>eta</code> and body velocity \
+<code>nu</code>, to the controller's inputs of the same names. The outputs are states (no direct feedthrough), so the loop \
+plant → controller → plant needs no algebraic loop solver. Start pose and velocity: <code>eta_start</code>, <code>nu_start</code>.</p>";
+
+const DAHLQUIST_ABOUT: &str = "<p>The Dahlquist test equation ẋ = −k x, a minimal FMU of the fmi-shell crate for checking \
+importers and the FMI plumbing (not part of the vehicle).</p>";
 
 pub const FMUS: &[Fmu] = &[
     Fmu {
@@ -24,6 +49,7 @@ pub const FMUS: &[Fmu] = &[
         file_stem: "OdinRegionController",
         top_level_description: true,
         fmi: Fmi::V2,
+        about: CONTROLLER_ABOUT,
     },
     Fmu {
         package: "plant-rapier",
@@ -31,6 +57,7 @@ pub const FMUS: &[Fmu] = &[
         file_stem: "OdinPlant",
         top_level_description: false,
         fmi: Fmi::V2,
+        about: PLANT_ABOUT,
     },
     Fmu {
         package: "dahlquist-fmu",
@@ -38,6 +65,16 @@ pub const FMUS: &[Fmu] = &[
         file_stem: "Dahlquist",
         top_level_description: false,
         fmi: Fmi::V2,
+        about: DAHLQUIST_ABOUT,
+    },
+    // The plant's library again, through its FMI 3.0 symbols.
+    Fmu {
+        package: "plant-rapier",
+        model_identifier: "OdinPlant3",
+        file_stem: "OdinPlant3",
+        top_level_description: false,
+        fmi: Fmi::V3,
+        about: PLANT_ABOUT,
     },
     // The controller's library again, through its FMI 3.0 symbols.
     Fmu {
@@ -46,6 +83,7 @@ pub const FMUS: &[Fmu] = &[
         file_stem: "OdinRegionController3",
         top_level_description: false,
         fmi: Fmi::V3,
+        about: CONTROLLER_ABOUT,
     },
 ];
 

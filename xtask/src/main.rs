@@ -2,6 +2,7 @@
 //! the workspace into `target/fmu/<ModelName>.fmu` and `target/fmu/include/<id>.h`.
 
 mod build;
+mod docs;
 mod fmus;
 mod header;
 mod package;

@@ -1,5 +1,6 @@
-//! One `.fmu`: the zip of `modelDescription.xml` and `binaries/<platform>/<id>.so`
-//! (`linux64` for FMI 2.0, `x86_64-linux` for FMI 3.0).
+//! One `.fmu`: the zip of `modelDescription.xml` (stamped with its generationDateAndTime),
+//! `binaries/<platform>/<id>.so` (`linux64` for FMI 2.0, `x86_64-linux` for FMI 3.0) and
+//! `documentation/` (index.html generated from the description, licenses/license.txt).
 
 use std::io::Write;
 
@@ -61,13 +62,22 @@ pub fn package(paths: &Paths, fmu: &Fmu, release: bool) -> Result<()> {
     let file = std::fs::File::create(&path).map_err(|e| format!("{}: {e}", path.display()))?;
     let mut zip = zip::ZipWriter::new(file);
     let options = zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
-    let entries: [(String, &[u8]); 2] = [("modelDescription.xml".into(), xml.as_bytes()), (format!("{}/{id}.so", fmu.binary_dir()), &lib)];
+    // The checked-in copy stays unstamped (it is compared with the table byte for byte); the FMU
+    // gets the time of the commit it was built from.
+    let stamped = crate::docs::stamp(&xml, &crate::docs::generation_time(&paths.root))?;
+    let index = crate::docs::index_html(fmu, &stamped)?;
+    let entries: [(String, &[u8]); 4] = [
+        ("modelDescription.xml".into(), stamped.as_bytes()),
+        (format!("{}/{id}.so", fmu.binary_dir()), &lib),
+        ("documentation/index.html".into(), index.as_bytes()),
+        ("documentation/licenses/license.txt".into(), crate::docs::LICENSE_TXT.as_bytes()),
+    ];
     for (name, bytes) in entries {
         zip.start_file(name.as_str(), options).map_err(|e| format!("{}: {e}", path.display()))?;
         zip.write_all(bytes).map_err(|e| format!("{}: {e}", path.display()))?;
     }
     zip.finish().map_err(|e| format!("{}: {e}", path.display()))?;
-    println!("wrote {} (modelDescription.xml, {}/{id}.so)", path.display(), fmu.binary_dir());
+    println!("wrote {} (modelDescription.xml, {}/{id}.so, documentation/)", path.display(), fmu.binary_dir());
 
     if fmu.top_level_description {
         let top = paths.root.join("modelDescription.xml");

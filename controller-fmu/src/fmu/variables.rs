@@ -4,7 +4,7 @@
 use crate::allocation::F_MAX_DEFAULT;
 use crate::law::{default_theta_hat_start, Gains};
 use crate::robust;
-use fmi_shell::{Causality, Initial, ModelInfo, Start, Table, Unit, Variability, Variable};
+use fmi_shell::{Causality, DisplayUnit, Initial, ModelInfo, Start, Table, Unit, Variability, Variable, DEGREES};
 use std::sync::LazyLock;
 
 /// Value references. Reals are numbered 0.. in table order; each block is a structured array.
@@ -85,16 +85,21 @@ const K_V_UNITS: [&str; 6] = ["N.s/m", "N.s/m", "N.s/m", "N.m.s/rad", "N.m.s/rad
 const THETA_UNITS: [&str; 8] = ["kg", "kg.m", "kg.m2", "kg/m", "kg.m2", "kg.m2/s", "N", "N.m"];
 
 const fn unit(name: &'static str, kg: i32, m: i32, s: i32, rad: i32) -> Unit {
-    Unit { name, kg, m, s, rad }
+    Unit { name, kg, m, s, rad, display: None }
+}
+
+/// An angle unit, shown in degrees.
+const fn angle(name: &'static str, s: i32, display: &'static str) -> Unit {
+    Unit { display: Some(DisplayUnit { name: display, factor: DEGREES }), ..unit(name, 0, 0, s, 1) }
 }
 
 static UNITS: [Unit; 17] = [
     unit("m", 0, 1, 0, 0),
-    unit("rad", 0, 0, 0, 1),
+    angle("rad", 0, "deg"),
     unit("m/s", 0, 1, -1, 0),
-    unit("rad/s", 0, 0, -1, 1),
+    angle("rad/s", -1, "deg/s"),
     unit("m/s2", 0, 1, -2, 0),
-    unit("rad/s2", 0, 0, -2, 1),
+    angle("rad/s2", -2, "deg/s2"),
     unit("s-1", 0, 0, -1, 0),
     unit("s-2", 0, 0, -2, 0),
     unit("N", 1, 1, -2, 0),
@@ -116,7 +121,7 @@ pub static INFO: ModelInfo = ModelInfo {
                   (Ismail, Faudzi, Dunnigan 2014), NED / SNAME conventions",
     author: "odin-region",
     version: env!("CARGO_PKG_VERSION"),
-    generation_tool: concat!("odin-region fmi-shell ", env!("CARGO_PKG_VERSION")),
+    generation_tool: fmi_shell::GENERATION_TOOL,
     units: &UNITS,
     default_experiment: (0.0, 300.0, 0.01),
     can_get_and_set_fmu_state: true,
@@ -158,6 +163,20 @@ fn build() -> Vec<Variable> {
     t.outputs("theta_hat", 8, &THETA_UNITS, "Current parameter estimate theta_hat");
     t.outputs("allocation_wrench_error", 1, &["N"], "Euclidean norm of tau_alloc - tau (N and N.m mixed): 0 when the allocation is exact");
     debug_assert_eq!(t.next_vr() as usize, vr::N_REAL);
+    // The ranges the model checks when these are set (importers can warn before): B and the gains
+    // positive (the FMU refuses 0), the healths fractions.
+    for (first, n, min, max) in [
+        (vr::REGION_SCALE, 6, 0.0, None),
+        (vr::THRUSTER_HEALTH, 8, 0.0, Some(1.0)),
+        (vr::KAPPA_R, 1, 0.0, None),
+        (vr::K_P, 1, 0.0, None),
+        (vr::ALPHA, 1, 0.0, None),
+        (vr::K_V, 6, 0.0, None),
+        (vr::L_D, 8, 0.0, None),
+        (vr::F_MAX, 1, 0.0, None),
+    ] {
+        t.bound(first, n, Some(min), max);
+    }
     t.push(Variable {
         name: "reference".into(),
         value_reference: vr::REFERENCE,

@@ -6,10 +6,12 @@
 //! Units: FMI 3.0 gives a variable one unit. A run whose elements have different units (eta:
 //! m and rad) stays one array, without a unit, and its description lists the element units:
 //! the array is what a master wires (the paper's vectors), and a unit that is wrong for half
-//! of the elements would be worse than none (docs/fmi.md, "FMI 3.0 arrays").
+//! of the elements would be worse than none (docs/fmi.md, "FMI 3.0 arrays"). Elements described
+//! one by one (thruster i) stay one array too; its description numbers theirs.
 //!
 //! FMI 3.0 also wants exactly one independent variable: a table without one gets `time`
-//! (unit s) with the value reference after the table's last.
+//! (unit s) with the value reference after the table's last, or where the model names it
+//! ([`crate::Model::fmi3_time_value_reference`]).
 
 use std::any::TypeId;
 use std::sync::Mutex;
@@ -90,7 +92,6 @@ fn same_kind(a: &Variable, b: &Variable) -> bool {
         && a.min == b.min
         && a.max == b.max
         && a.feedthrough == b.feedthrough
-        && a.description == b.description
         && start_shape(&a.start) == start_shape(&b.start)
 }
 
@@ -267,6 +268,13 @@ mod tests {
         let view = View::build(&table);
         let names: Vec<(&str, usize)> = view.variables.iter().map(|v| (v.name.as_str(), v.len)).collect();
         assert_eq!(names, [("a", 2), ("a[3]", 1), ("x", 1), ("y[2]", 1)]);
+    }
+
+    #[test]
+    fn elements_described_one_by_one_stay_one_array() {
+        let table = vec![Variable { description: "thruster 1".into(), ..var("F[1]", 0, Some("N")) }, Variable { description: "thruster 2".into(), ..var("F[2]", 1, Some("N")) }];
+        let names: Vec<(String, usize)> = View::build(&table).variables.iter().map(|v| (v.name.clone(), v.len)).collect();
+        assert_eq!(names, [("F".to_string(), 2)]);
     }
 
     #[test]

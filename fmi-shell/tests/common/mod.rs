@@ -26,7 +26,7 @@ static INFO: ModelInfo = ModelInfo {
     author: "tests",
     version: "1",
     generation_tool: "fmi-shell tests",
-    units: &[Unit { name: "m/s2", kg: 0, m: 1, s: -2, rad: 0 }],
+    units: &[Unit { name: "m/s2", kg: 0, m: 1, s: -2, rad: 0, display: None }],
     default_experiment: (0.0, 1.0, 0.1),
     can_get_and_set_fmu_state: true,
     can_serialize_fmu_state: true,
