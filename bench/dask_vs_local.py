@@ -1,4 +1,4 @@
-"""The same campaign with the local runner (`odin-campaign FILE --threads 2`) and with the Dask
+"""The same campaign with the local runner (`odin-sim campaign FILE --threads 2`) and with the Dask
 runner (`python -m odin_campaign FILE --workers 2`, a LocalCluster of 2 workers x 1 thread, the
 native engine unless `--engine fmpy`), interleaved (local first in odd rounds, Dask first in even
 ones, so that a drift of the machine's speed hits both) and repeated; prints for each round the
@@ -7,13 +7,13 @@ start, which the end-to-end wall time includes) and the ratio Dask / local, then
 every round. Every Dask results.csv is compared with the local one of its round: the same text in
 every row but the wall time.
 
-It also measures the native engine's cost per task: an `odin-campaign --run-json` call with no
+It also measures the native engine's cost per task: an `odin-sim campaign --run-json` call with no
 run (process start, FMU unpacked and loaded, exit), and a one-run call against that run's own
 `wall_time_s`.
 
 Usage: python bench/dask_vs_local.py [FILE (campaigns/full.toml)] [--rounds 2] [--binary B] [--controller FMU]
     [--engine native|fmpy] [--runs-per-task N]
-(after `cargo build --release -p campaign --bin odin-campaign` and `cargo xtask fmu`)."""
+(after `cargo build --release --workspace --bins` and `cargo xtask fmu`; B is the odin-sim binary)."""
 import argparse
 import json
 import os
@@ -59,12 +59,12 @@ def overhead(binary, controller, plan_runs, metrics, n=20):
     empty = []
     for _ in range(n):
         t0 = time.perf_counter()
-        subprocess.run([str(binary), "--run-json", "--fmu", str(controller)], input="", capture_output=True, check=True)
+        subprocess.run([str(binary), "campaign", "--run-json", "--fmu", str(controller)], input="", capture_output=True, check=True)
         empty.append(time.perf_counter() - t0)
     extra = []
     for r in plan_runs[:5]:
         t0 = time.perf_counter()
-        p = subprocess.run([str(binary), "--run-json", "--fmu", str(controller), "--metrics", ",".join(metrics)],
+        p = subprocess.run([str(binary), "campaign", "--run-json", "--fmu", str(controller), "--metrics", ",".join(metrics)],
                            input=json.dumps(r) + "\n", capture_output=True, text=True, check=True)
         total = time.perf_counter() - t0
         extra.append(total - json.loads(p.stdout)["wall_time_s"])
@@ -75,7 +75,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("file", nargs="?", type=pathlib.Path, default=ROOT / "campaigns" / "full.toml")
     ap.add_argument("--rounds", type=int, default=2)
-    ap.add_argument("--binary", type=pathlib.Path, default=ROOT / "target" / "release" / "odin-campaign")
+    ap.add_argument("--binary", type=pathlib.Path, default=ROOT / "target" / "release" / "odin-sim")
     ap.add_argument("--controller", type=pathlib.Path, default=ROOT / "target" / "fmu" / "OdinRegionController.fmu")
     ap.add_argument("--plant", type=pathlib.Path, default=ROOT / "target" / "fmu" / "OdinPlant.fmu")
     ap.add_argument("--engine", choices=("native", "fmpy"), default="native")
@@ -85,9 +85,9 @@ def main():
         ap.error("--rounds must be at least 1")
     for p in (a.binary, a.controller):
         if not p.is_file():
-            sys.exit(f"{p} not found (cargo build --release -p campaign --bin odin-campaign; cargo xtask fmu)")
-    env = dict(os.environ, ODIN_CAMPAIGN=str(a.binary.resolve()))
-    plan = json.loads(subprocess.run([str(a.binary), str(a.file), "--plan"], capture_output=True, text=True,
+            sys.exit(f"{p} not found (cargo build --release --workspace --bins; cargo xtask fmu)")
+    env = dict(os.environ, ODIN_SIM=str(a.binary.resolve()))
+    plan = json.loads(subprocess.run([str(a.binary), "campaign", str(a.file), "--plan"], capture_output=True, text=True,
                                      check=True).stdout)
     n = len(plan["runs"])
     print(f"{a.file}: {n} runs x {plan['runs'][0]['duration']:g} s; binary {a.binary}; controller {a.controller}; "
@@ -102,7 +102,7 @@ def main():
         for k in range(1, a.rounds + 1):
             local_out, dask_out = tmp / f"local-{k}", tmp / f"dask-{k}"
             steps = {
-                "local": lambda: run([str(a.binary), str(a.file), "--out", str(local_out), "--threads", "2", "--quiet",
+                "local": lambda: run([str(a.binary), "campaign", str(a.file), "--out", str(local_out), "--threads", "2", "--quiet",
                                       "--fmu", str(a.controller)], env, "local runner"),
                 "dask": lambda: run([sys.executable, "-m", "odin_campaign", str(a.file), "--out", str(dask_out),
                                      "--workers", "2", "--quiet", "--controller", str(a.controller), "--plant",

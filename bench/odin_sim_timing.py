@@ -11,7 +11,7 @@ real-time factor of each run (300 s / wall_time_s) and of the whole (4 x 300 s /
 the parallel speedup (sequential / parallel process wall). The load average is printed before and
 after: other processes on the same two cores make the parallel numbers worse, never better.
 
-Usage: python bench/odin_sim_timing.py [--runs 3] [--json OUT.json]   (after `cargo build --release -p sim`
+Usage: python bench/odin_sim_timing.py [--runs 3] [--json OUT.json]   (after `cargo build --release --workspace --bins`
 and `cargo xtask fmu`)
 """
 import argparse
@@ -70,7 +70,7 @@ def main():
     ap.add_argument("--runs", type=int, default=3)
     ap.add_argument("--json", type=pathlib.Path)
     args = ap.parse_args()
-    for path, how in ((SIM, "cargo build --release -p sim"), (FMU, "cargo xtask fmu")):
+    for path, how in ((SIM, "cargo build --release --workspace --bins"), (FMU, "cargo xtask fmu")):
         if not path.exists():
             sys.exit(f"{path} is missing: run `{how}` first")
 

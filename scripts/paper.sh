@@ -9,8 +9,9 @@ cd "$(dirname "$0")/.."
 # writes the CSVs and plots and exits 3 with a one-line message.
 scripts/system-packages.sh || echo "continuing without them: 3D scenes need mesa-vulkan-drivers" >&2
 cargo xtask fmu
-# odin-sim and odin-campaign, which `odin-sim campaign` starts, side by side in target/release.
-cargo build --release --quiet -p sim -p campaign --bins
+# The one binary, odin-sim (run, render, campaign), in target/release. The same selection as
+# `cargo build --release --workspace --bins`, so that a later build of it finds everything fresh.
+cargo build --release --quiet --workspace --bins
 target/release/odin-sim "$@"
 # With no arguments, the same experiment with law 1 (the robust region law, docs/controller.md)
 # into out/law1/, so its Table 1 and figures sit beside the paper's law's.

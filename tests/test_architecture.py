@@ -89,3 +89,44 @@ def test_parser_sees_a_wrong_row():
         "| `render` | `render/` | `vehicle` |", "| `render` | `render/` | `vehicle`, `sim` |")
     assert parse_graph(text)["render"]["normal"] == {"vehicle", "sim"}
     assert parse_graph(text) != metadata_graph()
+
+
+# What only the binary on top may use: argument parsing and progress bars.
+CLI_ONLY = {"clap", "indicatif"}
+BINARY = "odin-sim"
+
+
+def host_triple() -> str:
+    out = subprocess.run(["rustc", "-vV"], check=True, capture_output=True, text=True).stdout
+    return next(line.split(":", 1)[1].strip() for line in out.splitlines() if line.startswith("host:"))
+
+
+def normal_closures() -> dict[str, set[str]]:
+    """{workspace crate: the names of every package it reaches through normal dependencies}, for
+    this machine's platform (so that cargo needs nothing it has not downloaded for the build)."""
+    out = subprocess.run(["cargo", "metadata", "--format-version", "1", "--filter-platform", host_triple()], cwd=ROOT,
+                         check=True, capture_output=True, text=True).stdout
+    meta = json.loads(out)
+    name = {p["id"]: p["name"] for p in meta["packages"]}
+    edges = {n["id"]: [d["pkg"] for d in n["deps"] if any(k["kind"] is None for k in d["dep_kinds"])]
+             for n in meta["resolve"]["nodes"]}
+    closures = {}
+    for member in meta["workspace_members"]:
+        seen, todo = set(), list(edges[member])
+        while todo:
+            pkg = todo.pop()
+            if pkg not in seen:
+                seen.add(pkg)
+                todo += edges[pkg]
+        closures[name[member]] = {name[p] for p in seen}
+    return closures
+
+
+def test_only_the_binary_on_top_parses_arguments_and_draws_progress_bars():
+    """docs/architecture.md: the libraries below odin-sim (sim, campaign, render and the rest) have
+    no clap and no indicatif, not even through another crate; odin-sim has both."""
+    closures = normal_closures()
+    assert CLI_ONLY <= closures[BINARY], f"{BINARY} reaches {closures[BINARY] & CLI_ONLY}"
+    for crate, reached in sorted(closures.items()):
+        if crate != BINARY:
+            assert not reached & CLI_ONLY, f"{crate} reaches {sorted(reached & CLI_ONLY)}: only {BINARY} may"

@@ -15,12 +15,12 @@ import pytest
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 BIN = ROOT / "target" / "debug"
 FMU = ROOT / "target" / "fmu"
-ENV = dict(os.environ, ODIN_CAMPAIGN=str(BIN / "odin-campaign"))
+ENV = dict(os.environ, ODIN_SIM=str(BIN / "odin-sim"))
 
 
 @pytest.fixture(scope="module")
 def built(debug_bins):
-    return debug_bins.odin_campaign
+    return debug_bins.campaign
 
 
 def rows(path):
@@ -30,7 +30,7 @@ def rows(path):
 
 def plan_ids(built, campaign):
     import json
-    out = subprocess.run([str(built), str(campaign), "--plan"], capture_output=True, text=True, check=True).stdout
+    out = subprocess.run([*built, str(campaign), "--plan"], capture_output=True, text=True, check=True).stdout
     return [r["id"] for r in json.loads(out)["runs"]]
 
 
@@ -48,7 +48,7 @@ def test_bad_campaign_files_are_rejected_with_line_and_key_before_any_run(built,
     f = tmp_path / "bad.toml"
     f.write_text(text)
     out = tmp_path / "out"
-    cmd = ([str(built), str(f), "--out", str(out)] if runner == "rust"
+    cmd = ([*built, str(f), "--out", str(out)] if runner == "rust"
            else [sys.executable, "-m", "odin_campaign", str(f), "--out", str(out)])
     r = subprocess.run(cmd, capture_output=True, text=True, env=ENV, cwd=ROOT)
     assert r.returncode != 0
@@ -82,7 +82,7 @@ def compare_runners(built, tmp_path, text, n_runs, engine="fmpy"):
     from odin_campaign import cli, plan
     campaign = tmp_path / "campaign.toml"
     campaign.write_text(text)
-    subprocess.run([str(built), str(campaign), "--out", str(tmp_path / "rust"), "--quiet", "--fmu",
+    subprocess.run([*built, str(campaign), "--out", str(tmp_path / "rust"), "--quiet", "--fmu",
                     str(FMU / "OdinRegionController.fmu")], check=True, cwd=ROOT)
     p = plan.load(campaign)
     with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
@@ -142,7 +142,7 @@ def test_native_and_fmpy_dask_rows_are_the_local_runners_rows_as_text(built, tmp
     from odin_campaign import cli, plan
     campaign = tmp_path / "campaign.toml"
     campaign.write_text(SMALL)
-    subprocess.run([str(built), str(campaign), "--out", str(tmp_path / "local"), "--quiet", "--fmu",
+    subprocess.run([*built, str(campaign), "--out", str(tmp_path / "local"), "--quiet", "--fmu",
                     str(FMU / "OdinRegionController.fmu")], check=True, cwd=ROOT)
     p = plan.load(campaign)
     with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
@@ -226,7 +226,7 @@ def test_killed_local_campaign_resumes_with_every_run_once(built, tmp_path, sig)
     campaign.write_text(RESUME)
     out = tmp_path / "out"
     results = out / "results.csv"
-    cmd = [str(built), str(campaign), "--out", str(out), "--threads", "1", "--quiet"]
+    cmd = [*built, str(campaign), "--out", str(out), "--threads", "1", "--quiet"]
     proc = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
     deadline = time.time() + 60
     while time.time() < deadline and (not results.exists() or len(rows(results)) < 4):

@@ -1,6 +1,6 @@
 """The Dask runner survives a worker killed mid-campaign, with either engine: its runs are rerun on
 the other worker (or on the nanny's replacement) and every run is written exactly once. With the
-native engine the killed worker's `odin-campaign --run-json` process dies with it."""
+native engine the killed worker's `odin-sim campaign --run-json` process dies with it."""
 import csv
 import os
 import pathlib
@@ -27,9 +27,9 @@ DURATION = {"fmpy": 20.0, "native": 120.0}
 
 
 def runners_of(pid):
-    """The odin-campaign processes below `pid` (a worker's native tasks)."""
+    """The odin-sim processes below `pid` (a worker's native tasks)."""
     try:
-        return [c for c in psutil.Process(pid).children(recursive=True) if c.name().startswith("odin-campaign")]
+        return [c for c in psutil.Process(pid).children(recursive=True) if c.name().startswith("odin-sim")]
     except psutil.NoSuchProcess:
         return []
 
@@ -45,7 +45,7 @@ def gone(proc):
 def test_killed_worker_loses_no_run_and_counts_none_twice(tmp_path, debug_bins, engine):
     from distributed import Client, LocalCluster
     from odin_campaign import cli, plan
-    os.environ["ODIN_CAMPAIGN"] = str(debug_bins.odin_campaign)
+    os.environ["ODIN_SIM"] = str(debug_bins.odin_sim)
     campaign = tmp_path / "c.toml"
     campaign.write_text(CAMPAIGN.format(duration=DURATION[engine]))
     p = plan.load(campaign)
@@ -61,7 +61,7 @@ def test_killed_worker_loses_no_run_and_counts_none_twice(tmp_path, debug_bins, 
             assert busy, "no worker busy: the campaign is too short for this test"
             pids = client.run(os.getpid, workers=busy)
             if engine == "native":
-                # One whose odin-campaign process is running (between two tasks there is none).
+                # One whose odin-sim process is running (between two tasks there is none).
                 busy = [w for w in busy if runners_of(pids[w])]
                 if not busy:
                     assert done < total - 3, "no native task running: the campaign is too short for this test"
@@ -70,7 +70,7 @@ def test_killed_worker_loses_no_run_and_counts_none_twice(tmp_path, debug_bins, 
             os.kill(pids[busy[0]], signal.SIGKILL)
             killed.append(pids[busy[0]])
             if children:
-                # The kernel kills the worker's odin-campaign with it (PR_SET_PDEATHSIG): it does not
+                # The kernel kills the worker's odin-sim with it (PR_SET_PDEATHSIG): it does not
                 # go on with its runs, which the scheduler gives to another worker.
                 deadline = time.time() + 2.0
                 while time.time() < deadline and not all(gone(c) for c in children):
@@ -83,7 +83,7 @@ def test_killed_worker_loses_no_run_and_counts_none_twice(tmp_path, debug_bins, 
                                               per_task=per_task)
         pids_after = set(client.run(os.getpid).values())
     assert killed and killed[0] not in pids_after, "a worker was killed"
-    assert children or engine == "fmpy", "the killed worker was running an odin-campaign process"
+    assert children or engine == "fmpy", "the killed worker was running an odin-sim process"
     assert (ran, skipped, failed) == (18, 0, 0)
     with open(tmp_path / "out" / "results.csv", newline="") as f:
         ids = [r["id"] for r in csv.DictReader(f)]

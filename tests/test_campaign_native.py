@@ -1,4 +1,4 @@
-"""The Dask runner's native engine: `odin-campaign --run-json` (campaign/src/run_json.rs) and its
+"""The Dask runner's native engine: `odin-sim campaign --run-json` (campaign/src/run_json.rs) and its
 Python side (python/odin_campaign/native.py). Its answers carry the local runner's rows and
 metrics that read back to the same doubles (NaN included); a bad input line is refused with its
 line and key before anything runs; a failed run, or a crashed process, fails that run only; the
@@ -42,18 +42,19 @@ current_speed = [200.0, 0.0]
 
 @pytest.fixture(scope="module")
 def binary(debug_bins):
-    return debug_bins.odin_campaign
+    """The odin-sim binary (native.run starts `BINARY campaign --run-json ...`)."""
+    return debug_bins.odin_sim
 
 
 def plan_of(binary, tmp_path, text):
     f = tmp_path / "c.toml"
     f.write_text(text)
-    return f, json.loads(subprocess.run([str(binary), str(f), "--plan"], capture_output=True, text=True,
+    return f, json.loads(subprocess.run([str(binary), "campaign", str(f), "--plan"], capture_output=True, text=True,
                                         check=True).stdout)
 
 
 def run_json(binary, lines, *flags, fmu=CONTROLLER):
-    return subprocess.run([str(binary), "--run-json", "--fmu", str(fmu), *flags], input="".join(l + "\n" for l in lines),
+    return subprocess.run([str(binary), "campaign", "--run-json", "--fmu", str(fmu), *flags], input="".join(l + "\n" for l in lines),
                           capture_output=True, text=True, timeout=300)
 
 
@@ -61,7 +62,7 @@ def test_answers_carry_the_local_runners_rows_and_metrics_that_read_back_exactly
     from odin_campaign import native, results
     f, plan = plan_of(binary, tmp_path, SMALL)
     metrics = plan["metrics"]
-    subprocess.run([str(binary), str(f), "--out", str(tmp_path / "local"), "--quiet", "--fmu", str(CONTROLLER)],
+    subprocess.run([str(binary), "campaign", str(f), "--out", str(tmp_path / "local"), "--quiet", "--fmu", str(CONTROLLER)],
                    check=True)
     with open(tmp_path / "local" / "results.csv", newline="") as fh:
         local = {r[0]: r for r in list(csv.reader(fh))[1:]}
@@ -112,7 +113,7 @@ def test_unknown_metric_and_conflicting_flags_are_refused(binary, tmp_path):
     r = run_json(binary, [json.dumps(plan["runs"][0])], "--metrics", "total_input_Ns,fun")
     assert r.returncode == 2 and "--metrics" in r.stderr and "'fun'" in r.stderr, r.stderr
     assert r.stdout == ""
-    r = subprocess.run([str(binary), "--run-json", "--resume"], capture_output=True, text=True, input="")
+    r = subprocess.run([str(binary), "campaign", "--run-json", "--resume"], capture_output=True, text=True, input="")
     assert r.returncode == 2 and "--resume" in r.stderr, r.stderr
 
 
@@ -137,7 +138,7 @@ def test_run_json_dies_with_its_parent(binary, tmp_path):
     answers = tmp_path / "answers.jsonl"
     parent = subprocess.Popen([sys.executable, "-c", (
         "import subprocess, sys, time\n"
-        f"p = subprocess.Popen([{str(binary)!r}, '--run-json', '--fmu', {str(CONTROLLER)!r}],"
+        f"p = subprocess.Popen([{str(binary)!r}, 'campaign', '--run-json', '--fmu', {str(CONTROLLER)!r}],"
         f" stdin=open({str(runs)!r}), stdout=open({str(answers)!r}, 'w'))\n"
         "print(p.pid, flush=True)\n"
         "time.sleep(600)\n")], stdout=subprocess.PIPE, text=True)
@@ -166,7 +167,7 @@ def test_native_engine_fails_only_the_run_a_crashed_process_was_on(binary, tmp_p
     the run it died on is a failed row naming the signal; the runs after it run in a new process."""
     from odin_campaign import native
     _, plan = plan_of(binary, tmp_path, SMALL)
-    fake = tmp_path / "crashing-odin-campaign"
+    fake = tmp_path / "crashing-odin-sim"
     fake.write_text(f"#!/bin/bash\nread -r first\necho \"$first\" | {binary} \"$@\"\nkill -SEGV $$\n")
     fake.chmod(0o755)
     answers = native.run(plan["runs"], plan["metrics"], CONTROLLER, fake)

@@ -34,14 +34,14 @@ PAPER_FILES = ["no_fault_region.csv", "no_fault_conventional.csv", "fault_region
 
 @pytest.fixture(scope="module")
 def bins(debug_bins):
-    return debug_bins.odin_sim, debug_bins.odin_campaign
+    return debug_bins.odin_sim, debug_bins.campaign
 
 
 def env(tmp_path):
     """The environment of a child: its own $TMPDIR (to see what it leaves there), the Python package."""
     tmp = tmp_path / "tmpdir"
     tmp.mkdir(exist_ok=True)
-    return dict(os.environ, TMPDIR=str(tmp), ODIN_CAMPAIGN=str(BIN / "odin-campaign"),
+    return dict(os.environ, TMPDIR=str(tmp), ODIN_SIM=str(BIN / "odin-sim"),
                 PYTHONPATH=os.pathsep.join(filter(None, [str(ROOT / "python"), os.environ.get("PYTHONPATH")])))
 
 
@@ -163,7 +163,7 @@ def rows(path):
 def campaign(bins, tmp_path, text, out, *args, runner="rust", timeout=300):
     f = tmp_path / "c.toml"
     f.write_text(text)
-    cmd = ([str(bins[1]), str(f), "--out", str(out), "--quiet", "--fmu", str(CONTROLLER)] if runner == "rust" else
+    cmd = ([*bins[1], str(f), "--out", str(out), "--quiet", "--fmu", str(CONTROLLER)] if runner == "rust" else
            [sys.executable, "-m", "odin_campaign", str(f), "--out", str(out), "--quiet", "--workers", "1",
             "--controller", str(CONTROLLER), "--plant", str(FMU / "OdinPlant.fmu")])
     return subprocess.run(cmd + list(args), capture_output=True, text=True, cwd=ROOT, env=env(tmp_path), timeout=timeout)
@@ -189,7 +189,7 @@ def mark_failed(results, n=1):
 def test_a_second_campaign_process_on_one_folder_fails_at_once_and_writes_nothing(bins, tmp_path, second):
     out = tmp_path / "out"
     (tmp_path / "c.toml").write_text(LONG)
-    first = subprocess.Popen([str(bins[1]), str(tmp_path / "c.toml"), "--out", str(out), "--threads", "1", "--quiet",
+    first = subprocess.Popen([*bins[1], str(tmp_path / "c.toml"), "--out", str(out), "--threads", "1", "--quiet",
                               "--fmu", str(CONTROLLER)], cwd=ROOT, env=env(tmp_path),
                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
@@ -307,7 +307,7 @@ def test_a_huge_cross_product_is_refused_at_once_with_its_axes(bins, tmp_path, r
     t0 = time.time()
     if runner == "check":
         (tmp_path / "c.toml").write_text(HUGE)
-        r = subprocess.run([str(bins[1]), str(tmp_path / "c.toml"), "--check"], capture_output=True, text=True,
+        r = subprocess.run([*bins[1], str(tmp_path / "c.toml"), "--check"], capture_output=True, text=True,
                            cwd=ROOT, timeout=60)
     else:
         r = campaign(bins, tmp_path, HUGE, out, runner=runner, timeout=60)

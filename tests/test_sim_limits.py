@@ -17,7 +17,7 @@ FMU = ROOT / "target" / "fmu"
 
 @pytest.fixture(scope="module")
 def bins(debug_bins):
-    return debug_bins.odin_sim, debug_bins.odin_campaign
+    return debug_bins.odin_sim, debug_bins.campaign
 
 
 def odin_sim(bins, tmp_path, *args, timeout=60):
@@ -60,7 +60,7 @@ def test_a_plant_that_blows_up_fails_the_odin_sim_run(bins, tmp_path):
 def check(bins, tmp_path, text):
     f = tmp_path / "c.toml"
     f.write_text(text)
-    return subprocess.run([str(bins[1]), str(f), "--check"], capture_output=True, text=True, cwd=ROOT, timeout=60)
+    return subprocess.run([*bins[1], str(f), "--check"], capture_output=True, text=True, cwd=ROOT, timeout=60)
 
 
 @pytest.mark.parametrize("text, where", [
@@ -82,7 +82,7 @@ def test_campaign_files_say_their_run_count(bins, path):
     said = re.search(r"(\d+) runs", header)
     if said is None:
         pytest.skip("no run count in the comments")
-    r = subprocess.run([str(bins[1]), str(path), "--check"], capture_output=True, text=True, cwd=ROOT, timeout=120)
+    r = subprocess.run([*bins[1], str(path), "--check"], capture_output=True, text=True, cwd=ROOT, timeout=120)
     assert r.returncode == 0, r.stderr
     assert f"{said.group(1)} runs" in r.stdout + r.stderr, (said.group(0), r.stdout, r.stderr)
 

@@ -2,10 +2,11 @@
 //! current, κ_r, plant saturation — and is expanded into runs with stable ids ([`plan`]); the
 //! runner ([`runner`]) executes them on all cores and streams one CSV row per run ([`results`]),
 //! each row holding the metrics of [`metrics`] computed from the run's samples, which are then
-//! dropped. The Python Dask runner (`python/odin_campaign`) reads the same plan (`--plan`) and
-//! runs its runs through [`run_json`] (`--run-json`), the same code as the local runner's.
+//! dropped. The Python Dask runner (`python/odin_campaign`) reads the same plan (`odin-sim
+//! campaign FILE --plan`) and runs its runs through [`run_json`] (`odin-sim campaign --run-json`),
+//! the same code as the local runner's. The command line is the `odin-sim` binary's
+//! (`odin-sim/src/campaign.rs`); this library parses no arguments and draws no progress bar.
 
-pub mod cli;
 pub mod file;
 pub mod metrics;
 pub mod plan;

@@ -1,4 +1,4 @@
-//! `odin-campaign --run-json [--fmu CONTROLLER.fmu] [--metrics a,b,...]`: runs the runs given on
+//! `odin-sim campaign --run-json [--fmu CONTROLLER.fmu] [--metrics a,b,...]`: runs the runs given on
 //! stdin natively and prints their results, one JSON line each. It is the engine of the Dask
 //! runner (python/odin_campaign): a task hands a few runs of a plan to one such process, so that
 //! each run goes through [`runner::run_one`], the local runner's code, and its row is the local
@@ -29,7 +29,6 @@ use serde_json::{Map, Value};
 use sim::fmi2::Fmu;
 use std::io::{BufRead, Write};
 use std::path::Path;
-use std::process::ExitCode;
 use std::sync::Arc;
 
 /// A refused input line: which line (1-based), which key, and why.
@@ -152,7 +151,7 @@ fn parse_fields(text: &str) -> Result<Run, (String, String)> {
             return Err((
                 first.to_string(),
                 format!(
-                    "{} is not what the plan gives for this run's parameters ({}){others}: pass the runs of `odin-campaign FILE --plan` unchanged",
+                    "{} is not what the plan gives for this run's parameters ({}){others}: pass the runs of `odin-sim campaign FILE --plan` unchanged",
                     got.get(*first).unwrap_or(&Value::Null),
                     want.get(*first).unwrap_or(&Value::Null)
                 ),
@@ -211,22 +210,25 @@ pub fn read_runs(input: impl BufRead) -> Result<Vec<(usize, Run)>, InputError> {
     Ok(runs)
 }
 
+/// What [`serve`] did with its input.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Served {
+    /// Every run was answered (ok or failed): exit status 0.
+    Answered,
+    /// A bad `--metrics` name or input line: nothing ran. The message says which; exit status 2.
+    Refused(String),
+}
+
 /// The whole mode: checks the flags and every input line, loads the FMU, then runs the runs one
 /// after the other, writing each answer line as it ends.
-pub fn serve(fmu_path: &Path, metrics: &[String], input: impl BufRead, mut out: impl Write) -> Result<ExitCode> {
+pub fn serve(fmu_path: &Path, metrics: &[String], input: impl BufRead, mut out: impl Write) -> Result<Served> {
     let pick = match runner::pick(metrics) {
         Ok(p) => p,
-        Err(e) => {
-            eprintln!("odin-campaign: error: --metrics: {e:#}");
-            return Ok(ExitCode::from(2));
-        }
+        Err(e) => return Ok(Served::Refused(format!("--metrics: {e:#}"))),
     };
     let runs = match read_runs(input) {
         Ok(r) => r,
-        Err(e) => {
-            eprintln!("odin-campaign: error: {e}; nothing was run");
-            return Ok(ExitCode::from(2));
-        }
+        Err(e) => return Ok(Served::Refused(format!("{e}; nothing was run"))),
     };
     if !fmu_path.exists() {
         anyhow::bail!("{} not found: build it with `cargo xtask fmu`", fmu_path.display());
@@ -238,7 +240,7 @@ pub fn serve(fmu_path: &Path, metrics: &[String], input: impl BufRead, mut out: 
         // A closed stdout (the reader died) ends the process at once: nobody reads the rest.
         writeln!(out, "{text}").and_then(|()| out.flush()).context("cannot write to stdout")?;
     }
-    Ok(ExitCode::SUCCESS)
+    Ok(Served::Answered)
 }
 
 /// Makes the kernel kill this process when its parent dies (Linux): a Dask worker killed with
@@ -357,16 +359,16 @@ mod tests {
     }
 
     #[test]
-    fn a_bad_line_runs_nothing_and_exits_2() {
+    fn a_bad_line_runs_nothing_and_is_refused() {
         let p = plan();
         let text = format!("{}\n{}\n", line(&p.runs[0]), "{\"id\": 1}");
         let mut out = Vec::new();
         // The FMU path is never reached: the input is refused first.
-        let code = serve(Path::new("/nonexistent.fmu"), &[METRICS[0].to_string()], text.as_bytes(), &mut out).unwrap();
-        assert_eq!(code, ExitCode::from(2));
+        let served = serve(Path::new("/nonexistent.fmu"), &[METRICS[0].to_string()], text.as_bytes(), &mut out).unwrap();
+        assert!(matches!(&served, Served::Refused(m) if m.starts_with("stdin line 2: key `") && m.ends_with("; nothing was run")), "{served:?}");
         assert!(out.is_empty());
-        let code = serve(Path::new("/nonexistent.fmu"), &["nope".to_string()], "".as_bytes(), &mut out).unwrap();
-        assert_eq!(code, ExitCode::from(2));
+        let served = serve(Path::new("/nonexistent.fmu"), &["nope".to_string()], "".as_bytes(), &mut out).unwrap();
+        assert!(matches!(&served, Served::Refused(m) if m.starts_with("--metrics: unknown metric 'nope'")), "{served:?}");
         assert!(serve(Path::new("/nonexistent.fmu"), &[METRICS[0].to_string()], line(&p.runs[0]).as_bytes(), &mut out).is_err());
         assert!(out.is_empty());
     }

@@ -6,7 +6,6 @@ use crate::metrics::{compute, METRICS};
 use crate::plan::{Plan, Run};
 use crate::results;
 use anyhow::{Context, Result};
-use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use rayon::prelude::*;
 use sim::fmi2::Fmu;
 use std::path::Path;
@@ -20,7 +19,6 @@ pub struct Options<'a> {
     /// With `resume`: run the failed runs of results.csv again (else they are kept as they are).
     pub retry_failed: bool,
     pub threads: Option<usize>,
-    pub progress: bool,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -94,7 +92,12 @@ pub fn run_one(fmu: &Arc<Fmu>, run: &Run, pick: &[usize]) -> Done {
     Done { row, values, wall_s }
 }
 
-pub fn execute(plan: &Plan, o: &Options) -> Result<Outcome> {
+/// Runs `plan` into `o.out` (with `o.resume`, the runs results.csv does not hold yet, and the
+/// failed ones unless `o.retry_failed` is off). `progress(done, total)`
+/// is called once before the first run (done = 0) and after each run ends, in order, with
+/// `total` the runs this call runs; the library draws nothing (`odin-sim campaign` makes a
+/// progress bar of it).
+pub fn execute(plan: &Plan, o: &Options, progress: impl FnMut(usize, usize) + Send) -> Result<Outcome> {
     let started = Instant::now();
     // The folder's lock first: a second process on it fails here and writes nothing.
     let _lock = results::lock(o.out)?;
@@ -105,15 +108,12 @@ pub fn execute(plan: &Plan, o: &Options) -> Result<Outcome> {
     let fmu = Arc::new(Fmu::load(o.fmu).with_context(|| format!("loading {}", o.fmu.display()))?);
     let pick = pick(&plan.metrics)?;
     let writer = Mutex::new(writer);
-    let bar = ProgressBar::new(todo.len() as u64);
-    if !o.progress {
-        bar.set_draw_target(ProgressDrawTarget::hidden());
+    // The count and the callback under one lock: the calls come in order, one at a time.
+    let progress = Mutex::new((0usize, progress));
+    {
+        let (done, report) = &mut *progress.lock().expect("progress lock");
+        report(*done, todo.len());
     }
-    bar.set_style(
-        ProgressStyle::with_template("{elapsed_precise} [{bar:40}] {pos}/{len} runs, {per_sec}, ETA {eta_precise}")
-            .expect("valid template")
-            .progress_chars("=> "),
-    );
     let mut pool = rayon::ThreadPoolBuilder::new();
     if let Some(n) = o.threads {
         pool = pool.num_threads(n);
@@ -124,13 +124,14 @@ pub fn execute(plan: &Plan, o: &Options) -> Result<Outcome> {
             .map(|run| -> Result<bool> {
                 let done = run_one(&fmu, run, &pick);
                 results::append(&mut writer.lock().expect("writer lock"), &done.row)?;
-                bar.inc(1);
+                let (count, report) = &mut *progress.lock().expect("progress lock");
+                *count += 1;
+                report(*count, todo.len());
                 Ok(done.values.is_err())
             })
             .try_fold(|| 0usize, |n, f| f.map(|f| n + f as usize))
             .try_reduce(|| 0, |a, b| Ok(a + b))
     })?;
-    bar.finish_and_clear();
     Ok(Outcome {
         total: plan.runs.len(),
         skipped,

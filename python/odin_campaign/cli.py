@@ -5,11 +5,11 @@ Each task runs a few runs of the plan (native engine) or one (fmpy), keyed by it
 A worker that dies takes its tasks with it; the scheduler reruns them elsewhere (distributed's
 allowed-failures), and results are written once per id, so nothing is lost or counted twice.
 
-Engines: `native` (default) runs a task's runs through `odin-campaign --run-json` (the local
+Engines: `native` (default) runs a task's runs through `odin-sim campaign --run-json` (the local
 runner's code: the same rows, at the local runner's speed); `fmpy` drives OdinPlant.fmu and
 OdinRegionController.fmu from a Python lockstep loop (loop.py), an independent implementation the
 tests compare with the native runner bit for bit. Workers of a remote scheduler must see the FMUs
-and the odin-campaign binary at the same paths (a shared file system). Exit status: 0 every run
+and the odin-sim binary at the same paths (a shared file system). Exit status: 0 every run
 of the plan ok; 2 some run failed, or --resume on a folder without its plan.json; 1 another error
 (a bad file, a missing FMU, a folder another campaign process holds)."""
 import argparse
@@ -121,7 +121,7 @@ def execute(plan, out, client, plant, controller, resume=False, on_row=None, ski
     """Runs the plan's missing runs (and, on resume, its failed ones unless `skip_failed`) on a
     dask client; returns an Outcome (ran, skipped, failed, wall s). `writer`: a Writer already
     open on `out` (closed here), else one is opened. `engine`: "native" (`binary`, default the
-    odin-campaign of `plan.expander()`; `per_task` runs per task, default `guided_chunks`) or
+    odin-sim of `plan.expander()`; `per_task` runs per task, default `guided_chunks`) or
     "fmpy" (one run per task; `plant` is used by it only)."""
     from distributed import as_completed
 
@@ -178,7 +178,7 @@ def main(argv=None):
     ap.add_argument("--plant", type=pathlib.Path, default=ROOT / "target/fmu/OdinPlant.fmu")
     ap.add_argument("--controller", type=pathlib.Path, default=ROOT / "target/fmu/OdinRegionController.fmu")
     ap.add_argument("--engine", choices=ENGINES, default="native",
-                    help="native: each task runs its runs through `odin-campaign --run-json` (the local runner's "
+                    help="native: each task runs its runs through `odin-sim campaign --run-json` (the local runner's "
                          "code); fmpy: the Python lockstep loop through both FMUs (default: native)")
     ap.add_argument("--runs-per-task", type=int, default=None, metavar="N",
                     help="native engine: N runs per task (default: up to about %d simulated steps per task, "

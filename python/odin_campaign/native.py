@@ -1,4 +1,4 @@
-"""The native engine: runs of a plan through `odin-campaign --run-json` (campaign/src/run_json.rs),
+"""The native engine: runs of a plan through `odin-sim campaign --run-json` (campaign/src/run_json.rs),
 the local runner's own code for one run, so that each row is the local runner's row, text for
 text. A call starts one process for a few runs: the process start and the FMU's unpacking are
 paid once per call, not per run.
@@ -21,7 +21,8 @@ def decode(value):
 
 
 def command(binary, controller, metrics):
-    return [str(binary), "--run-json", "--fmu", str(controller), "--metrics", ",".join(metrics)]
+    """`binary` is the odin-sim executable; its `campaign --run-json` mode answers the runs."""
+    return [str(binary), "campaign", "--run-json", "--fmu", str(controller), "--metrics", ",".join(metrics)]
 
 
 class Answer:
@@ -35,7 +36,7 @@ class Answer:
 def _parse(line, run, metrics):
     a = json.loads(line)
     if a.get("id") != run["id"]:
-        raise ValueError(f"odin-campaign --run-json answered {a.get('id')!r} where run {run['id']} was expected")
+        raise ValueError(f"odin-sim campaign --run-json answered {a.get('id')!r} where run {run['id']} was expected")
     values = None if a["metrics"] is None else {m: decode(a["metrics"][m]) for m in metrics}
     return Answer(a["id"], a["row"], bool(a["ok"]), values, a["error"], float(a["wall_time_s"]))
 
@@ -46,7 +47,7 @@ def _failed(run, metrics, message):
 
 
 def task(runs, metrics, controller, binary):
-    """The Dask runner's native task: a few runs in one `odin-campaign --run-json` process;
+    """The Dask runner's native task: a few runs in one `odin-sim campaign --run-json` process;
     returns a list of (id, row, ok), the rows exactly as the local runner writes them."""
     return [(a.id, a.row, a.ok) for a in run(runs, metrics, controller, binary)]
 
@@ -80,7 +81,7 @@ def run(runs, metrics, controller, binary):
             break
         how = (f"ended by signal {-rc}" if rc is not None and rc < 0 else
                "could not be started" if rc is None else f"exited with status {rc}")
-        message = f"odin-campaign --run-json {how} on this run: {' '.join(err.split())[-2000:] or 'no message'}"
+        message = f"odin-sim campaign --run-json {how} on this run: {' '.join(err.split())[-2000:] or 'no message'}"
         if got or (rc is not None and rc < 0):
             answers.append(_failed(todo[0], metrics, message))
             todo = todo[1:]

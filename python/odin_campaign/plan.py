@@ -18,21 +18,22 @@ class PlanError(Exception):
 
 
 def expander():
-    """The odin-campaign binary: $ODIN_CAMPAIGN, else the workspace's debug or release build."""
-    env = os.environ.get("ODIN_CAMPAIGN")
+    """The odin-sim binary (whose `campaign` subcommand expands plans and runs runs): $ODIN_SIM,
+    else the workspace's debug or release build."""
+    env = os.environ.get("ODIN_SIM")
     if env:
         return pathlib.Path(env)
     for profile in ("debug", "release"):
-        p = ROOT / "target" / profile / "odin-campaign"
+        p = ROOT / "target" / profile / "odin-sim"
         if p.is_file():
             return p
-    raise PlanError("odin-campaign not found: build it with `cargo build -p campaign` or set ODIN_CAMPAIGN")
+    raise PlanError("odin-sim not found: build it with `cargo build --release --workspace --bins` or set ODIN_SIM")
 
 
 def load(campaign_file):
-    r = subprocess.run([str(expander()), str(campaign_file), "--plan"], capture_output=True, text=True)
+    r = subprocess.run([str(expander()), "campaign", str(campaign_file), "--plan"], capture_output=True, text=True)
     if r.returncode != 0:
-        raise PlanError(r.stderr.strip() or f"odin-campaign exited with {r.returncode}")
+        raise PlanError(r.stderr.strip() or f"odin-sim campaign exited with {r.returncode}")
     plan = json.loads(r.stdout)
     if len(plan["runs"]) > MAX_RUNS:
         raise PlanError(f"{campaign_file}: {len(plan['runs'])} runs, more than the {MAX_RUNS} a campaign may have")

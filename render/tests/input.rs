@@ -1,8 +1,8 @@
-//! Reading the master's CSV by header name, and the CLI's answer to bad input.
+//! Reading the master's CSV by header name (`odin-sim render`'s answer to bad input is tested in
+//! odin-sim/tests/render_cli.rs).
 
 use render::Trajectory;
 use std::fmt::Write;
-use std::process::Command;
 
 /// A CSV with the master's columns in a shuffled order plus an unknown one.
 fn csv_text(rows: usize) -> String {
@@ -70,35 +70,4 @@ fn missing_column_and_bad_number_are_named() {
     assert!(e.contains("line 3") && e.contains("abc") && e.contains("inside_region"), "{e}");
     let e = Trajectory::from_reader(csv_text(0).as_bytes()).unwrap_err().to_string();
     assert!(e.contains("no samples"), "{e}");
-}
-
-#[test]
-fn cli_rejects_bad_csv_with_exit_2() {
-    let dir = tempfile::tempdir().unwrap();
-    let p = dir.path().join("fault_region.csv");
-    std::fs::write(&p, "t,eta_1\n0,1\n").unwrap();
-    let out = Command::new(env!("CARGO_BIN_EXE_odin-render")).arg(&p).arg("--out").arg(dir.path()).output().unwrap();
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(2), "{stderr}");
-    assert!(stderr.contains("missing column") && !stderr.contains("panicked"), "{stderr}");
-    let out = Command::new(env!("CARGO_BIN_EXE_odin-render")).arg(dir.path().join("absent.csv")).output().unwrap();
-    assert_eq!(out.status.code(), Some(2));
-}
-
-#[test]
-fn cli_reads_a_csv_and_kappa_from_summary() {
-    let dir = tempfile::tempdir().unwrap();
-    let p = dir.path().join("fault_region.csv");
-    std::fs::write(&p, csv_text(50)).unwrap();
-    std::fs::write(
-        dir.path().join("summary.json"),
-        r#"{"runs": [{"case": "fault", "controller": "conventional", "kappa_r": 0.001},
-                     {"case": "fault", "controller": "region", "kappa_r": 0.375}]}"#,
-    )
-    .unwrap();
-    let out = Command::new(env!("CARGO_BIN_EXE_odin-render")).arg(&p).args(["--size", "160x90", "--out"]).arg(dir.path()).output().unwrap();
-    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
-    let svg = std::fs::read_to_string(dir.path().join("fault_region_error.svg")).unwrap();
-    assert!(svg.contains("0.375"), "κ_r from summary.json not used");
-    assert!(image::open(dir.path().join("fault_region_scene.png")).unwrap().width() == 160);
 }

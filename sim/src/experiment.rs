@@ -6,7 +6,6 @@ use crate::master::{run, Coupling, ReferenceMode, RunResult, RunSpec};
 use crate::metrics::{total_input, tracking, TotalInput, Tracking};
 use crate::record::write_csv;
 use anyhow::{bail, Context, Result};
-use indicatif::{MultiProgress, ProgressBar, ProgressStyle};
 use plant_rapier::PlantConfig;
 use rayon::prelude::*;
 use scenario::cases::{self, Case, ControllerKind, Fault};
@@ -184,31 +183,24 @@ fn summarize(r: &RunResult, csv: &str) -> RunSummary {
     }
 }
 
-/// Runs the specs in parallel (one FMU instance each, sharing the loaded library), with a
-/// progress bar per run when `progress` is set.
-pub fn run_all(fmu_path: &Path, specs: &[RunSpec], progress: bool) -> Result<Vec<RunResult>> {
+/// Runs the specs in parallel (one FMU instance each, sharing the loaded library). When a run
+/// starts, `progress(spec)` gives the callback its steps report to, `(done, total)` as
+/// [`crate::master::run`] calls it; the callback is dropped when the run ends. The library draws
+/// nothing: `odin-sim` makes a progress bar of each; [`quiet`] reports nowhere.
+pub fn run_all<P: FnMut(usize, usize)>(fmu_path: &Path, specs: &[RunSpec], progress: impl Fn(&RunSpec) -> P + Sync) -> Result<Vec<RunResult>> {
     let fmu = Arc::new(Fmu::load(fmu_path)?);
-    let bars = MultiProgress::new();
-    if !progress {
-        bars.set_draw_target(indicatif::ProgressDrawTarget::hidden());
-    }
-    let style = ProgressStyle::with_template("{prefix:>22} [{bar:40}] {pos:>6}/{len} steps {elapsed_precise}")
-        .expect("valid template")
-        .progress_chars("=> ");
     specs
         .par_iter()
         .map(|spec| {
-            let bar = bars.add(ProgressBar::new(0));
-            bar.set_style(style.clone());
-            bar.set_prefix(format!("{}_{}", spec.case, spec.controller));
-            let result = run(fmu.clone(), spec, |k, n| {
-                bar.set_length(n as u64);
-                bar.set_position(k as u64);
-            });
-            bar.finish();
+            let result = run(fmu.clone(), spec, progress(spec));
             result.with_context(|| format!("run {}_{}", spec.case, spec.controller))
         })
         .collect()
+}
+
+/// The `progress` of [`run_all`] that reports nowhere.
+pub fn quiet(_: &RunSpec) -> impl FnMut(usize, usize) {
+    |_, _| {}
 }
 
 /// Writes `<case>_<controller>.csv` and summary.json; returns the summaries. The folder is marked

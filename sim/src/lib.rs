@@ -1,7 +1,8 @@
 //! The co-simulation of the paper's experiment: a small FMI 2.0 importer ([`fmi2`]), the
 //! master coupling the controller FMU to the rapier plant ([`master`]), the recorder
-//! ([`record`]), Table 1 ([`metrics`]), the experiment as the CLI runs it ([`experiment`]), and
-//! outputs written atomically under a manifest ([`atomic`]).
+//! ([`record`]), Table 1 ([`metrics`]), the experiment as `odin-sim run` runs it ([`experiment`]),
+//! and outputs written atomically under a manifest ([`atomic`]). A library: the command line and
+//! the progress bars are the `odin-sim` binary's (progress comes out through callbacks).
 
 pub mod atomic;
 pub mod experiment;

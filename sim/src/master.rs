@@ -11,7 +11,7 @@ use std::time::Instant;
 use vehicle::Thrust;
 
 /// Order of the calls in one communication step.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, clap::ValueEnum)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum Coupling {
     /// Plant state at t → controller inputs → controller outputs at t (direct feedthrough) →
     /// plant and controller step. No delay: what a feedthrough-aware master does.
@@ -24,7 +24,7 @@ pub enum Coupling {
 }
 
 /// Where the controller takes η_d from.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, clap::ValueEnum)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum ReferenceMode {
     /// The master evaluates the path and sets the `eta_d*` inputs each step (held over the step).
     #[default]
@@ -214,7 +214,8 @@ pub fn check_fault_times(faults: &[Fault], duration: f64) -> std::result::Result
     }
 }
 
-/// Runs one case; `progress(k, n)` is called every few hundred steps.
+/// Runs one case; `progress(k, n)` is called every few hundred steps (k of n steps done) and once
+/// at the end with k = n. The library draws nothing: `odin-sim` turns the calls into progress bars.
 pub fn run(fmu: Arc<Fmu>, spec: &RunSpec, mut progress: impl FnMut(usize, usize)) -> Result<RunResult> {
     let started = Instant::now();
     let ports = Ports::new(&fmu)?;

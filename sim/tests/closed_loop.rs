@@ -2,7 +2,7 @@
 //! rapier plant: the properties the paper claims for its two cases.
 
 use scenario::cases::health_at;
-use sim::experiment::{run_all, ScenarioFile};
+use sim::experiment::{quiet, run_all, ScenarioFile};
 use sim::master::RunResult;
 use std::path::PathBuf;
 
@@ -16,7 +16,7 @@ fn fmu() -> PathBuf {
 
 fn runs() -> Vec<RunResult> {
     let specs = ScenarioFile::default().runs().unwrap();
-    run_all(&fmu(), &specs, false).unwrap()
+    run_all(&fmu(), &specs, quiet).unwrap()
 }
 
 #[test]

@@ -1,13 +1,13 @@
-//! Without a usable adapter the CLI prints one line naming the driver package, writes the
-//! figures anyway, exits with 3 and does not panic. With one, a headless start (no
+//! Without a usable adapter `odin-sim render` prints one line naming the driver package, writes
+//! the figures anyway, exits with 3 and does not panic. With one, a headless start (no
 //! `XDG_RUNTIME_DIR`, no display) prints no line starting with "error:".
 
 use std::process::Command;
 
 fn run_without_adapter(var: &str, value: &str) {
     let out = tempfile::tempdir().unwrap();
-    let res = Command::new(env!("CARGO_BIN_EXE_odin-render"))
-        .args(["--synthetic", "--size", "64x48", "--out"])
+    let res = Command::new(env!("CARGO_BIN_EXE_odin-sim"))
+        .args(["render", "--synthetic", "--size", "64x48", "--out"])
         .arg(out.path())
         .env(var, value)
         .output()
@@ -39,10 +39,10 @@ fn forced_no_adapter_gives_exit_3_and_still_writes_plots() {
 }
 
 #[test]
-fn render_scene_returns_no_adapter_error() {
-    // In-process: the library reports the error as a value.
-    let out = Command::new(env!("CARGO_BIN_EXE_odin-render"))
-        .args(["--synthetic", "--no-plots", "--out", "/nonexistent-dir-odin"])
+fn no_adapter_without_plots_is_still_exit_3() {
+    // No figures asked for and no scene possible (nor an output folder that could be made).
+    let out = Command::new(env!("CARGO_BIN_EXE_odin-sim"))
+        .args(["render", "--synthetic", "--no-plots", "--out", "/nonexistent-dir-odin"])
         .env("WGPU_BACKEND", "metal")
         .output()
         .unwrap();
@@ -56,8 +56,8 @@ fn headless_start_without_xdg_runtime_dir_prints_no_error_line() {
     // renderer gives itself a private one first. The scene must really be drawn (exit 0), so
     // the Vulkan start-up ran.
     let out = tempfile::tempdir().unwrap();
-    let res = Command::new(env!("CARGO_BIN_EXE_odin-render"))
-        .args(["--synthetic", "--no-plots", "--size", "64x48", "--out"])
+    let res = Command::new(env!("CARGO_BIN_EXE_odin-sim"))
+        .args(["render", "--synthetic", "--no-plots", "--size", "64x48", "--out"])
         .arg(out.path())
         .env_remove("XDG_RUNTIME_DIR")
         .env_remove("WAYLAND_DISPLAY")

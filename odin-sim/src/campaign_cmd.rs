@@ -1,9 +1,11 @@
 //! `odin-sim campaign FILE --out DIR [--resume [--skip-failed]] [--threads N]` (and `--plan` and
 //! `--run-json` for the Dask runner). Exit status: 0 every run of the plan ok, 2 some run failed,
-//! 1 an error; with `--run-json` (run_json.rs): 0 every run answered, 2 bad input, 1 an error.
+//! 1 an error; with `--run-json` (campaign/src/run_json.rs): 0 every run answered, 2 bad input,
+//! 1 an error.
 
-use crate::{file, plan, run_json, runner};
 use anyhow::Result;
+use campaign::run_json::Served;
+use campaign::{file, plan, run_json, runner};
 use clap::Args;
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -51,9 +53,15 @@ pub struct CampaignArgs {
 pub fn run(a: &CampaignArgs) -> Result<ExitCode> {
     if a.run_json {
         run_json::die_with_parent();
-        let all: Vec<String> = crate::metrics::METRICS.iter().map(|m| m.to_string()).collect();
+        let all: Vec<String> = campaign::metrics::METRICS.iter().map(|m| m.to_string()).collect();
         let metrics = a.metrics.as_ref().unwrap_or(&all);
-        return run_json::serve(&a.fmu, metrics, std::io::stdin().lock(), std::io::stdout().lock());
+        return Ok(match run_json::serve(&a.fmu, metrics, std::io::stdin().lock(), std::io::stdout().lock())? {
+            Served::Answered => ExitCode::SUCCESS,
+            Served::Refused(why) => {
+                eprintln!("odin-sim campaign: error: {why}");
+                ExitCode::from(2)
+            }
+        });
     }
     let Some(path) = &a.file else {
         anyhow::bail!("a campaign FILE is needed (or --run-json)");
@@ -74,8 +82,14 @@ pub fn run(a: &CampaignArgs) -> Result<ExitCode> {
     if !a.fmu.exists() {
         anyhow::bail!("{} not found: build it with `cargo xtask fmu`", a.fmu.display());
     }
-    let o = runner::Options { fmu: &a.fmu, out: &a.out, resume: a.resume, retry_failed: !a.skip_failed, threads: a.threads, progress: !a.quiet };
-    let r = runner::execute(&plan, &o)?;
+    let o = runner::Options { fmu: &a.fmu, out: &a.out, resume: a.resume, retry_failed: !a.skip_failed, threads: a.threads };
+    let bar = crate::progress::campaign_bar(!a.quiet);
+    let r = runner::execute(&plan, &o, |done, total| {
+        bar.set_length(total as u64);
+        bar.set_position(done as u64);
+    });
+    bar.finish_and_clear();
+    let r = r?;
     let rate = r.ran as f64 / r.wall_s;
     let retried = if r.retried > 0 { format!(", {} of them failed before", r.retried) } else { String::new() };
     let kept = if r.kept_failed > 0 { format!(" ({} failed, kept by --skip-failed)", r.kept_failed) } else { String::new() };
@@ -90,7 +104,7 @@ pub fn run(a: &CampaignArgs) -> Result<ExitCode> {
         r.failed,
         r.skipped,
         r.wall_s,
-        a.out.join(crate::results::RESULTS).display()
+        a.out.join(campaign::results::RESULTS).display()
     );
     Ok(if r.failed_total() > 0 { ExitCode::from(2) } else { ExitCode::SUCCESS })
 }

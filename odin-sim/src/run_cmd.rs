@@ -1,0 +1,236 @@
+//! `odin-sim [run]`: the paper's experiment end to end, both cases x region and conventional
+//! control, through the controller FMU; the CSVs, summary.json and Table 1, then the images of
+//! the runs, drawn from the master's results in memory.
+
+use crate::progress::RunBars;
+use anyhow::Result;
+use clap::{Args, ValueEnum};
+use render::draw::{Options, Run};
+use render::{RenderError, Trajectory};
+use scenario::Fault;
+use sim::experiment::{run_all, table1, write_outputs, ScenarioFile};
+use sim::master::{Coupling, ReferenceMode, RunResult};
+use sim::record::Sample;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+#[derive(Args, Clone)]
+pub struct RunArgs {
+    /// Scenario file (TOML; keys: duration, step, kappa_region, kappa_conventional, faults, eta0, f_max, thruster_time_constant, current, l_d_scale, allocator, controller_f_max, law).
+    #[arg(long)]
+    scenario: Option<PathBuf>,
+    /// Duration of each run (s).
+    #[arg(long)]
+    duration: Option<f64>,
+    /// Communication step (s).
+    #[arg(long)]
+    step: Option<f64>,
+    /// Fault of case 2 as THRUSTER@TIME; repeat for several (default: 1@120 and 5@120).
+    #[arg(long = "fault", value_parser = parse_fault)]
+    faults: Vec<Fault>,
+    /// kappa_r of region control.
+    #[arg(long)]
+    kappa_r: Option<f64>,
+    /// Multiply the controller's default adaptation gain L_d = diag(θ̂(0))².
+    #[arg(long)]
+    l_d_scale: Option<f64>,
+    /// Thrust allocator of the controller: 0 pseudoinverse (paper), 1 saturation-weighted, 2 l-infinity, 3 box-constrained.
+    #[arg(long)]
+    allocator: Option<i32>,
+    /// The controller's thruster limit F_max (N) used by allocators 1-3 (the plant's is the scenario's f_max).
+    #[arg(long)]
+    controller_f_max: Option<f64>,
+    /// Control law of every run: 0 the paper's (21)-(22), 1 the robust region law (docs/controller.md).
+    #[arg(long)]
+    law: Option<i32>,
+    /// Output folder.
+    #[arg(long, default_value = "out")]
+    out: PathBuf,
+    /// The controller FMU.
+    #[arg(long, default_value = "target/fmu/OdinRegionController.fmu", env = "ODIN_CONTROLLER_FMU")]
+    fmu: PathBuf,
+    /// Skip the images (plots and 3D scenes).
+    #[arg(long)]
+    no_images: bool,
+    /// No progress bars.
+    #[arg(long)]
+    quiet: bool,
+    /// Order of calls per step: sequential (feedthrough-aware, the default) or jacobi (libcosim's).
+    #[arg(long, value_enum, default_value_t = CouplingArg::Sequential)]
+    coupling: CouplingArg,
+    /// Reference: the master sets the eta_d inputs (inputs), or the FMU's built-in path (built-in).
+    #[arg(long, value_enum, default_value_t = ReferenceArg::Inputs)]
+    reference: ReferenceArg,
+}
+
+/// `sim::master::Coupling` on the command line (the help shows these lines).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+enum CouplingArg {
+    /// Plant state at t → controller inputs → controller outputs at t (direct feedthrough) →
+    /// plant and controller step. No delay: what a feedthrough-aware master does.
+    Sequential,
+    /// Every FMU steps on the values exchanged after the previous step, as libcosim's fixed-step
+    /// algorithm does: the thrust applied over [t, t+h] is the controller's output after its
+    /// previous step. Used to compare with system-level engines call for call.
+    Jacobi,
+}
+
+impl From<CouplingArg> for Coupling {
+    fn from(c: CouplingArg) -> Self {
+        match c {
+            CouplingArg::Sequential => Coupling::Sequential,
+            CouplingArg::Jacobi => Coupling::Jacobi,
+        }
+    }
+}
+
+/// `sim::master::ReferenceMode` on the command line (the help shows these lines).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+enum ReferenceArg {
+    /// The master evaluates the path and sets the `eta_d*` inputs each step (held over the step).
+    Inputs,
+    /// The controller's built-in scenario path (`reference = 1`), as a system structure file uses it.
+    BuiltIn,
+}
+
+impl From<ReferenceArg> for ReferenceMode {
+    fn from(r: ReferenceArg) -> Self {
+        match r {
+            ReferenceArg::Inputs => ReferenceMode::Inputs,
+            ReferenceArg::BuiltIn => ReferenceMode::BuiltIn,
+        }
+    }
+}
+
+fn parse_fault(s: &str) -> Result<Fault, String> {
+    s.parse()
+}
+
+pub fn run(args: &RunArgs) -> Result<ExitCode> {
+    let mut scenario = match &args.scenario {
+        Some(p) => ScenarioFile::load(p)?,
+        None => ScenarioFile::default(),
+    };
+    if let Some(d) = args.duration {
+        scenario.duration = d;
+    }
+    if let Some(s) = args.step {
+        scenario.step = s;
+    }
+    if let Some(l) = args.l_d_scale {
+        scenario.l_d_scale = l;
+    }
+    if let Some(a) = args.allocator {
+        scenario.allocator = a;
+    }
+    if let Some(f) = args.controller_f_max {
+        scenario.controller_f_max = Some(f);
+    }
+    if let Some(l) = args.law {
+        scenario.law = l;
+    }
+    if let Some(k) = args.kappa_r {
+        scenario.kappa_region = k;
+    }
+    if !args.faults.is_empty() {
+        scenario.faults = args.faults.iter().map(|f| f.to_string()).collect();
+    }
+    if !args.fmu.exists() {
+        anyhow::bail!("{} not found: build it with `cargo xtask fmu` (or run the main job, `scripts/paper.sh`)", args.fmu.display());
+    }
+    let specs = scenario.runs_with(args.coupling.into(), args.reference.into())?;
+    let bars = RunBars::new(!args.quiet);
+    let results = run_all(&args.fmu, &specs, |spec| bars.start(spec))?;
+    let summaries = write_outputs(&args.out, &results)?;
+    for r in &results {
+        for m in r.log.iter().filter(|m| m.status >= 1) {
+            eprintln!("{}_{}: FMU {}: {}", r.spec.case, r.spec.controller, m.category, m.message);
+        }
+    }
+    println!("{}", table1(&summaries));
+    println!("wrote {} (CSV per run, summary.json)", args.out.display());
+    if args.no_images {
+        return Ok(ExitCode::SUCCESS);
+    }
+    // The images of the runs just made, from the results in memory (each run's samples are
+    // dropped once it is drawn), into the output folder, with the render defaults.
+    Ok(crate::render_cmd::draw(results.into_iter().map(drawable), &Options::new(&args.out)))
+}
+
+/// A run of the master as the renderer draws it: named as its CSV (`<case>_<controller>`), with
+/// its own κ_r.
+fn drawable(r: RunResult) -> Result<Run, RenderError> {
+    Ok(Run { stem: format!("{}_{}", r.spec.case, r.spec.controller), trajectory: trajectory(&r.samples)?, kappa_r: r.spec.kappa_r })
+}
+
+/// The columns of the samples the renderer draws, as `Trajectory::from_csv` reads them from the
+/// run's CSV (whose numbers read back to the same doubles): inside_region and health as
+/// `> 0.5`, checked the same way.
+pub fn trajectory(samples: &[Sample]) -> Result<Trajectory, RenderError> {
+    let t = Trajectory {
+        t: samples.iter().map(|s| s.t).collect(),
+        eta: samples.iter().map(|s| s.eta).collect(),
+        eta_d: samples.iter().map(|s| s.eta_d).collect(),
+        thrust: samples.iter().map(|s| s.f_th).collect(),
+        inside_region: samples.iter().map(|s| s.inside).collect(),
+        theta_hat: samples.iter().map(|s| s.theta_hat).collect(),
+        healthy: samples.iter().map(|s| s.health.map(|h| h > 0.5)).collect(),
+    };
+    t.validate()?;
+    Ok(t)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every variant of the library's enums has its command-line value, and the defaults agree.
+    #[test]
+    fn the_enums_mirror_the_librarys() {
+        for c in CouplingArg::value_variants() {
+            let back = match Coupling::from(*c) {
+                Coupling::Sequential => CouplingArg::Sequential,
+                Coupling::Jacobi => CouplingArg::Jacobi,
+            };
+            assert_eq!(back, *c);
+        }
+        for r in ReferenceArg::value_variants() {
+            let back = match ReferenceMode::from(*r) {
+                ReferenceMode::Inputs => ReferenceArg::Inputs,
+                ReferenceMode::BuiltIn => ReferenceArg::BuiltIn,
+            };
+            assert_eq!(back, *r);
+        }
+        assert_eq!(Coupling::from(CouplingArg::Sequential), Coupling::default());
+        assert_eq!(ReferenceMode::from(ReferenceArg::Inputs), ReferenceMode::default());
+    }
+
+    /// The samples in memory give the trajectory their CSV gives.
+    #[test]
+    fn a_run_in_memory_is_the_run_its_csv_holds() {
+        let samples: Vec<Sample> = (0..50)
+            .map(|k| {
+                let x = k as f64 * 0.1 + 1.0 / 3.0;
+                Sample {
+                    t: k as f64 * 0.01,
+                    eta: [x, -x, 0.1 * x, 1e-3, -2e-3, 0.7],
+                    nu: [0.0; 6],
+                    eta_d: [x + 0.05, -x, 0.1 * x, 0.0, 0.0, 0.7],
+                    f_th: std::array::from_fn(|i| i as f64 * x - 3.0),
+                    tau: [0.0; 6],
+                    region_f: -0.1,
+                    inside: k % 3 == 0,
+                    theta_hat: std::array::from_fn(|i| 0.85 * (i + 1) as f64 + x * 1e-7),
+                    health: std::array::from_fn(|i| if i == 4 && k > 20 { 0.0 } else { 1.0 }),
+                    disturbance_hat: [0.0; 3],
+                }
+            })
+            .collect();
+        let mut csv = Vec::new();
+        sim::record::write_samples(&mut csv, &samples).unwrap();
+        let read = Trajectory::from_reader(csv.as_slice()).unwrap();
+        let mem = trajectory(&samples).unwrap();
+        assert_eq!((&mem.t, &mem.eta, &mem.eta_d, &mem.thrust), (&read.t, &read.eta, &read.eta_d, &read.thrust));
+        assert_eq!((&mem.inside_region, &mem.theta_hat, &mem.healthy), (&read.inside_region, &read.theta_hat, &read.healthy));
+    }
+}

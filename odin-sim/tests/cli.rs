@@ -1,0 +1,102 @@
+//! The one binary's command line: every subcommand answers `--help`, and `odin-sim campaign`
+//! writes the results.csv the campaign library's runner writes for the same plan.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn odin_sim() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_odin-sim"))
+}
+
+fn root() -> PathBuf {
+    PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/.."))
+}
+
+fn help(args: &[&str]) -> String {
+    let out = odin_sim().args(args).output().unwrap();
+    assert_eq!(out.status.code(), Some(0), "odin-sim {args:?}: {}", String::from_utf8_lossy(&out.stderr));
+    String::from_utf8(out.stdout).unwrap()
+}
+
+#[test]
+fn every_subcommand_answers_help() {
+    let top = help(&["--help"]);
+    for sub in ["run", "render", "campaign"] {
+        assert!(top.contains(&format!("  {sub} ")), "{top}");
+    }
+    assert!(top.contains("--kappa-r") && top.contains("--no-images"), "{top}");
+    let run = help(&["run", "--help"]);
+    assert!(run.contains("Usage: odin-sim run [OPTIONS]") && run.contains("--coupling <COUPLING>"), "{run}");
+    let render = help(&["render", "--help"]);
+    assert!(render.contains("Usage: odin-sim render [OPTIONS] [INPUTS]...") && render.contains("--frames <FRAMES>") && render.contains("[default: 1920x1080]"), "{render}");
+    let campaign = help(&["campaign", "--help"]);
+    for flag in ["--out <OUT>", "--resume", "--skip-failed", "--threads <THREADS>", "--plan", "--check", "--quiet", "--run-json", "--metrics <METRICS>", "--fmu <FMU>"] {
+        assert!(campaign.contains(flag), "{flag} missing:\n{campaign}");
+    }
+    assert!(campaign.contains("Usage: odin-sim campaign [OPTIONS] [FILE]") && campaign.contains("[default: out/campaign]"), "{campaign}");
+    assert!(help(&["campaign", "--version"]).contains(env!("CARGO_PKG_VERSION")));
+}
+
+#[test]
+fn bad_arguments_are_exit_2() {
+    for args in [
+        &["campaign"][..],
+        &["campaign", "x.toml", "--run-json"],
+        &["campaign", "--skip-failed", "x.toml"],
+        &["render"],
+        &["render", "x.csv", "--size", "0x1"],
+        &["--coupling", "gauss-seidel"],
+    ] {
+        let out = odin_sim().args(args).output().unwrap();
+        assert_eq!(out.status.code(), Some(2), "odin-sim {args:?}: {}", String::from_utf8_lossy(&out.stderr));
+    }
+}
+
+fn controller_fmu() -> PathBuf {
+    let p = std::env::var_os("ODIN_CONTROLLER_FMU").map(PathBuf::from).unwrap_or_else(|| root().join("target/fmu/OdinRegionController.fmu"));
+    assert!(p.exists(), "{} is missing: run `cargo xtask fmu` first", p.display());
+    p
+}
+
+/// results.csv's rows by id, without the wall time (the last column).
+fn rows(dir: &Path) -> (String, Vec<String>) {
+    let text = std::fs::read_to_string(dir.join(campaign::results::RESULTS)).unwrap();
+    let mut lines = text.lines();
+    let header = lines.next().unwrap().to_string();
+    assert!(header.ends_with(",wall_time_s"), "{header}");
+    let mut rows: Vec<String> = lines.map(|l| l.rsplit_once(',').unwrap().0.to_string()).collect();
+    rows.sort();
+    (header, rows)
+}
+
+#[test]
+fn odin_sim_campaign_writes_the_library_runners_results() {
+    let fmu = controller_fmu();
+    let file = root().join("campaigns/smoke.toml");
+    let dir = tempfile::tempdir().unwrap();
+    let (cli_out, lib_out) = (dir.path().join("cli"), dir.path().join("lib"));
+
+    let out = odin_sim().arg("campaign").arg(&file).arg("--out").arg(&cli_out).arg("--fmu").arg(&fmu).arg("--quiet").output().unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(out.status.code(), Some(0), "{stdout}\n{}", String::from_utf8_lossy(&out.stderr));
+    assert!(stdout.starts_with("8 runs: 8 ran (0 failed), 0 already done; ") && stdout.trim_end().ends_with("every run ok"), "{stdout}");
+
+    let plan = campaign::plan::expand(&campaign::file::load(&file).unwrap());
+    let options = campaign::runner::Options { fmu: &fmu, out: &lib_out, resume: false, retry_failed: true, threads: None };
+    let mut calls = Vec::new();
+    let outcome = campaign::runner::execute(&plan, &options, |done, total| calls.push((done, total))).unwrap();
+    assert_eq!((outcome.total, outcome.ran, outcome.failed), (8, 8, 0));
+    assert_eq!(calls, (0..=8).map(|k| (k, 8)).collect::<Vec<_>>(), "progress: once before the first run, then after each");
+
+    let (cli, lib) = (rows(&cli_out), rows(&lib_out));
+    assert_eq!(cli.1.len(), 8);
+    assert_eq!(cli, lib, "results.csv of odin-sim campaign and of the library runner differ");
+    assert_eq!(std::fs::read(cli_out.join("plan.json")).unwrap(), std::fs::read(lib_out.join("plan.json")).unwrap());
+
+    // --plan and --check print the plan and the count, as the Dask runner reads them.
+    let out = odin_sim().arg("campaign").arg(&file).arg("--plan").output().unwrap();
+    let printed: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(printed, serde_json::to_value(&plan).unwrap());
+    let out = odin_sim().arg("campaign").arg(&file).arg("--check").output().unwrap();
+    assert!(String::from_utf8_lossy(&out.stdout).trim_end().ends_with(": 8 runs"));
+}
