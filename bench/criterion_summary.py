@@ -3,7 +3,7 @@ its ratio to the 6x6 matrix-vector baseline measured in the same `control_update
 FMI overhead ratio of `fmu_do_step`. Reads target/criterion/*/*/new/{benchmark,estimates}.json, so
 run the benches first:
 
-    cargo bench -p controller-fmu --bench control_update -- --warm-up-time 1 --measurement-time 3
+    cargo bench -p region-control --bench control_update -- --warm-up-time 1 --measurement-time 3
     cargo bench -p sim --bench fmu_do_step -- --warm-up-time 1 --measurement-time 3
 
 Usage: python bench/criterion_summary.py [--json OUT.json]

@@ -7,7 +7,7 @@
 3. the same with fmi2DoStep(0.01 s) added, i.e. one full master step from Python.
 
 Before timing it checks that the FMU's F_th equals numpy's forces on this state, so both time the
-same computation. If the Rust criterion benchmark has run (cargo bench -p controller-fmu --bench
+same computation. If the Rust criterion benchmark has run (cargo bench -p region-control --bench
 control_update), its estimate of `Controller::outputs` is read from target/criterion and the ratios
 against it are printed.
 
@@ -33,7 +33,7 @@ H = 0.01
 
 
 def bench_state():
-    """The state of controller-fmu/benches/control_update.rs: off the path, moving, f > 0."""
+    """The state of region-control/benches/control_update.rs: off the path, moving, f > 0."""
     pos, vel, acc = ref.scenario_path(T)
     eta = pos + np.array([0.3, -0.2, 0.1, 0.02, -0.03, 0.05])
     nu = np.array([0.2, -0.1, 0.05, 0.01, 0.02, -0.01])
@@ -145,7 +145,7 @@ def main():
     print(f"numpy / fmpy-through-FMU: {numpy_s / fmpy_s:.1f}x")
     ratios = {"numpy_over_fmpy": numpy_s / fmpy_s}
     if rust is None:
-        print("no criterion estimate for control_update/outputs: run `cargo bench -p controller-fmu --bench control_update` for the Rust ratio")
+        print("no criterion estimate for control_update/outputs: run `cargo bench -p region-control --bench control_update` for the Rust ratio")
     else:
         ratios |= {"numpy_over_rust": numpy_s / rust, "fmpy_over_rust": fmpy_s / rust}
         print(f"Rust Controller::outputs (criterion estimate): {rust * 1e9:.0f} ns")

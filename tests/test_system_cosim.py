@@ -174,7 +174,7 @@ def test_libcosim_matches_rust_master(run, lc_runs, rust_jacobi, fmpy_jacobi, co
     calls agree on eta within 1e-6 over the whole 300 s.
 
     Both FMUs cut a step into ceil(h / max_substep) sub-steps (plant-rapier/src/plant.rs,
-    controller-fmu/src/controller.rs), so libcosim's h = 0.01 + ~1 ulp takes 5 rapier sub-steps
+    region-control/src/controller.rs), so libcosim's h = 0.01 + ~1 ulp takes 5 rapier sub-steps
     instead of 4 and 2 theta_hat sub-steps instead of 1 on about a third of the steps. With both
     ceil()s made tolerant to rounding (tried on a copy: docs/cosim.md) the gap is 4.8e-13 m. Until
     then this xfails, but only when the gap is shown to come from h alone: libcosim is fmpy with

@@ -1,16 +1,16 @@
 //! What a co-simulation master pays per 0.01 s step for the controller, through the C ABI of the
 //! real `OdinRegionController.fmu` (`sim::fmi2`: unzip, dlopen, fmi2* calls): set the inputs the
 //! master sets (η, ν, health, η_d and two derivatives), get F_th, fmi2DoStep, in the master's
-//! order. The baseline is the same work called in process on `controller_fmu::Controller`
+//! order. The baseline is the same work called in process on `region_control::Controller`
 //! (outputs at t, then θ̂ advanced over the step), so docs/performance.md gives the FMI overhead
 //! as a ratio.
 //!
 //! The FMU is the release build of `cargo xtask fmu`; this bench does not build it.
 
-use controller_fmu::controller::{Inputs, ReferenceSource};
-use controller_fmu::law::{default_theta_hat_start, Gains};
-use controller_fmu::{Controller, Reference};
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
+use region_control::controller::{Inputs, ReferenceSource};
+use region_control::law::{default_theta_hat_start, Gains};
+use region_control::{Controller, Reference};
 use scenario::ScenarioPath;
 use sim::fmi2::{Fmu, Slave, VariableType};
 use std::path::PathBuf;

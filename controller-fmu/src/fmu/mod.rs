@@ -1,4 +1,4 @@
-//! The FMI face of the controller: the variable table and the `Model` over [`crate::Controller`].
+//! The FMI face of the controller: the variable table and the `Model` over [`region_control::Controller`].
 //! The C ABI itself is `fmi-shell`'s, emitted in `crate::fmi2_exports`.
 
 pub mod model;

@@ -3,12 +3,12 @@
 //! sees the new inputs) and integrates θ̂ over each communication step.
 
 use super::variables::{vr, INFO, VARIABLES};
-use crate::allocation::{validate_f_max, AllocationStatus, Allocator, AllocatorKind};
-use crate::controller::{Controller, Inputs, ReferenceSource};
-use crate::law::{Gains, LawKind, RobustGains};
-use crate::reference::{Reference, ScenarioPath};
-use crate::robust;
 use fmi_shell::{Message, Model, ModelError, ModelInfo, ModelResult, Start, Status, Variable};
+use region_control::allocation::{validate_f_max, AllocationStatus, Allocator, AllocatorKind};
+use region_control::controller::{Controller, Inputs, ReferenceSource};
+use region_control::law::{Gains, LawKind, RobustGains};
+use region_control::reference::{Reference, ScenarioPath};
+use region_control::robust;
 mod checks;
 
 use vehicle::{Odin, Theta, Thrust, Vec3, Vec6, N_THETA, N_THRUSTERS};
@@ -136,7 +136,7 @@ impl ControllerModel {
 
     fn report_allocation(&mut self, status: AllocationStatus, health: &Thrust) {
         let rank = self.controller.as_ref().map_or(0, |c| c.allocator().rank());
-        let failed: Vec<String> = health.iter().enumerate().filter(|(_, h)| **h < crate::allocation::HEALTH_FAILED_BELOW).map(|(i, _)| (i + 1).to_string()).collect();
+        let failed: Vec<String> = health.iter().enumerate().filter(|(_, h)| **h < region_control::allocation::HEALTH_FAILED_BELOW).map(|(i, _)| (i + 1).to_string()).collect();
         let (msg_status, category, text) = match status {
             AllocationStatus::Ok => (Status::Ok, "logEvents", format!("allocation: healthy thrusters span 6 DOF again (failed: [{}])", failed.join(", "))),
             AllocationStatus::RankDeficient => (
@@ -166,7 +166,7 @@ impl ControllerModel {
         if vr == vr::F_MAX {
             validate_f_max(value).map_err(ModelError::error)?;
         }
-        // Law 1's scalar parameters: the ranges RobustGains::validate applies (crate::robust).
+        // Law 1's scalar parameters: the ranges RobustGains::validate applies (region_control::robust).
         let law1 = match vr {
             vr::FADE_BAND => Some((robust::FADE_BAND, "fade_band".to_string())),
             vr::REGION_ERROR_MAX => Some((robust::REGION_ERROR_MAX, "region_error_max".to_string())),
@@ -251,7 +251,7 @@ impl Model for ControllerModel {
     }
 
     fn max_step_size(&self) -> f64 {
-        crate::controller::MAX_STEP
+        region_control::controller::MAX_STEP
     }
 
     fn get_integer(&mut self, vr: u32) -> ModelResult<i32> {

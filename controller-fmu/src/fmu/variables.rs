@@ -1,10 +1,10 @@
 //! The controller FMU's variables: this table is the single source of truth for value
 //! references, causality, units and start values, from which `modelDescription.xml` is generated.
 
-use crate::allocation::F_MAX_DEFAULT;
-use crate::law::{default_theta_hat_start, Gains};
-use crate::robust;
 use fmi_shell::{Causality, DisplayUnit, Initial, ModelInfo, Start, Table, Unit, Variability, Variable, DEGREES};
+use region_control::allocation::F_MAX_DEFAULT;
+use region_control::law::{default_theta_hat_start, Gains};
+use region_control::robust;
 use std::sync::LazyLock;
 
 /// Value references. Reals are numbered 0.. in table order; each block is a structured array.

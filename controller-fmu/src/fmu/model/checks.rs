@@ -4,9 +4,9 @@
 
 use super::super::variables::VARIABLES;
 use super::ControllerModel;
-use crate::allocation::AllocatorKind;
-use crate::controller::Inputs;
 use fmi_shell::{Causality, ModelError, ModelResult, VarType};
+use region_control::allocation::AllocatorKind;
+use region_control::controller::Inputs;
 
 fn restored_error(what: String) -> ModelError {
     ModelError::error(format!("serialized controller state refused: {what}"))

@@ -2,7 +2,7 @@
 //! `allocate` and `commit` once an allocator is built and its health set (own test binary, so no
 //! other test allocates concurrently).
 
-use controller_fmu::allocation::{Allocator, AllocatorKind, AnyAllocator};
+use region_control::allocation::{Allocator, AllocatorKind, AnyAllocator};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering};
 use vehicle::{Odin, Thrust, Vec6};

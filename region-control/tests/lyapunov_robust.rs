@@ -4,10 +4,10 @@
 //! engaged and a fault, and away from the projection its rate is −rᵀ(D + K_v) r − α² ‖ẽ_B‖²
 //! (docs/controller.md, "Law 1").
 
-use controller_fmu::allocation::PseudoinverseAllocator;
-use controller_fmu::law::{default_theta_hat_start, Gains, LawKind};
-use controller_fmu::reference::{Reference, ScenarioPath};
-use controller_fmu::robust::evaluate_robust;
+use region_control::allocation::PseudoinverseAllocator;
+use region_control::law::{default_theta_hat_start, Gains, LawKind};
+use region_control::reference::{Reference, ScenarioPath};
+use region_control::robust::evaluate_robust;
 use vehicle::kinematics::{jacobian, rotation};
 use vehicle::{Odin, Theta, Thrust, Vec3, Vec6};
 

@@ -2,10 +2,10 @@
 //! and all 28 double faults, and against each other or optimality conditions computed here
 //! (never against captured output).
 
-use controller_fmu::allocation::{AllocationStatus, Allocator, AllocatorKind, AnyAllocator, BoxAllocator, MinimaxAllocator, SaturationWeightedAllocator, ScaledPseudoinverse};
-use controller_fmu::controller::Inputs;
-use controller_fmu::law::{default_theta_hat_start, evaluate, Gains};
-use controller_fmu::ScenarioPath;
+use region_control::allocation::{AllocationStatus, Allocator, AllocatorKind, AnyAllocator, BoxAllocator, MinimaxAllocator, SaturationWeightedAllocator, ScaledPseudoinverse};
+use region_control::controller::Inputs;
+use region_control::law::{default_theta_hat_start, evaluate, Gains};
+use region_control::ScenarioPath;
 use vehicle::thrusters::configuration_matrix;
 use vehicle::{ConfigMatrix, OdinParams, Thrust, Vec6};
 

@@ -2,9 +2,9 @@
 //! together), V of (26) never increases, and its rate is the one derived in docs/controller.md:
 //! V̇ = −rᵀ(D(ν) + K_v) r − α² ‖ẽ_B‖².
 
-use controller_fmu::allocation::PseudoinverseAllocator;
-use controller_fmu::law::{default_theta_hat_start, evaluate, Gains};
-use controller_fmu::reference::{Reference, ScenarioPath};
+use region_control::allocation::PseudoinverseAllocator;
+use region_control::law::{default_theta_hat_start, evaluate, Gains};
+use region_control::reference::{Reference, ScenarioPath};
 use vehicle::kinematics::jacobian;
 use vehicle::{Odin, Theta, Thrust, Vec6};
 

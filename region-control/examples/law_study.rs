@@ -1,14 +1,14 @@
 //! A quick closed-loop study of the laws on the exact model (vehicle's RK4, 0.01 s zero-order hold
 //! as the co-simulation master does, thrusters clipped at the plant's F_max): total input,
 //! time inside the region after 60 s, the largest command and the estimates' ranges.
-//! `cargo run --release -p controller-fmu --example law_study -- [key=value ...]`
+//! `cargo run --release -p region-control --example law_study -- [key=value ...]`
 //! keys: law, kappa, fault (0/1), x0, y0, psi0, cx, cy, f_max, allocator, duration, fade, emax,
 //! gw, band, wmax, margin, decel, trace (print every T s).
 
-use controller_fmu::allocation::AllocatorKind;
-use controller_fmu::controller::{Controller, Inputs, ReferenceSource};
-use controller_fmu::law::{default_theta_hat_start, Gains, LawKind};
-use controller_fmu::reference::ScenarioPath;
+use region_control::allocation::AllocatorKind;
+use region_control::controller::{Controller, Inputs, ReferenceSource};
+use region_control::law::{default_theta_hat_start, Gains, LawKind};
+use region_control::reference::ScenarioPath;
 use vehicle::{Odin, Rk4Integrator, State, Thrust, Vec3, Vec6};
 
 fn main() {

@@ -1,13 +1,13 @@
 //! The comparison table of docs/allocation.md (ignored by default: it needs the closed-loop CSV).
 //!
-//! ODIN_TAU_CSV=out/no_fault_region.csv cargo test --release -p controller-fmu \
+//! ODIN_TAU_CSV=out/no_fault_region.csv cargo test --release -p region-control \
 //!     --test allocators_table -- --ignored --nocapture
 //!
 //! 10,000 demands: 5,000 rows of the CSV's tau_1..6 (a fixed stride) and 5,000 drawn uniformly
 //! within ±1.5× the CSV's per-component 99th percentiles of |tau| (fixed seed); for no fault, the 8 single and the
 //! 28 double faults; F_max = 1 N, below the pseudoinverse's peaks on this scenario.
 
-use controller_fmu::allocation::{Allocator, AllocatorKind, AnyAllocator, ScaledPseudoinverse};
+use region_control::allocation::{Allocator, AllocatorKind, AnyAllocator, ScaledPseudoinverse};
 use std::time::Instant;
 use vehicle::{Odin, Thrust, Vec6};
 

@@ -1,10 +1,10 @@
 //! Time per allocation for each allocator, on ODIN's E with no fault and with thrusters 2 and 7
 //! failed, for a demand that saturates the 3 N limit (the box QP and the saturation weights do
 //! their real work). The stateful allocators are warm: committed once with a nearby demand.
-//! Run: cargo bench -p controller-fmu --bench allocators -- --warm-up-time 1 --measurement-time 3
+//! Run: cargo bench -p region-control --bench allocators -- --warm-up-time 1 --measurement-time 3
 
-use controller_fmu::allocation::{Allocator, AllocatorKind, AnyAllocator, ScaledPseudoinverse};
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
+use region_control::allocation::{Allocator, AllocatorKind, AnyAllocator, ScaledPseudoinverse};
 use vehicle::{Odin, Thrust, Vec6};
 
 const F_MAX: f64 = 3.0;

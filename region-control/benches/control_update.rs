@@ -7,10 +7,10 @@
 //! The state is off the path and moving, so the region error is active (f > 0) and no branch of
 //! the law is skipped.
 
-use controller_fmu::controller::{Inputs, ReferenceSource};
-use controller_fmu::law::{default_theta_hat_start, Gains, LawKind};
-use controller_fmu::{evaluate, Controller, ScenarioPath};
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
+use region_control::controller::{Inputs, ReferenceSource};
+use region_control::law::{default_theta_hat_start, Gains, LawKind};
+use region_control::{evaluate, Controller, ScenarioPath};
 use vehicle::{Mat6, Odin, Vec6};
 
 const T: f64 = 12.3;
