@@ -19,6 +19,9 @@ pub struct PlantConfig {
     pub current_ned: Vec3,
     /// Largest rapier step (s): `step(dt)` cuts dt into equal sub-steps no longer than this.
     pub max_substep: f64,
+    /// A varying current on top of `current_ned` (Gauss–Markov speed and direction, a depth
+    /// profile: [`crate::ocean`]); None, the default, leaves the constant current alone.
+    pub current_process: Option<crate::ocean::CurrentProcessConfig>,
 }
 
 /// Default saturation (N). The paper gives none; the reference scenario asks a few newtons of
@@ -40,6 +43,7 @@ impl Default for PlantConfig {
             time_constant: 0.0,
             current_ned: Vec3::zeros(),
             max_substep: DEFAULT_MAX_SUBSTEP,
+            current_process: None,
         }
     }
 }
@@ -132,6 +136,9 @@ impl PlantConfig {
             return Err(PlantError::OutOfRange { what: "time_constant", value: self.time_constant, expected: ">= 0" });
         }
         positive("max_substep", self.max_substep)?;
+        if let Some(c) = &self.current_process {
+            c.validate()?;
+        }
         // The added mass folded in at the origin moves the centre of mass up; the inertia about
         // it must stay positive (it does for any sane vehicle, not for any numbers).
         let m_total = p.mass + p.added_mass();

@@ -2,6 +2,7 @@
 //! [`RapierPlant`], with its variable table built in [`variables`] and nowhere else.
 
 use crate::config::{PlantConfig, DEFAULT_F_MAX};
+use crate::ocean::{CurrentProcessConfig, GaussMarkov, CURRENT_SNAPSHOT_LEN};
 use crate::plant::{RapierPlant, MAX_SUBSTEPS_PER_CALL, SNAPSHOT_LEN};
 use fmi_shell::{Causality, DisplayUnit, Element, Model, ModelError, ModelInfo, ModelResult, Table, Unit, Variability, Variable, DEGREES};
 use std::sync::OnceLock;
@@ -19,6 +20,17 @@ pub const VR_F_MAX: u32 = 43;
 pub const VR_TIME_CONSTANT: u32 = 44;
 /// The independent variable `time` of OdinPlant3.fmu (FMI 3.0); no variable of the table takes it.
 pub const VR_FMI3_TIME: u32 = 45;
+/// The varying current (docs/ocean.md): Integer `current_model` (0 constant, 1 Gauss–Markov),
+/// Integer `current_seed`, then Reals: the three processes' [speed, direction, vertical
+/// direction] mean, sigma, time constant, min and max, and the depth gradient.
+pub const VR_CURRENT_MODEL: u32 = 46;
+pub const VR_CURRENT_SEED: u32 = 47;
+pub const VR_CURRENT_MEAN: u32 = 48;
+pub const VR_CURRENT_SIGMA: u32 = 51;
+pub const VR_CURRENT_TIME_CONSTANT: u32 = 54;
+pub const VR_CURRENT_MIN: u32 = 57;
+pub const VR_CURRENT_MAX: u32 = 60;
+pub const VR_CURRENT_DEPTH_GRADIENT: u32 = 63;
 
 static INFO: ModelInfo = ModelInfo {
     model_name: "OdinPlant",
@@ -36,6 +48,7 @@ static INFO: ModelInfo = ModelInfo {
         Unit { name: "rad/s", kg: 0, m: 0, s: -1, rad: 1, display: Some(DisplayUnit { name: "deg/s", factor: DEGREES }) },
         Unit { name: "N", kg: 1, m: 1, s: -2, rad: 0, display: None },
         Unit { name: "s", kg: 0, m: 0, s: 1, rad: 0, display: None },
+        Unit { name: "m-1", kg: 0, m: -1, s: 0, rad: 0, display: None },
     ],
     default_experiment: (0.0, 300.0, 0.01),
     can_get_and_set_fmu_state: true,
@@ -98,7 +111,141 @@ fn variables() -> Vec<Variable> {
     t.bound(VR_TIME_CONSTANT, 1, Some(0.0), None);
     // The FMI 3.0 face's time: a variable added later goes after it.
     assert_eq!(t.reserve(), VR_FMI3_TIME);
+    let g = CurrentParams::default();
+    let integer = |name: &str, start: i32, min: f64, max: f64, description: &str| Variable {
+        name: name.into(),
+        value_reference: 0,
+        causality: Parameter,
+        variability: Fixed,
+        initial: Some(fmi_shell::Initial::Exact),
+        start: fmi_shell::Start::Integer(Some(start)),
+        unit: None,
+        min: Some(min),
+        max: Some(max),
+        description: description.into(),
+        feedthrough: false,
+    };
+    let vr = t.push(integer(
+        "current_model",
+        g.model,
+        0.0,
+        1.0,
+        "0: the current is the `current` input alone; 1: plus a Gauss-Markov process on its speed and directions (docs/ocean.md)",
+    ));
+    debug_assert_eq!(vr, VR_CURRENT_MODEL);
+    // Any Integer is a seed: no range to declare.
+    let vr = t.push(Variable {
+        min: None,
+        max: None,
+        ..integer("current_seed", g.seed, 0.0, 0.0, "seed of the current's noise (the same seed replays the same current bit for bit)")
+    });
+    debug_assert_eq!(vr, VR_CURRENT_SEED);
+    const WHAT: [&str; 3] = ["speed", "horizontal direction (towards, from north to east)", "vertical direction (positive down)"];
+    const UNITS: [&str; 3] = ["m/s", "rad", "rad"];
+    for (first, name, values, units, words) in [
+        (VR_CURRENT_MEAN, "current_mean", g.mean, UNITS, "mean of the Gauss-Markov process of the current's"),
+        (VR_CURRENT_SIGMA, "current_sigma", g.sigma, UNITS, "stationary standard deviation (>= 0) of the current's"),
+        (VR_CURRENT_TIME_CONSTANT, "current_time_constant", g.time_constant, ["s"; 3], "time constant (> 0) of the current's"),
+        (VR_CURRENT_MIN, "current_min", g.min, UNITS, "lower limit of the current's"),
+        (VR_CURRENT_MAX, "current_max", g.max, UNITS, "upper limit of the current's"),
+    ] {
+        let vr = t.reals(name, Parameter, Fixed, (0..3).map(|i| el(Some(values[i]), Some(units[i]), format!("{words} {}", WHAT[i]))));
+        debug_assert_eq!(vr, first);
+    }
+    t.bound(VR_CURRENT_SIGMA, 3, Some(0.0), None);
+    t.bound(VR_CURRENT_TIME_CONSTANT, 3, Some(0.0), None);
+    t.bound(VR_CURRENT_MIN, 1, Some(0.0), None);
+    let vr = t.reals(
+        "current_depth_gradient",
+        Parameter,
+        Fixed,
+        [el(Some(g.depth_gradient), Some("m-1"), "the varying current's speed is scaled by max(0, 1 - current_depth_gradient z), z the depth (m, down)".into())],
+    );
+    debug_assert_eq!(vr, VR_CURRENT_DEPTH_GRADIENT);
     t.into_vec()
+}
+
+/// The varying current's parameters as the FMU holds them (one array per process property, in
+/// the order speed, direction, vertical direction).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CurrentParams {
+    pub model: i32,
+    pub seed: i32,
+    pub mean: [f64; 3],
+    pub sigma: [f64; 3],
+    pub time_constant: [f64; 3],
+    pub min: [f64; 3],
+    pub max: [f64; 3],
+    pub depth_gradient: f64,
+}
+
+impl Default for CurrentParams {
+    fn default() -> Self {
+        let half_pi = std::f64::consts::FRAC_PI_2;
+        Self {
+            model: 0,
+            seed: 0,
+            mean: [0.0; 3],
+            sigma: [0.0; 3],
+            time_constant: [60.0; 3],
+            min: [0.0, -4.0 * half_pi, -half_pi],
+            max: [2.0, 4.0 * half_pi, half_pi],
+            depth_gradient: 0.0,
+        }
+    }
+}
+
+impl CurrentParams {
+    const NUMBERS: usize = 2 + 15 + 1;
+
+    fn numbers(&self) -> Vec<f64> {
+        let mut v = vec![f64::from(self.model), f64::from(self.seed)];
+        for a in [self.mean, self.sigma, self.time_constant, self.min, self.max] {
+            v.extend(a);
+        }
+        v.push(self.depth_gradient);
+        v
+    }
+
+    fn from_numbers(n: &[f64]) -> Self {
+        let a = |i: usize| [n[i], n[i + 1], n[i + 2]];
+        Self {
+            model: n[0] as i32,
+            seed: n[1] as i32,
+            mean: a(2),
+            sigma: a(5),
+            time_constant: a(8),
+            min: a(11),
+            max: a(14),
+            depth_gradient: n[17],
+        }
+    }
+
+    /// The process of `current_model = 1`, checked with the FMU's names; None for 0.
+    fn process(&self) -> ModelResult<Option<CurrentProcessConfig>> {
+        if self.model == 0 {
+            return Ok(None);
+        }
+        const NAMES: [&str; 3] = ["speed", "direction", "vertical direction"];
+        let mut g = [GaussMarkov::constant(0.0); 3];
+        for i in 0..3 {
+            let (mean, lo, hi) = (self.mean[i], self.min[i], self.max[i]);
+            if !(lo <= mean && mean <= hi) {
+                return Err(ModelError::error(format!("current_min[{0}] <= current_mean[{0}] <= current_max[{0}] must hold ({1}), got {lo}, {mean}, {hi}", i + 1, NAMES[i])));
+            }
+            g[i] = GaussMarkov { mean, sigma: self.sigma[i], time_constant: self.time_constant[i], min: lo, max: hi };
+        }
+        // The seed is an Integer of the FMU: its 32 bits, as the process's 64-bit seed.
+        let config = CurrentProcessConfig {
+            speed: g[0],
+            direction: g[1],
+            vertical_direction: g[2],
+            depth_gradient: self.depth_gradient,
+            seed: u64::from(self.seed as u32),
+        };
+        config.validate().map_err(plant_error)?;
+        Ok(Some(config))
+    }
 }
 
 /// The plant FMU's model: parameters and inputs as set, and the plant once initialized.
@@ -108,6 +255,7 @@ pub struct PlantModel {
     command: Thrust,
     health: Thrust,
     current: Vec3,
+    current_params: CurrentParams,
     /// Built by `exit_initialization` from the parameters.
     plant: Option<RapierPlant>,
 }
@@ -119,6 +267,34 @@ fn index(vr: u32, first: u32, n: usize) -> Option<usize> {
 impl PlantModel {
     pub fn plant(&self) -> Option<&RapierPlant> {
         self.plant.as_ref()
+    }
+
+    fn current_real_mut(&mut self, vr: u32) -> Option<&mut f64> {
+        let g = &mut self.current_params;
+        for (first, a) in [
+            (VR_CURRENT_MEAN, &mut g.mean),
+            (VR_CURRENT_SIGMA, &mut g.sigma),
+            (VR_CURRENT_TIME_CONSTANT, &mut g.time_constant),
+            (VR_CURRENT_MIN, &mut g.min),
+            (VR_CURRENT_MAX, &mut g.max),
+        ] {
+            if let Some(i) = index(vr, first, 3) {
+                return Some(&mut a[i]);
+            }
+        }
+        (vr == VR_CURRENT_DEPTH_GRADIENT).then_some(&mut g.depth_gradient)
+    }
+
+    fn current_real(&self, vr: u32) -> Option<&f64> {
+        let g = &self.current_params;
+        for (first, a) in
+            [(VR_CURRENT_MEAN, &g.mean), (VR_CURRENT_SIGMA, &g.sigma), (VR_CURRENT_TIME_CONSTANT, &g.time_constant), (VR_CURRENT_MIN, &g.min), (VR_CURRENT_MAX, &g.max)]
+        {
+            if let Some(i) = index(vr, first, 3) {
+                return Some(&a[i]);
+            }
+        }
+        (vr == VR_CURRENT_DEPTH_GRADIENT).then_some(&g.depth_gradient)
     }
 
     fn eta(&self) -> Vec6 {
@@ -154,6 +330,7 @@ impl Model for PlantModel {
             command: Thrust::zeros(),
             health: Thrust::repeat(1.0),
             current: Vec3::zeros(),
+            current_params: CurrentParams::default(),
             plant: None,
         }
     }
@@ -178,6 +355,8 @@ impl Model for PlantModel {
             Ok(c.f_max)
         } else if vr == VR_TIME_CONSTANT {
             Ok(c.time_constant)
+        } else if let Some(x) = self.current_real(vr) {
+            Ok(*x)
         } else {
             Err(ModelError::error(format!("no Real variable with value reference {vr}")))
         }
@@ -210,6 +389,8 @@ impl Model for PlantModel {
             self.config.f_max = value;
         } else if vr == VR_TIME_CONSTANT {
             self.config.time_constant = value;
+        } else if let Some(x) = self.current_real_mut(vr) {
+            *x = value;
         } else {
             return Err(ModelError::error(format!("Real value reference {vr} cannot be set")));
         }
@@ -217,7 +398,7 @@ impl Model for PlantModel {
     }
 
     fn exit_initialization(&mut self, _start_time: f64) -> ModelResult<()> {
-        let config = PlantConfig { current_ned: self.current, ..self.config };
+        let config = PlantConfig { current_ned: self.current, current_process: self.current_params.process()?, ..self.config };
         let mut plant = RapierPlant::new(config).map_err(plant_error)?;
         plant.try_set_thrust_command(&self.command).map_err(plant_error)?;
         plant.try_set_health(&self.health).map_err(plant_error)?;
@@ -238,10 +419,47 @@ impl Model for PlantModel {
     }
 
     fn check_real(&self, vr: u32, value: f64) -> ModelResult<()> {
-        match index(vr, VR_HEALTH, N_THRUSTERS) {
-            Some(i) if !(0.0..=1.0).contains(&value) => Err(ModelError::error(format!("thruster_health[{}] = {value} is outside [0, 1]", i + 1))),
-            _ => Ok(()),
+        if let Some(i) = index(vr, VR_HEALTH, N_THRUSTERS) {
+            if !(0.0..=1.0).contains(&value) {
+                return Err(ModelError::error(format!("thruster_health[{}] = {value} is outside [0, 1]", i + 1)));
+            }
         }
+        if let Some(i) = index(vr, VR_CURRENT_SIGMA, 3) {
+            if value < 0.0 {
+                return Err(ModelError::error(format!("current_sigma[{}] must be >= 0, got {value}", i + 1)));
+            }
+        }
+        if let Some(i) = index(vr, VR_CURRENT_TIME_CONSTANT, 3) {
+            if value <= 0.0 {
+                return Err(ModelError::error(format!("current_time_constant[{}] must be > 0, got {value}", i + 1)));
+            }
+        }
+        if vr == VR_CURRENT_MIN && value < 0.0 {
+            return Err(ModelError::error(format!("current_min[1] (the speed's) must be >= 0, got {value}")));
+        }
+        Ok(())
+    }
+
+    fn get_integer(&mut self, vr: u32) -> ModelResult<i32> {
+        match vr {
+            VR_CURRENT_MODEL => Ok(self.current_params.model),
+            VR_CURRENT_SEED => Ok(self.current_params.seed),
+            _ => Err(ModelError::error(format!("no Integer variable with value reference {vr}"))),
+        }
+    }
+
+    fn set_integer(&mut self, vr: u32, value: i32) -> ModelResult<()> {
+        match vr {
+            VR_CURRENT_MODEL if (0..=1).contains(&value) => self.current_params.model = value,
+            VR_CURRENT_MODEL => return Err(ModelError::error(format!("current_model must be 0 (constant) or 1 (Gauss-Markov), got {value}"))),
+            VR_CURRENT_SEED => self.current_params.seed = value,
+            _ => return Err(ModelError::error(format!("Integer value reference {vr} cannot be set"))),
+        }
+        Ok(())
+    }
+
+    fn check_integer(&self, vr: u32, value: i32) -> ModelResult<()> {
+        self.clone().set_integer(vr, value)
     }
 
     fn serialize(&self) -> ModelResult<Vec<u8>> {
@@ -249,6 +467,7 @@ impl Model for PlantModel {
         numbers.extend(self.command.iter());
         numbers.extend(self.health.iter());
         numbers.extend(self.current.iter());
+        numbers.extend(self.current_params.numbers());
         match &self.plant {
             Some(p) => {
                 numbers.push(1.0);
@@ -266,8 +485,8 @@ impl Model for PlantModel {
             return Err(bad());
         }
         let n: Vec<f64> = bytes.chunks_exact(8).map(|c| f64::from_le_bytes(c.try_into().expect("8 bytes"))).collect();
-        let head = CONFIG_NUMBERS + 2 * N_THRUSTERS + 3 + 1;
-        if n.len() != head && n.len() != head + SNAPSHOT_LEN {
+        let head = CONFIG_NUMBERS + 2 * N_THRUSTERS + 3 + CurrentParams::NUMBERS + 1;
+        if n.len() < head {
             return Err(bad());
         }
         let config = config_from_numbers(&n[..CONFIG_NUMBERS]);
@@ -278,6 +497,11 @@ impl Model for PlantModel {
         k += N_THRUSTERS;
         let current = Vec3::new(n[k], n[k + 1], n[k + 2]);
         k += 3;
+        let current_params = CurrentParams::from_numbers(&n[k..k + CurrentParams::NUMBERS]);
+        k += CurrentParams::NUMBERS;
+        if current_params.numbers() != n[head - 1 - CurrentParams::NUMBERS..head - 1] {
+            return Err(ModelError::error("OdinPlant: serialized state refused: current_model or current_seed is not an integer, or a current parameter is NaN"));
+        }
         // The checks fmi2SetReal applies to these inputs, and the parameters' own.
         let refuse = |what: String| ModelError::error(format!("OdinPlant: serialized state refused: {what}"));
         for (name, values) in [
@@ -296,15 +520,17 @@ impl Model for PlantModel {
         }
         // The other parameters are checked where the plant is built (from_snapshot below, or
         // exit_initialization), as they are when set.
-        let has_plant = n.len() == head + SNAPSHOT_LEN;
-        let plant = if n[k] == 0.0 && !has_plant {
+        let process = if n[k] == 1.0 { current_params.process()? } else { None };
+        let snapshot_len = SNAPSHOT_LEN + if process.is_some() { CURRENT_SNAPSHOT_LEN } else { 0 };
+        let plant = if n[k] == 0.0 && n.len() == head {
             None
-        } else if n[k] == 1.0 && has_plant {
-            Some(RapierPlant::from_snapshot(config, &n[k + 1..]).map_err(plant_error)?)
+        } else if n[k] == 1.0 && n.len() == head + snapshot_len {
+            Some(RapierPlant::from_snapshot(PlantConfig { current_process: process, ..config }, &n[k + 1..]).map_err(plant_error)?)
         } else {
             return Err(bad());
         };
-        Ok(Self { config, command, health, current, plant })
+        let config = PlantConfig { current_process: process, ..config };
+        Ok(Self { config, command, health, current, current_params, plant })
     }
 }
 
@@ -343,6 +569,8 @@ fn config_from_numbers(n: &[f64]) -> PlantConfig {
         time_constant: n[24],
         max_substep: n[25],
         current_ned: Vec3::new(n[26], n[27], n[28]),
+        // The FMU has no parameters for a varying current yet.
+        current_process: None,
     }
 }
 

@@ -8,6 +8,7 @@
 pub mod config;
 pub mod fmu;
 pub mod frames;
+pub mod ocean;
 pub mod plant;
 pub mod thrusters;
 

@@ -8,6 +8,7 @@
 
 use crate::config::{PlantConfig, PlantError};
 use crate::frames::{euler_continuous, nu_from_rapier, quaternion_from_euler, rapier_from_nu};
+use crate::ocean::{CurrentProcess, CURRENT_SNAPSHOT_LEN};
 use crate::thrusters::ThrusterBank;
 use nalgebra::UnitQuaternion;
 use rapier3d_f64::math::{Pose, Vector};
@@ -41,6 +42,8 @@ pub struct RapierPlant {
     r_c: Vec3,
     thrusters: ThrusterBank,
     current: Vec3,
+    /// The varying part of the current, if the configuration has one.
+    current_process: Option<CurrentProcess>,
     time: f64,
     /// η and ν at `time`; the Euler angles continued without jumps (θ may leave ±90°), see [`crate::frames::euler_continuous`].
     eta: Vec6,
@@ -97,6 +100,7 @@ impl RapierPlant {
             r_c,
             thrusters: ThrusterBank::new(config.f_max, config.time_constant),
             current: config.current_ned,
+            current_process: config.current_process.map(CurrentProcess::new).transpose()?,
             time: 0.0,
             eta: config.eta0,
             nu: config.nu0,
@@ -206,7 +210,17 @@ impl RapierPlant {
         let p = &self.config.params;
 
         // Body frame, about the origin: thrust E·F and damping −D(ν_r)ν_r.
-        let nu_r = relative_velocity(&eta, &nu, &self.current);
+        // The water's velocity over this sub-step: the constant current, plus the varying part
+        // at the vehicle's depth (which then moves on by h).
+        let current = match &mut self.current_process {
+            None => self.current,
+            Some(p) => {
+                let c = self.current + p.velocity_at(eta[2]);
+                p.step(h);
+                c
+            }
+        };
+        let nu_r = relative_velocity(&eta, &nu, &current);
         let tau = self.odin.config * thrust - self.odin.damping_diagonal(&nu_r).component_mul(&nu_r);
         let f_b = Vec3::new(tau[0], tau[1], tau[2]);
         let m_o = Vec3::new(tau[3], tau[4], tau[5]);
@@ -298,13 +312,21 @@ impl RapierPlant {
         out.push(self.time);
         out.extend(self.eta.iter());
         out.extend(self.nu.iter());
+        if let Some(p) = &self.current_process {
+            out.extend(p.snapshot());
+        }
         out
     }
 
     /// A plant of `config` in the state [`Self::snapshot`] returned.
     pub fn from_snapshot(config: PlantConfig, s: &[f64]) -> Result<Self, PlantError> {
-        if s.len() != SNAPSHOT_LEN {
-            return Err(PlantError::OutOfRange { what: "snapshot length", value: s.len() as f64, expected: "SNAPSHOT_LEN numbers" });
+        let expected = SNAPSHOT_LEN + if config.current_process.is_some() { CURRENT_SNAPSHOT_LEN } else { 0 };
+        if s.len() != expected {
+            return Err(PlantError::OutOfRange {
+                what: "snapshot length",
+                value: s.len() as f64,
+                expected: "SNAPSHOT_LEN numbers (+ CURRENT_SNAPSHOT_LEN with a varying current)",
+            });
         }
         if s.iter().any(|x| !x.is_finite()) {
             return Err(PlantError::NotFinite("snapshot"));
@@ -325,6 +347,9 @@ impl RapierPlant {
         plant.time = s[40];
         plant.eta = Vec6::from_column_slice(&s[41..47]);
         plant.nu = Vec6::from_column_slice(&s[47..53]);
+        if let Some(c) = config.current_process {
+            plant.current_process = Some(CurrentProcess::from_snapshot(c, &s[SNAPSHOT_LEN..])?);
+        }
         Ok(plant)
     }
 }
@@ -344,6 +369,7 @@ impl Clone for RapierPlant {
             r_c: self.r_c,
             thrusters: self.thrusters.clone(),
             current: self.current,
+            current_process: self.current_process.clone(),
             time: self.time,
             eta: self.eta,
             nu: self.nu,

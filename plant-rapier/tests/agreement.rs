@@ -66,3 +66,69 @@ fn current_agrees_with_rk4() {
     assert!(drift > 1.0, "current moved the vehicle only {drift} m");
     let _ = rk;
 }
+
+#[test]
+fn a_varying_current_agrees_with_rk4_and_replays_from_its_snapshot() {
+    use plant_rapier::ocean::{CurrentProcess, CurrentProcessConfig, GaussMarkov};
+    use vehicle::{Odin, Rk4Integrator, State, Vec3};
+    // A Gauss–Markov current of 0.15 ± 0.05 m/s turning around 60° ± 30°, weaker with depth, on
+    // top of a constant one. The reference: RK4 at the plant's sub-step with the same current,
+    // from a twin process (same seed), held over each sub-step as the plant holds it.
+    let process = CurrentProcessConfig {
+        speed: GaussMarkov { mean: 0.15, sigma: 0.05, time_constant: 10.0, min: 0.0, max: 0.4 },
+        direction: GaussMarkov { mean: 1.05, sigma: 0.5, time_constant: 15.0, min: f64::NEG_INFINITY, max: f64::INFINITY },
+        vertical_direction: GaussMarkov { mean: 0.0, sigma: 0.05, time_constant: 5.0, min: -0.2, max: 0.2 },
+        depth_gradient: 0.2,
+        seed: 42,
+    };
+    let config = PlantConfig { current_ned: Vec3::new(0.05, 0.0, 0.0), current_process: Some(process), ..PlantConfig::default() };
+    let mut plant = plant_rapier::RapierPlant::new(config).unwrap();
+    let mut twin = CurrentProcess::new(process).unwrap();
+    let mut rk = Rk4Integrator::new(Odin::new(config.params));
+    let mut s = State { eta: config.eta0, nu: config.nu0 };
+    let h = config.max_substep;
+    let per_step = (0.01 / h).round() as usize;
+    let (mut max_p, mut max_a) = (0.0f64, 0.0f64);
+    let mut replay = None;
+    for k in 0..6000 {
+        if k == 3000 {
+            replay = Some((plant.snapshot(), k));
+        }
+        let (f, health) = constant(k as f64 * 0.01);
+        plant.set_thrust_command(&f);
+        plant.set_health(&health);
+        plant.step(0.01);
+        let tau = rk.model.config * delivered_by_hand(&f, &health, config.f_max);
+        for _ in 0..per_step {
+            rk.current_ned = config.current_ned + twin.velocity_at(s.eta[2]);
+            twin.step(h);
+            s = rk.step(&s, &tau, h);
+        }
+        let d = plant.eta() - s.eta;
+        max_p = max_p.max(d.fixed_rows::<3>(0).norm());
+        max_a = max_a.max(d.fixed_rows::<3>(3).amax());
+    }
+    println!("varying current: max |Δp| = {max_p:.3e} m, max |Δangle| = {max_a:.3e} rad");
+    assert!(max_p < POS_TOL && max_a < ATT_TOL, "{max_p} m, {max_a} rad");
+    // It must matter: the constant current alone ends elsewhere.
+    let mut still = plant_rapier::RapierPlant::new(PlantConfig { current_process: None, ..config }).unwrap();
+    for k in 0..6000 {
+        let (f, health) = constant(k as f64 * 0.01);
+        still.set_thrust_command(&f);
+        still.set_health(&health);
+        still.step(0.01);
+    }
+    let drift = (plant.eta() - still.eta()).fixed_rows::<3>(0).norm();
+    assert!(drift > 0.5, "the varying current moved the vehicle only {drift} m");
+    // From the snapshot at 30 s the second half repeats bit for bit (the noise stream included).
+    let (snap, k0) = replay.unwrap();
+    let mut again = plant_rapier::RapierPlant::from_snapshot(config, &snap).unwrap();
+    for k in k0..6000 {
+        let (f, health) = constant(k as f64 * 0.01);
+        again.set_thrust_command(&f);
+        again.set_health(&health);
+        again.step(0.01);
+    }
+    assert_eq!(again.eta(), plant.eta());
+    assert_eq!(again.nu(), plant.nu());
+}

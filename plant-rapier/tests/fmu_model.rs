@@ -16,9 +16,11 @@ fn variable_table_is_the_specified_one() {
     let count = |c: Causality| vars.iter().filter(|v| v.causality == c).count();
     assert_eq!(count(Causality::Input), 8 + 8 + 3);
     assert_eq!(count(Causality::Output), 12);
-    assert_eq!(count(Causality::Parameter), 14);
+    // 14 of the plant, 16 Reals and 2 Integers of the varying current.
+    assert_eq!(count(Causality::Parameter), 14 + 16 + 2);
     for v in vars {
-        assert!(matches!(v.start, Start::Real(_)), "{}", v.name);
+        let integer = v.name == "current_model" || v.name == "current_seed";
+        assert!(matches!(v.start, Start::Real(_)) != integer, "{}", v.name);
         match v.causality {
             Causality::Output => {
                 assert!(!v.feedthrough && v.initial == Some(Initial::Calculated) && v.start == Start::Real(None), "{}", v.name);
@@ -133,4 +135,65 @@ fn the_published_variables_keep_their_value_references_and_types() {
     let landed3 = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/tests/landed/OdinPlant-fmi3.xml")).expect("landed FMI 3.0 plant description");
     let kept3 = fmi_shell::compat::keeps_promises(&landed3, &fmi_shell::model_description3::<PlantModel>());
     assert!(kept3.is_ok(), "FMI 3.0 plant:\n{}", kept3.unwrap_err());
+}
+
+/// The plant with `current_model = 1` (a Gauss–Markov current) for 40 s of 0.01 s steps:
+/// (η, ν) at the end.
+fn varying_current_run(seed: i32, sigma: f64) -> (PlantModel, Vec<f64>) {
+    let mut m = PlantModel::new();
+    m.set_integer(VR_CURRENT_MODEL, 1).unwrap();
+    m.set_integer(VR_CURRENT_SEED, seed).unwrap();
+    for (i, (mean, s)) in [(0.2, sigma), (0.8, 3.0 * sigma), (0.0, 0.0)].into_iter().enumerate() {
+        m.set_real(VR_CURRENT_MEAN + i as u32, mean).unwrap();
+        m.set_real(VR_CURRENT_SIGMA + i as u32, s).unwrap();
+        m.set_real(VR_CURRENT_TIME_CONSTANT + i as u32, 5.0).unwrap();
+    }
+    m.exit_initialization(0.0).unwrap();
+    for k in 0..4000 {
+        m.do_step(k as f64 * 0.01, 0.01).unwrap();
+    }
+    let out = (VR_ETA..VR_ETA + 6).chain(VR_NU..VR_NU + 6).map(|vr| m.get_real(vr).unwrap()).collect();
+    (m, out)
+}
+
+#[test]
+fn a_varying_current_is_reproducible_from_its_seed_and_continues_from_a_serialized_state() {
+    let (_, a) = varying_current_run(5, 0.05);
+    let (_, b) = varying_current_run(5, 0.05);
+    let (_, c) = varying_current_run(6, 0.05);
+    let (_, steady) = varying_current_run(5, 0.0);
+    assert_eq!(a, b, "the same seed, the same current, bit for bit");
+    assert_ne!(a, c, "another seed, another current");
+    // The current moves the vehicle (0.2 m/s for 40 s), and its noise moves it elsewhere than
+    // the steady current does.
+    assert!(a[0].hypot(a[1]) > 2.0, "{a:?}");
+    assert!((a[0] - steady[0]).hypot(a[1] - steady[1]) > 0.05, "{a:?} vs {steady:?}");
+    // Serialized mid-run, the copy continues the noise stream exactly.
+    let (mut m, _) = varying_current_run(9, 0.05);
+    let mut copy = PlantModel::deserialize(&m.serialize().unwrap()).unwrap();
+    for k in 4000..4500 {
+        m.do_step(k as f64 * 0.01, 0.01).unwrap();
+        copy.do_step(k as f64 * 0.01, 0.01).unwrap();
+    }
+    for vr in (VR_ETA..VR_ETA + 6).chain(VR_NU..VR_NU + 6) {
+        assert_eq!(m.get_real(vr).unwrap(), copy.get_real(vr).unwrap());
+    }
+    assert_eq!(copy.get_integer(VR_CURRENT_SEED).unwrap(), 9);
+}
+
+#[test]
+fn bad_current_parameters_are_refused_by_name() {
+    let mut m = PlantModel::new();
+    let e = m.check_real(VR_CURRENT_SIGMA + 1, -0.1).unwrap_err();
+    assert!(e.message.contains("current_sigma[2]"), "{}", e.message);
+    assert!(m.check_real(VR_CURRENT_TIME_CONSTANT, 0.0).unwrap_err().message.contains("current_time_constant[1]"));
+    assert!(m.check_integer(VR_CURRENT_MODEL, 2).unwrap_err().message.contains("current_model"));
+    // min <= mean <= max is checked when the plant is built, naming the three.
+    m.set_integer(VR_CURRENT_MODEL, 1).unwrap();
+    m.set_real(VR_CURRENT_MEAN, 3.0).unwrap();
+    let e = m.exit_initialization(0.0).unwrap_err();
+    assert!(e.message.contains("current_min[1] <= current_mean[1] <= current_max[1]"), "{}", e.message);
+    // With current_model = 0 the same numbers are not used, and the plant is built.
+    m.set_integer(VR_CURRENT_MODEL, 0).unwrap();
+    m.exit_initialization(0.0).unwrap();
 }

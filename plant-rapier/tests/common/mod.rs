@@ -57,7 +57,7 @@ pub fn spin(_t: f64) -> (Thrust, Thrust) {
 }
 
 /// What the RK4 side gets as τ: saturation and health written out independently.
-fn delivered_by_hand(f: &Thrust, h: &Thrust, f_max: f64) -> Thrust {
+pub fn delivered_by_hand(f: &Thrust, h: &Thrust, f_max: f64) -> Thrust {
     Thrust::from_fn(|i, _| f[i].max(-f_max).min(f_max) * h[i])
 }
 
