@@ -39,6 +39,69 @@ pub struct ScenarioFile {
     pub controller_f_max: Option<f64>,
     /// The control law of every run: 0 the paper's (21)–(22), 1 the robust region law.
     pub law: i32,
+    /// A varying current on top of `current` (docs/ocean.md): a `[current_process]` table.
+    /// Absent, the default: none.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub current_process: Option<CurrentProcessFile>,
+}
+
+/// `[current_process]` of a scenario file: Gauss–Markov processes on the current's speed and
+/// directions (`plant_rapier::ocean`), each `{ mean, sigma, time_constant, min, max }`.
+#[derive(Clone, Debug, Deserialize, Serialize, PartialEq, Default)]
+#[serde(deny_unknown_fields, default)]
+pub struct CurrentProcessFile {
+    /// Speed (m/s); its limits default to [0, ∞).
+    pub speed: ProcessFile,
+    /// Direction the water moves to (rad, from north towards east).
+    pub direction: ProcessFile,
+    /// Vertical direction (rad, positive down).
+    pub vertical_direction: ProcessFile,
+    /// The speed is scaled by max(0, 1 − depth_gradient · z) at depth z (1/m).
+    pub depth_gradient: f64,
+    pub seed: u64,
+}
+
+/// One Gauss–Markov process of a scenario file.
+#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct ProcessFile {
+    pub mean: f64,
+    /// Stationary standard deviation.
+    pub sigma: f64,
+    /// Time constant (s).
+    pub time_constant: f64,
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+}
+
+impl Default for ProcessFile {
+    fn default() -> Self {
+        Self { mean: 0.0, sigma: 0.0, time_constant: 60.0, min: None, max: None }
+    }
+}
+
+impl ProcessFile {
+    fn process(&self, min: f64) -> plant_rapier::ocean::GaussMarkov {
+        plant_rapier::ocean::GaussMarkov {
+            mean: self.mean,
+            sigma: self.sigma,
+            time_constant: self.time_constant,
+            min: self.min.unwrap_or(min),
+            max: self.max.unwrap_or(f64::INFINITY),
+        }
+    }
+}
+
+impl CurrentProcessFile {
+    pub fn config(&self) -> plant_rapier::ocean::CurrentProcessConfig {
+        plant_rapier::ocean::CurrentProcessConfig {
+            speed: self.speed.process(0.0),
+            direction: self.direction.process(f64::NEG_INFINITY),
+            vertical_direction: self.vertical_direction.process(f64::NEG_INFINITY),
+            depth_gradient: self.depth_gradient,
+            seed: self.seed,
+        }
+    }
 }
 
 impl Default for ScenarioFile {
@@ -57,6 +120,7 @@ impl Default for ScenarioFile {
             allocator: 0,
             controller_f_max: None,
             law: 0,
+            current_process: None,
         }
     }
 }
@@ -94,6 +158,7 @@ impl ScenarioFile {
             f_max: self.f_max,
             time_constant: self.thruster_time_constant,
             current_ned: self.current.into(),
+            current_process: self.current_process.as_ref().map(CurrentProcessFile::config),
             ..PlantConfig::default()
         };
         plant.validate().context("plant parameters of the scenario")?;
@@ -264,4 +329,32 @@ pub fn table1(summaries: &[RunSummary]) -> String {
         );
     }
     s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_current_process_table_reaches_the_plant_and_its_keys_are_checked() {
+        let text = "[current_process]\nseed = 7\ndepth_gradient = 0.1\n\
+                    speed = { mean = 0.2, sigma = 0.05, time_constant = 30.0, max = 0.5 }\n\
+                    direction = { mean = 1.0, sigma = 0.2 }\n";
+        let s: ScenarioFile = toml::from_str(text).unwrap();
+        let runs = s.runs().unwrap();
+        let c = runs[0].plant.current_process.expect("the plant gets the process");
+        assert_eq!((c.seed, c.depth_gradient), (7, 0.1));
+        assert_eq!((c.speed.mean, c.speed.sigma, c.speed.time_constant, c.speed.min, c.speed.max), (0.2, 0.05, 30.0, 0.0, 0.5));
+        assert_eq!((c.direction.mean, c.direction.sigma, c.direction.time_constant), (1.0, 0.2, 60.0));
+        assert_eq!(c.vertical_direction.sigma, 0.0);
+        assert!(runs.iter().all(|r| r.plant.current_process == Some(c)), "every run of the scenario");
+        // Without the table: none (the default scenario is unchanged).
+        assert!(ScenarioFile::default().runs().unwrap()[0].plant.current_process.is_none());
+        // A typo is refused by name, and so is a bad number.
+        let typo = toml::from_str::<ScenarioFile>("[current_process]\nspeed = { mean = 0.2, sigam = 0.1 }\n").unwrap_err().to_string();
+        assert!(typo.contains("sigam"), "{typo}");
+        let bad: ScenarioFile = toml::from_str("[current_process]\nspeed = { mean = 0.2, sigma = -0.1 }\n").unwrap();
+        let e = format!("{:#}", bad.runs().unwrap_err());
+        assert!(e.contains("current speed") && e.contains("sigma"), "{e}");
+    }
 }

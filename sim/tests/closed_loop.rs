@@ -57,3 +57,25 @@ fn paper_cases_hold_through_the_fmu() {
         }
     }
 }
+
+#[test]
+fn a_scenario_with_a_varying_current_replays_from_its_seed_through_the_fmu() {
+    use sim::experiment::{CurrentProcessFile, ProcessFile};
+    let with = |seed: u64| ScenarioFile {
+        duration: 30.0,
+        faults: vec!["1@10".into()],
+        current_process: Some(CurrentProcessFile {
+            speed: ProcessFile { mean: 0.15, sigma: 0.05, time_constant: 10.0, ..ProcessFile::default() },
+            direction: ProcessFile { mean: 0.5, sigma: 0.5, time_constant: 10.0, ..ProcessFile::default() },
+            seed,
+            ..CurrentProcessFile::default()
+        }),
+        ..ScenarioFile::default()
+    };
+    let end = |s: &ScenarioFile| -> Vec<[f64; 6]> { run_all(&fmu(), &s.runs().unwrap(), quiet).unwrap().iter().map(|r| r.samples.last().unwrap().eta).collect() };
+    let (a, b, other) = (end(&with(3)), end(&with(3)), end(&with(4)));
+    assert_eq!(a, b, "one seed, one current, the same four runs bit for bit");
+    assert_ne!(a, other, "another seed, another current");
+    let steady = end(&ScenarioFile { current_process: None, ..with(3) });
+    assert_ne!(a, steady, "the varying current changes the runs");
+}
