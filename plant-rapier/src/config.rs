@@ -22,6 +22,9 @@ pub struct PlantConfig {
     /// A varying current on top of `current_ned` (Gauss–Markov speed and direction, a depth
     /// profile: [`crate::ocean`]); None, the default, leaves the constant current alone.
     pub current_process: Option<crate::ocean::CurrentProcessConfig>,
+    /// How the thrusters' motors follow their commands: the first-order lag of `time_constant`
+    /// (the default) or Yoerger's rotor ([`crate::thrusters::Yoerger`]).
+    pub thruster_dynamics: crate::thrusters::ThrusterDynamics,
 }
 
 /// Default saturation (N). The paper gives none; the reference scenario asks a few newtons of
@@ -44,6 +47,7 @@ impl Default for PlantConfig {
             current_ned: Vec3::zeros(),
             max_substep: DEFAULT_MAX_SUBSTEP,
             current_process: None,
+            thruster_dynamics: crate::thrusters::ThrusterDynamics::Lag,
         }
     }
 }
@@ -138,6 +142,14 @@ impl PlantConfig {
         positive("max_substep", self.max_substep)?;
         if let Some(c) = &self.current_process {
             c.validate()?;
+        }
+        if let crate::thrusters::ThrusterDynamics::Yoerger(y) = &self.thruster_dynamics {
+            positive("thruster alpha", y.alpha)?;
+            positive("thruster k_forward", y.k_forward)?;
+            positive("thruster k_reverse", y.k_reverse)?;
+            if finite("thruster dead_zone", y.dead_zone)? < 0.0 {
+                return Err(PlantError::OutOfRange { what: "thruster dead_zone", value: y.dead_zone, expected: ">= 0" });
+            }
         }
         // The added mass folded in at the origin moves the centre of mass up; the inertia about
         // it must stay positive (it does for any sane vehicle, not for any numbers).

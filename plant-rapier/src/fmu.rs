@@ -4,6 +4,7 @@
 use crate::config::{PlantConfig, DEFAULT_F_MAX};
 use crate::ocean::{CurrentProcessConfig, GaussMarkov, CURRENT_SNAPSHOT_LEN};
 use crate::plant::{RapierPlant, MAX_SUBSTEPS_PER_CALL, SNAPSHOT_LEN};
+use crate::thrusters::{ThrusterDynamics, Yoerger};
 use fmi_shell::{Causality, DisplayUnit, Element, Model, ModelError, ModelInfo, ModelResult, Table, Unit, Variability, Variable, DEGREES};
 use std::sync::OnceLock;
 use vehicle::{Thrust, Vec3, Vec6, N_THRUSTERS};
@@ -31,6 +32,13 @@ pub const VR_CURRENT_TIME_CONSTANT: u32 = 54;
 pub const VR_CURRENT_MIN: u32 = 57;
 pub const VR_CURRENT_MAX: u32 = 60;
 pub const VR_CURRENT_DEPTH_GRADIENT: u32 = 63;
+/// The thrusters' dynamics (docs/ocean.md): Integer `thruster_model` (0 the lag of
+/// `thruster_time_constant`, 1 Yoerger's rotor), then its alpha, k_forward, k_reverse, dead_zone.
+pub const VR_THRUSTER_MODEL: u32 = 64;
+pub const VR_THRUSTER_ALPHA: u32 = 65;
+pub const VR_THRUSTER_K_FORWARD: u32 = 66;
+pub const VR_THRUSTER_K_REVERSE: u32 = 67;
+pub const VR_THRUSTER_DEAD_ZONE: u32 = 68;
 
 static INFO: ModelInfo = ModelInfo {
     model_name: "OdinPlant",
@@ -49,6 +57,8 @@ static INFO: ModelInfo = ModelInfo {
         Unit { name: "N", kg: 1, m: 1, s: -2, rad: 0, display: None },
         Unit { name: "s", kg: 0, m: 0, s: 1, rad: 0, display: None },
         Unit { name: "m-1", kg: 0, m: -1, s: 0, rad: 0, display: None },
+        Unit { name: "rad-1", kg: 0, m: 0, s: 0, rad: -1, display: None },
+        Unit { name: "N.s2/rad2", kg: 1, m: 1, s: 0, rad: -2, display: None },
     ],
     default_experiment: (0.0, 300.0, 0.01),
     can_get_and_set_fmu_state: true,
@@ -162,6 +172,25 @@ fn variables() -> Vec<Variable> {
         [el(Some(g.depth_gradient), Some("m-1"), "the varying current's speed is scaled by max(0, 1 - current_depth_gradient z), z the depth (m, down)".into())],
     );
     debug_assert_eq!(vr, VR_CURRENT_DEPTH_GRADIENT);
+    let th = ThrusterParams::default();
+    let vr = t.push(integer(
+        "thruster_model",
+        th.model,
+        0.0,
+        1.0,
+        "0: the force follows the command through the first-order lag thruster_time_constant; 1: Yoerger's rotor (docs/ocean.md)",
+    ));
+    debug_assert_eq!(vr, VR_THRUSTER_MODEL);
+    for (first, name, value, unit, words) in [
+        (VR_THRUSTER_ALPHA, "thruster_alpha", th.alpha, "rad-1", "Yoerger's rotor: d(Omega)/dt = alpha (F/k - Omega |Omega|); > 0"),
+        (VR_THRUSTER_K_FORWARD, "thruster_k_forward", th.k_forward, "N.s2/rad2", "thrust k Omega |Omega| for Omega >= 0; > 0"),
+        (VR_THRUSTER_K_REVERSE, "thruster_k_reverse", th.k_reverse, "N.s2/rad2", "thrust k Omega |Omega| for Omega < 0; > 0"),
+        (VR_THRUSTER_DEAD_ZONE, "thruster_dead_zone", th.dead_zone, "rad/s", "no thrust while |Omega| is below this; >= 0"),
+    ] {
+        let vr = t.reals(name, Parameter, Fixed, [el(Some(value), Some(unit), words.into())]);
+        debug_assert_eq!(vr, first);
+        t.bound(first, 1, Some(0.0), None);
+    }
     t.into_vec()
 }
 
@@ -248,6 +277,53 @@ impl CurrentParams {
     }
 }
 
+/// The thrusters' dynamics as the FMU holds them.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ThrusterParams {
+    pub model: i32,
+    pub alpha: f64,
+    pub k_forward: f64,
+    pub k_reverse: f64,
+    pub dead_zone: f64,
+}
+
+impl Default for ThrusterParams {
+    /// Illustrative numbers (ODIN's rotors are not published): 100 N at Ω = 316 rad/s forward,
+    /// half the thrust per Ω² in reverse, a 0.1 s time constant at 10 N.
+    fn default() -> Self {
+        Self { model: 0, alpha: 0.05, k_forward: 1e-3, k_reverse: 5e-4, dead_zone: 0.0 }
+    }
+}
+
+impl ThrusterParams {
+    const NUMBERS: usize = 5;
+
+    fn numbers(&self) -> [f64; 5] {
+        [f64::from(self.model), self.alpha, self.k_forward, self.k_reverse, self.dead_zone]
+    }
+
+    fn from_numbers(n: &[f64]) -> Self {
+        Self { model: n[0] as i32, alpha: n[1], k_forward: n[2], k_reverse: n[3], dead_zone: n[4] }
+    }
+
+    fn dynamics(&self) -> ThrusterDynamics {
+        match self.model {
+            0 => ThrusterDynamics::Lag,
+            _ => ThrusterDynamics::Yoerger(Yoerger { alpha: self.alpha, k_forward: self.k_forward, k_reverse: self.k_reverse, dead_zone: self.dead_zone }),
+        }
+    }
+
+    fn value_mut(&mut self, vr: u32) -> Option<&mut f64> {
+        match vr {
+            VR_THRUSTER_ALPHA => Some(&mut self.alpha),
+            VR_THRUSTER_K_FORWARD => Some(&mut self.k_forward),
+            VR_THRUSTER_K_REVERSE => Some(&mut self.k_reverse),
+            VR_THRUSTER_DEAD_ZONE => Some(&mut self.dead_zone),
+            _ => None,
+        }
+    }
+}
+
 /// The plant FMU's model: parameters and inputs as set, and the plant once initialized.
 #[derive(Clone, Debug)]
 pub struct PlantModel {
@@ -256,6 +332,7 @@ pub struct PlantModel {
     health: Thrust,
     current: Vec3,
     current_params: CurrentParams,
+    thruster_params: ThrusterParams,
     /// Built by `exit_initialization` from the parameters.
     plant: Option<RapierPlant>,
 }
@@ -331,6 +408,7 @@ impl Model for PlantModel {
             health: Thrust::repeat(1.0),
             current: Vec3::zeros(),
             current_params: CurrentParams::default(),
+            thruster_params: ThrusterParams::default(),
             plant: None,
         }
     }
@@ -356,6 +434,8 @@ impl Model for PlantModel {
         } else if vr == VR_TIME_CONSTANT {
             Ok(c.time_constant)
         } else if let Some(x) = self.current_real(vr) {
+            Ok(*x)
+        } else if let Some(x) = self.thruster_params.clone().value_mut(vr) {
             Ok(*x)
         } else {
             Err(ModelError::error(format!("no Real variable with value reference {vr}")))
@@ -391,6 +471,8 @@ impl Model for PlantModel {
             self.config.time_constant = value;
         } else if let Some(x) = self.current_real_mut(vr) {
             *x = value;
+        } else if let Some(x) = self.thruster_params.value_mut(vr) {
+            *x = value;
         } else {
             return Err(ModelError::error(format!("Real value reference {vr} cannot be set")));
         }
@@ -398,7 +480,12 @@ impl Model for PlantModel {
     }
 
     fn exit_initialization(&mut self, _start_time: f64) -> ModelResult<()> {
-        let config = PlantConfig { current_ned: self.current, current_process: self.current_params.process()?, ..self.config };
+        let config = PlantConfig {
+            current_ned: self.current,
+            current_process: self.current_params.process()?,
+            thruster_dynamics: self.thruster_params.dynamics(),
+            ..self.config
+        };
         let mut plant = RapierPlant::new(config).map_err(plant_error)?;
         plant.try_set_thrust_command(&self.command).map_err(plant_error)?;
         plant.try_set_health(&self.health).map_err(plant_error)?;
@@ -434,6 +521,15 @@ impl Model for PlantModel {
                 return Err(ModelError::error(format!("current_time_constant[{}] must be > 0, got {value}", i + 1)));
             }
         }
+        let positive = [(VR_THRUSTER_ALPHA, "thruster_alpha"), (VR_THRUSTER_K_FORWARD, "thruster_k_forward"), (VR_THRUSTER_K_REVERSE, "thruster_k_reverse")];
+        if let Some((_, name)) = positive.iter().find(|(v, _)| *v == vr) {
+            if value <= 0.0 {
+                return Err(ModelError::error(format!("{name} must be > 0, got {value}")));
+            }
+        }
+        if vr == VR_THRUSTER_DEAD_ZONE && value < 0.0 {
+            return Err(ModelError::error(format!("thruster_dead_zone must be >= 0, got {value}")));
+        }
         if vr == VR_CURRENT_MIN && value < 0.0 {
             return Err(ModelError::error(format!("current_min[1] (the speed's) must be >= 0, got {value}")));
         }
@@ -443,6 +539,7 @@ impl Model for PlantModel {
     fn get_integer(&mut self, vr: u32) -> ModelResult<i32> {
         match vr {
             VR_CURRENT_MODEL => Ok(self.current_params.model),
+            VR_THRUSTER_MODEL => Ok(self.thruster_params.model),
             VR_CURRENT_SEED => Ok(self.current_params.seed),
             _ => Err(ModelError::error(format!("no Integer variable with value reference {vr}"))),
         }
@@ -453,6 +550,8 @@ impl Model for PlantModel {
             VR_CURRENT_MODEL if (0..=1).contains(&value) => self.current_params.model = value,
             VR_CURRENT_MODEL => return Err(ModelError::error(format!("current_model must be 0 (constant) or 1 (Gauss-Markov), got {value}"))),
             VR_CURRENT_SEED => self.current_params.seed = value,
+            VR_THRUSTER_MODEL if (0..=1).contains(&value) => self.thruster_params.model = value,
+            VR_THRUSTER_MODEL => return Err(ModelError::error(format!("thruster_model must be 0 (lag) or 1 (Yoerger's rotor), got {value}"))),
             _ => return Err(ModelError::error(format!("Integer value reference {vr} cannot be set"))),
         }
         Ok(())
@@ -468,6 +567,7 @@ impl Model for PlantModel {
         numbers.extend(self.health.iter());
         numbers.extend(self.current.iter());
         numbers.extend(self.current_params.numbers());
+        numbers.extend(self.thruster_params.numbers());
         match &self.plant {
             Some(p) => {
                 numbers.push(1.0);
@@ -485,7 +585,7 @@ impl Model for PlantModel {
             return Err(bad());
         }
         let n: Vec<f64> = bytes.chunks_exact(8).map(|c| f64::from_le_bytes(c.try_into().expect("8 bytes"))).collect();
-        let head = CONFIG_NUMBERS + 2 * N_THRUSTERS + 3 + CurrentParams::NUMBERS + 1;
+        let head = CONFIG_NUMBERS + 2 * N_THRUSTERS + 3 + CurrentParams::NUMBERS + ThrusterParams::NUMBERS + 1;
         if n.len() < head {
             return Err(bad());
         }
@@ -498,10 +598,15 @@ impl Model for PlantModel {
         let current = Vec3::new(n[k], n[k + 1], n[k + 2]);
         k += 3;
         let current_params = CurrentParams::from_numbers(&n[k..k + CurrentParams::NUMBERS]);
-        k += CurrentParams::NUMBERS;
-        if current_params.numbers() != n[head - 1 - CurrentParams::NUMBERS..head - 1] {
+        if current_params.numbers() != n[k..k + CurrentParams::NUMBERS] {
             return Err(ModelError::error("OdinPlant: serialized state refused: current_model or current_seed is not an integer, or a current parameter is NaN"));
         }
+        k += CurrentParams::NUMBERS;
+        let thruster_params = ThrusterParams::from_numbers(&n[k..k + ThrusterParams::NUMBERS]);
+        if thruster_params.numbers()[..] != n[k..k + ThrusterParams::NUMBERS] || !(0..=1).contains(&thruster_params.model) {
+            return Err(ModelError::error("OdinPlant: serialized state refused: thruster_model is not 0 or 1, or a thruster parameter is NaN"));
+        }
+        k += ThrusterParams::NUMBERS;
         // The checks fmi2SetReal applies to these inputs, and the parameters' own.
         let refuse = |what: String| ModelError::error(format!("OdinPlant: serialized state refused: {what}"));
         for (name, values) in [
@@ -525,12 +630,13 @@ impl Model for PlantModel {
         let plant = if n[k] == 0.0 && n.len() == head {
             None
         } else if n[k] == 1.0 && n.len() == head + snapshot_len {
-            Some(RapierPlant::from_snapshot(PlantConfig { current_process: process, ..config }, &n[k + 1..]).map_err(plant_error)?)
+            let built = PlantConfig { current_process: process, thruster_dynamics: thruster_params.dynamics(), ..config };
+            Some(RapierPlant::from_snapshot(built, &n[k + 1..]).map_err(plant_error)?)
         } else {
             return Err(bad());
         };
-        let config = PlantConfig { current_process: process, ..config };
-        Ok(Self { config, command, health, current, current_params, plant })
+        let config = PlantConfig { current_process: process, thruster_dynamics: thruster_params.dynamics(), ..config };
+        Ok(Self { config, command, health, current, current_params, thruster_params, plant })
     }
 }
 
@@ -569,8 +675,9 @@ fn config_from_numbers(n: &[f64]) -> PlantConfig {
         time_constant: n[24],
         max_substep: n[25],
         current_ned: Vec3::new(n[26], n[27], n[28]),
-        // The FMU has no parameters for a varying current yet.
+        // Rebuilt from the FMU's own parameters (CurrentParams, ThrusterParams).
         current_process: None,
+        thruster_dynamics: ThrusterDynamics::Lag,
     }
 }
 

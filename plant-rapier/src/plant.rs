@@ -98,7 +98,7 @@ impl RapierPlant {
             world,
             body,
             r_c,
-            thrusters: ThrusterBank::new(config.f_max, config.time_constant),
+            thrusters: ThrusterBank::with_dynamics(config.f_max, config.time_constant, config.thruster_dynamics),
             current: config.current_ned,
             current_process: config.current_process.map(CurrentProcess::new).transpose()?,
             time: 0.0,

@@ -1,32 +1,109 @@
-//! The thruster model between a command and the force on the hull: saturation, an optional
-//! first-order lag, and health as an efficiency.
+//! The thruster model between a command and the force on the hull: saturation, the motor's
+//! dynamics (an optional first-order lag on the force, or Yoerger's rotor), and health as an
+//! efficiency.
 //!
-//! Order: the motor follows the saturated command through the lag; health multiplies what the
-//! motor delivers. A thruster failing (health → 0) therefore stops pushing at once, whatever it
-//! is commanded and whatever its lag (scenario.md: "a failed thruster produces no force").
+//! Order: the motor follows the saturated command; health multiplies what the motor delivers. A
+//! thruster failing (health → 0) therefore stops pushing at once, whatever it is commanded and
+//! whatever its dynamics (scenario.md: "a failed thruster produces no force").
 
 use vehicle::Thrust;
+
+/// Yoerger, Cooke and Slotine (1990), "The influence of thruster dynamics on underwater vehicle
+/// behavior and their incorporation into control system design", IEEE J. Oceanic Eng. 15(3)
+/// (also UUV Simulator's `Yoerger` dynamics): the propeller speed Ω (rad/s) obeys
+/// Ω̇ = β u − α Ω|Ω|, and the thrust is T = k Ω|Ω| with k = `k_forward` for Ω ≥ 0 and `k_reverse`
+/// for Ω < 0, and T = 0 while |Ω| < `dead_zone` (a propeller too slow to push). The drive u is
+/// chosen so that the steady state delivers the (saturated) command F outside the dead zone,
+/// β u = α F / k(F), so Ω̇ = α (F / k(F) − Ω|Ω|). Small commands respond slowly, large ones fast
+/// (the linearised time constant is 1 / (2 α |Ω|)), which a first-order lag cannot show.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Yoerger {
+    /// α (1/rad): the rotor's quadratic drag over its inertia.
+    pub alpha: f64,
+    /// k forward and reverse (N s²/rad²).
+    pub k_forward: f64,
+    pub k_reverse: f64,
+    /// |Ω| below which the thrust is 0 (rad/s).
+    pub dead_zone: f64,
+}
+
+impl Yoerger {
+    fn k(&self, omega_or_force: f64) -> f64 {
+        if omega_or_force >= 0.0 {
+            self.k_forward
+        } else {
+            self.k_reverse
+        }
+    }
+
+    /// Thrust at rotor speed Ω.
+    pub fn thrust(&self, omega: f64) -> f64 {
+        if omega.abs() < self.dead_zone {
+            0.0
+        } else {
+            self.k(omega) * omega * omega.abs()
+        }
+    }
+
+    /// Ω̇ for the command F.
+    fn rate(&self, omega: f64, f: f64) -> f64 {
+        self.alpha * (f / self.k(f) - omega * omega.abs())
+    }
+
+    /// Ω after h with F held: RK4 on steps short against the fastest time constant at this
+    /// command (1 / (2 α |Ω|) at the larger of the two speeds), at most 1/10 of it.
+    fn advance(&self, omega: f64, f: f64, h: f64) -> f64 {
+        let fastest = 2.0 * self.alpha * omega.abs().max((f / self.k(f)).abs().sqrt());
+        let n = ((h * fastest * 10.0).ceil() as usize).clamp(1, 10_000);
+        let dt = h / n as f64;
+        let mut w = omega;
+        for _ in 0..n {
+            let k1 = self.rate(w, f);
+            let k2 = self.rate(w + 0.5 * dt * k1, f);
+            let k3 = self.rate(w + 0.5 * dt * k2, f);
+            let k4 = self.rate(w + dt * k3, f);
+            w += dt / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+        }
+        w
+    }
+}
+
+/// How a thruster's motor follows its command.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub enum ThrusterDynamics {
+    /// The force follows through a first-order lag of `time_constant` (0: at once), the default.
+    #[default]
+    Lag,
+    /// Yoerger's rotor.
+    Yoerger(Yoerger),
+}
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct ThrusterBank {
     f_max: f64,
     time_constant: f64,
+    dynamics: ThrusterDynamics,
     command: Thrust,
     health: Thrust,
-    /// Output of the lag (before health), N.
+    /// The motor's state: with the lag, its output force (N, before health); with Yoerger's
+    /// rotor, the propeller speeds Ω (rad/s).
     motor: Thrust,
 }
 
 impl ThrusterBank {
     /// `f_max > 0` and `time_constant >= 0` are checked by [`crate::PlantConfig::validate`].
     pub fn new(f_max: f64, time_constant: f64) -> Self {
-        Self { f_max, time_constant, command: Thrust::zeros(), health: Thrust::repeat(1.0), motor: Thrust::zeros() }
+        Self::with_dynamics(f_max, time_constant, ThrusterDynamics::Lag)
+    }
+
+    pub fn with_dynamics(f_max: f64, time_constant: f64, dynamics: ThrusterDynamics) -> Self {
+        Self { f_max, time_constant, dynamics, command: Thrust::zeros(), health: Thrust::repeat(1.0), motor: Thrust::zeros() }
     }
 
     /// Stores the command; non-finite entries are taken as 0 (no force is the safe reading).
     pub fn set_command(&mut self, f: &Thrust) {
         self.command = f.map(|x| if x.is_finite() { x } else { 0.0 });
-        if self.time_constant == 0.0 {
+        if self.time_constant == 0.0 && self.dynamics == ThrusterDynamics::Lag {
             self.motor = self.saturated();
         }
     }
@@ -62,14 +139,29 @@ impl ThrusterBank {
 
     /// What reaches the hull now.
     pub fn delivered(&self) -> Thrust {
-        self.motor.component_mul(&self.health)
+        match self.dynamics {
+            ThrusterDynamics::Lag => self.motor.component_mul(&self.health),
+            ThrusterDynamics::Yoerger(y) => self.motor.map(|w| y.thrust(w)).component_mul(&self.health),
+        }
     }
 
-    /// Advances the lag by `h` with the command held, and returns the force to apply over that
-    /// interval: the exact mean of the exponential response, so that a coarse sub-step does not
-    /// bias the impulse.
+    /// Advances the motor by `h` with the command held, and returns the force to apply over that
+    /// interval: for the lag the exact mean of the exponential response, so that a coarse
+    /// sub-step does not bias the impulse; for the rotor Simpson's mean of the thrust at the
+    /// start, the middle and the end.
     pub fn advance(&mut self, h: f64) -> Thrust {
         let target = self.saturated();
+        if let ThrusterDynamics::Yoerger(y) = self.dynamics {
+            let mut mean = Thrust::zeros();
+            for i in 0..self.motor.len() {
+                let (w0, f) = (self.motor[i], target[i]);
+                let half = y.advance(w0, f, 0.5 * h);
+                let end = y.advance(half, f, 0.5 * h);
+                mean[i] = (y.thrust(w0) + 4.0 * y.thrust(half) + y.thrust(end)) / 6.0;
+                self.motor[i] = end;
+            }
+            return mean.component_mul(&self.health);
+        }
         if self.time_constant == 0.0 {
             self.motor = target;
             return self.delivered();
@@ -95,6 +187,53 @@ mod tests {
         let d = b.advance(0.01);
         assert_eq!(d, Thrust::from([10.0, -10.0, 1.5, 0.0, 0.0, 1.0, 0.0, 0.0]));
         assert_eq!(b.delivered(), d);
+    }
+
+    #[test]
+    fn yoergers_rotor_follows_its_closed_form_step_response() {
+        // From rest with F > 0 and no dead zone: Ω̇ = α (s² − Ω²), s = √(F/k), so
+        // Ω(t) = s tanh(α s t) and T(t) = F tanh²(α s t).
+        let y = Yoerger { alpha: 0.05, k_forward: 1e-3, k_reverse: 5e-4, dead_zone: 0.0 };
+        let mut b = ThrusterBank::with_dynamics(100.0, 0.0, ThrusterDynamics::Yoerger(y));
+        b.set_command(&Thrust::from([10.0, 40.0, -10.0, 0.0, 0.0, 0.0, 0.0, 0.0]));
+        let h = 0.0025;
+        let mut worst: f64 = 0.0;
+        for k in 1..=400 {
+            b.advance(h);
+            let t = k as f64 * h;
+            for (i, f) in [(0, 10.0), (1, 40.0)] {
+                let s = (f / y.k_forward).sqrt();
+                let exact = f * (y.alpha * s * t).tanh().powi(2);
+                worst = worst.max((b.delivered()[i] - exact).abs() / f);
+            }
+        }
+        assert!(worst < 1e-6, "relative error {worst}");
+        // Larger commands respond faster: at 0.1 s the 40 N thruster is nearer its command.
+        let mut fresh = ThrusterBank::with_dynamics(100.0, 0.0, ThrusterDynamics::Yoerger(y));
+        fresh.set_command(&Thrust::from([10.0, 40.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]));
+        for _ in 0..40 {
+            fresh.advance(h);
+        }
+        assert!(fresh.delivered()[1] / 40.0 > fresh.delivered()[0] / 10.0 + 0.2);
+        // Reverse: the steady state is the command with the reverse coefficient, at −√(|F|/k_r).
+        assert!((b.delivered()[2] + 10.0).abs() < 1e-3, "{}", b.delivered()[2]);
+        assert!((b.motor()[2] + (10.0 / y.k_reverse).sqrt()).abs() < 0.1);
+    }
+
+    #[test]
+    fn the_dead_zone_swallows_small_commands_and_health_still_cuts_at_once() {
+        let y = Yoerger { alpha: 0.05, k_forward: 1e-3, k_reverse: 1e-3, dead_zone: 50.0 };
+        let mut b = ThrusterBank::with_dynamics(100.0, 0.0, ThrusterDynamics::Yoerger(y));
+        // 2 N would need Ω = 44.7 rad/s < 50: no thrust ever; 10 N (Ω = 100) gets through.
+        b.set_command(&Thrust::from([2.0, 10.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]));
+        for _ in 0..2000 {
+            b.advance(0.0025);
+        }
+        assert_eq!(b.delivered()[0], 0.0);
+        assert!((b.delivered()[1] - 10.0).abs() < 1e-6);
+        b.set_health(&Thrust::from([1.0, 0.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0]));
+        assert_eq!(b.advance(0.0025)[1], 0.0, "a failed thruster pushes nothing, spinning or not");
+        assert!(b.motor()[1] > 90.0, "its rotor still turns (the state is kept)");
     }
 
     #[test]

@@ -16,10 +16,11 @@ fn variable_table_is_the_specified_one() {
     let count = |c: Causality| vars.iter().filter(|v| v.causality == c).count();
     assert_eq!(count(Causality::Input), 8 + 8 + 3);
     assert_eq!(count(Causality::Output), 12);
-    // 14 of the plant, 16 Reals and 2 Integers of the varying current.
-    assert_eq!(count(Causality::Parameter), 14 + 16 + 2);
+    // 14 of the plant, 16 Reals and 2 Integers of the varying current, 4 Reals and an Integer of
+    // the thrusters' dynamics.
+    assert_eq!(count(Causality::Parameter), 14 + 16 + 2 + 4 + 1);
     for v in vars {
-        let integer = v.name == "current_model" || v.name == "current_seed";
+        let integer = ["current_model", "current_seed", "thruster_model"].contains(&v.name.as_str());
         assert!(matches!(v.start, Start::Real(_)) != integer, "{}", v.name);
         match v.causality {
             Causality::Output => {
@@ -196,4 +197,38 @@ fn bad_current_parameters_are_refused_by_name() {
     // With current_model = 0 the same numbers are not used, and the plant is built.
     m.set_integer(VR_CURRENT_MODEL, 0).unwrap();
     m.exit_initialization(0.0).unwrap();
+}
+
+#[test]
+fn yoergers_rotor_in_the_fmu_slows_small_commands_and_its_state_survives_serialization() {
+    // 5 N on thruster 1 for 0.5 s: the lag of 0.1 s is nearly there; Yoerger's rotor at 5 N
+    // (time constant 1 / (2 alpha Omega) = 0.14 s, but starting from rest far slower) is not.
+    let surge_after = |model: i32| {
+        let mut m = PlantModel::new();
+        m.set_real(VR_TIME_CONSTANT, 0.1).unwrap();
+        m.set_integer(VR_THRUSTER_MODEL, model).unwrap();
+        m.exit_initialization(0.0).unwrap();
+        m.set_real(VR_F_TH, 5.0).unwrap();
+        for k in 0..50 {
+            m.do_step(k as f64 * 0.01, 0.01).unwrap();
+        }
+        (m.get_real(VR_NU).unwrap(), m)
+    };
+    let (lag, _) = surge_after(0);
+    let (rotor, mut m) = surge_after(1);
+    assert!(rotor.abs() < 0.8 * lag.abs(), "rotor {rotor} vs lag {lag}");
+    let mut copy = PlantModel::deserialize(&m.serialize().unwrap()).unwrap();
+    assert_eq!(copy.get_integer(VR_THRUSTER_MODEL).unwrap(), 1);
+    for k in 50..150 {
+        m.do_step(k as f64 * 0.01, 0.01).unwrap();
+        copy.do_step(k as f64 * 0.01, 0.01).unwrap();
+    }
+    for vr in (VR_ETA..VR_ETA + 6).chain(VR_NU..VR_NU + 6) {
+        assert_eq!(m.get_real(vr).unwrap(), copy.get_real(vr).unwrap());
+    }
+    // Bad numbers are refused by name.
+    let m = PlantModel::new();
+    assert!(m.check_real(VR_THRUSTER_ALPHA, 0.0).unwrap_err().message.contains("thruster_alpha"));
+    assert!(m.check_real(VR_THRUSTER_DEAD_ZONE, -1.0).unwrap_err().message.contains("thruster_dead_zone"));
+    assert!(m.check_integer(VR_THRUSTER_MODEL, 3).unwrap_err().message.contains("thruster_model"));
 }

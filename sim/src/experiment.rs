@@ -43,6 +43,24 @@ pub struct ScenarioFile {
     /// Absent, the default: none.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub current_process: Option<CurrentProcessFile>,
+    /// Yoerger's rotor for every thruster instead of the lag (docs/ocean.md): a
+    /// `[yoerger_thrusters]` table. Absent, the default: the lag of `thruster_time_constant`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub yoerger_thrusters: Option<YoergerFile>,
+}
+
+/// `[yoerger_thrusters]` of a scenario file (`plant_rapier::thrusters::Yoerger`).
+#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct YoergerFile {
+    /// α (1/rad).
+    pub alpha: f64,
+    /// Thrust per Ω|Ω| forward and in reverse (N s²/rad²).
+    pub k_forward: f64,
+    pub k_reverse: f64,
+    /// |Ω| below which there is no thrust (rad/s).
+    #[serde(default)]
+    pub dead_zone: f64,
 }
 
 /// `[current_process]` of a scenario file: Gauss–Markov processes on the current's speed and
@@ -121,6 +139,7 @@ impl Default for ScenarioFile {
             controller_f_max: None,
             law: 0,
             current_process: None,
+            yoerger_thrusters: None,
         }
     }
 }
@@ -159,6 +178,15 @@ impl ScenarioFile {
             time_constant: self.thruster_time_constant,
             current_ned: self.current.into(),
             current_process: self.current_process.as_ref().map(CurrentProcessFile::config),
+            thruster_dynamics: match &self.yoerger_thrusters {
+                None => plant_rapier::thrusters::ThrusterDynamics::Lag,
+                Some(y) => plant_rapier::thrusters::ThrusterDynamics::Yoerger(plant_rapier::thrusters::Yoerger {
+                    alpha: y.alpha,
+                    k_forward: y.k_forward,
+                    k_reverse: y.k_reverse,
+                    dead_zone: y.dead_zone,
+                }),
+            },
             ..PlantConfig::default()
         };
         plant.validate().context("plant parameters of the scenario")?;
@@ -356,5 +384,16 @@ mod tests {
         let bad: ScenarioFile = toml::from_str("[current_process]\nspeed = { mean = 0.2, sigma = -0.1 }\n").unwrap();
         let e = format!("{:#}", bad.runs().unwrap_err());
         assert!(e.contains("current speed") && e.contains("sigma"), "{e}");
+    }
+
+    #[test]
+    fn a_yoerger_table_gives_every_thruster_the_rotor_and_bad_numbers_are_refused() {
+        let s: ScenarioFile = toml::from_str("[yoerger_thrusters]\nalpha = 0.05\nk_forward = 1e-3\nk_reverse = 5e-4\n").unwrap();
+        let expected = plant_rapier::thrusters::Yoerger { alpha: 0.05, k_forward: 1e-3, k_reverse: 5e-4, dead_zone: 0.0 };
+        assert!(s.runs().unwrap().iter().all(|r| r.plant.thruster_dynamics == plant_rapier::thrusters::ThrusterDynamics::Yoerger(expected)));
+        assert_eq!(ScenarioFile::default().runs().unwrap()[0].plant.thruster_dynamics, plant_rapier::thrusters::ThrusterDynamics::Lag);
+        assert!(toml::from_str::<ScenarioFile>("[yoerger_thrusters]\nalpha = 0.05\n").unwrap_err().to_string().contains("k_forward"));
+        let bad: ScenarioFile = toml::from_str("[yoerger_thrusters]\nalpha = -1\nk_forward = 1e-3\nk_reverse = 5e-4\n").unwrap();
+        assert!(format!("{:#}", bad.runs().unwrap_err()).contains("thruster alpha"));
     }
 }
