@@ -25,6 +25,20 @@ pub struct PlantConfig {
     /// How the thrusters' motors follow their commands: the first-order lag of `time_constant`
     /// (the default) or Yoerger's rotor ([`crate::thrusters::Yoerger`]).
     pub thruster_dynamics: crate::thrusters::ThrusterDynamics,
+    /// A flat seabed at this depth, with ODIN's hull as a ball collider of its radius: rapier's
+    /// contact solver then gives the contact force. None, the default: open water, no colliders.
+    pub seabed: Option<Seabed>,
+}
+
+/// A horizontal seabed (a rapier half-space) and the contact's material.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Seabed {
+    /// Depth of the seabed (m, NED z, positive down).
+    pub depth: f64,
+    /// Coulomb friction coefficient (≥ 0).
+    pub friction: f64,
+    /// Restitution in [0, 1].
+    pub restitution: f64,
 }
 
 /// Default saturation (N). The paper gives none; the reference scenario asks a few newtons of
@@ -48,6 +62,7 @@ impl Default for PlantConfig {
             max_substep: DEFAULT_MAX_SUBSTEP,
             current_process: None,
             thruster_dynamics: crate::thrusters::ThrusterDynamics::Lag,
+            seabed: None,
         }
     }
 }
@@ -142,6 +157,23 @@ impl PlantConfig {
         positive("max_substep", self.max_substep)?;
         if let Some(c) = &self.current_process {
             c.validate()?;
+        }
+        if let Some(b) = &self.seabed {
+            finite("seabed depth", b.depth)?;
+            if finite("seabed friction", b.friction)? < 0.0 {
+                return Err(PlantError::OutOfRange { what: "seabed friction", value: b.friction, expected: ">= 0" });
+            }
+            if !(0.0..=1.0).contains(&finite("seabed restitution", b.restitution)?) {
+                return Err(PlantError::OutOfRange { what: "seabed restitution", value: b.restitution, expected: "in [0, 1]" });
+            }
+            // The hull must start above the seabed, not in it.
+            if self.eta0[2] + p.radius > b.depth {
+                return Err(PlantError::OutOfRange {
+                    what: "eta0[3] (the start depth) + radius",
+                    value: self.eta0[2] + p.radius,
+                    expected: "<= seabed depth (the hull starts above the seabed)",
+                });
+            }
         }
         if let crate::thrusters::ThrusterDynamics::Yoerger(y) = &self.thruster_dynamics {
             positive("thruster alpha", y.alpha)?;

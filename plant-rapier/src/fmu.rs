@@ -2,8 +2,8 @@
 //! [`RapierPlant`], with its variable table built in [`variables`] and nowhere else.
 
 use crate::config::{PlantConfig, DEFAULT_F_MAX};
-use crate::ocean::{CurrentProcessConfig, GaussMarkov, CURRENT_SNAPSHOT_LEN};
-use crate::plant::{RapierPlant, MAX_SUBSTEPS_PER_CALL, SNAPSHOT_LEN};
+use crate::ocean::{CurrentProcessConfig, GaussMarkov};
+use crate::plant::{RapierPlant, MAX_SUBSTEPS_PER_CALL};
 use crate::thrusters::{ThrusterDynamics, Yoerger};
 use fmi_shell::{Causality, DisplayUnit, Element, Model, ModelError, ModelInfo, ModelResult, Table, Unit, Variability, Variable, DEGREES};
 use std::sync::OnceLock;
@@ -39,6 +39,14 @@ pub const VR_THRUSTER_ALPHA: u32 = 65;
 pub const VR_THRUSTER_K_FORWARD: u32 = 66;
 pub const VR_THRUSTER_K_REVERSE: u32 = 67;
 pub const VR_THRUSTER_DEAD_ZONE: u32 = 68;
+/// The seabed (docs/ocean.md): Integer `seabed_model` (0 none, 1 a flat seabed), its depth,
+/// friction and restitution; outputs: Boolean `contact` and `contact_force[1..3]`.
+pub const VR_SEABED_MODEL: u32 = 69;
+pub const VR_SEABED_DEPTH: u32 = 70;
+pub const VR_SEABED_FRICTION: u32 = 71;
+pub const VR_SEABED_RESTITUTION: u32 = 72;
+pub const VR_CONTACT: u32 = 73;
+pub const VR_CONTACT_FORCE: u32 = 74;
 
 static INFO: ModelInfo = ModelInfo {
     model_name: "OdinPlant",
@@ -191,6 +199,41 @@ fn variables() -> Vec<Variable> {
         debug_assert_eq!(vr, first);
         t.bound(first, 1, Some(0.0), None);
     }
+    let sb = SeabedParams::default();
+    let vr =
+        t.push(integer("seabed_model", sb.model, 0.0, 1.0, "0: open water; 1: a flat seabed at seabed_depth, the hull a ball collider of the vehicle's radius (docs/ocean.md)"));
+    debug_assert_eq!(vr, VR_SEABED_MODEL);
+    let vr = t.reals("seabed_depth", Parameter, Fixed, [el(Some(sb.depth), Some("m"), "depth of the seabed (NED z, positive down); the hull must start above it".into())]);
+    debug_assert_eq!(vr, VR_SEABED_DEPTH);
+    let vr = t.reals("seabed_friction", Parameter, Fixed, [el(Some(sb.friction), None, "Coulomb friction coefficient of the hull on the seabed; >= 0".into())]);
+    debug_assert_eq!(vr, VR_SEABED_FRICTION);
+    t.bound(VR_SEABED_FRICTION, 1, Some(0.0), None);
+    let vr = t.reals("seabed_restitution", Parameter, Fixed, [el(Some(sb.restitution), None, "restitution of the hull on the seabed, in [0, 1]".into())]);
+    debug_assert_eq!(vr, VR_SEABED_RESTITUTION);
+    t.bound(VR_SEABED_RESTITUTION, 1, Some(0.0), Some(1.0));
+    let vr = t.push(Variable {
+        name: "contact".into(),
+        value_reference: 0,
+        causality: Output,
+        variability: Variability::Discrete,
+        initial: Some(fmi_shell::Initial::Calculated),
+        start: fmi_shell::Start::Boolean(None),
+        unit: None,
+        min: None,
+        max: None,
+        description: "true while the hull touches the seabed (over the last rapier sub-step)".into(),
+        feedthrough: false,
+    });
+    debug_assert_eq!(vr, VR_CONTACT);
+    let vr = t.reals(
+        "contact_force",
+        Output,
+        Continuous,
+        ["north", "east", "down"]
+            .iter()
+            .map(|axis| el(None, Some("N"), format!("force of the seabed on the hull, earth frame ({axis}), over the last rapier sub-step"))),
+    );
+    debug_assert_eq!(vr, VR_CONTACT_FORCE);
     t.into_vec()
 }
 
@@ -324,6 +367,46 @@ impl ThrusterParams {
     }
 }
 
+/// The seabed as the FMU holds it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SeabedParams {
+    pub model: i32,
+    pub depth: f64,
+    pub friction: f64,
+    pub restitution: f64,
+}
+
+impl Default for SeabedParams {
+    fn default() -> Self {
+        Self { model: 0, depth: 10.0, friction: 0.5, restitution: 0.0 }
+    }
+}
+
+impl SeabedParams {
+    const NUMBERS: usize = 4;
+
+    fn numbers(&self) -> [f64; 4] {
+        [f64::from(self.model), self.depth, self.friction, self.restitution]
+    }
+
+    fn from_numbers(n: &[f64]) -> Self {
+        Self { model: n[0] as i32, depth: n[1], friction: n[2], restitution: n[3] }
+    }
+
+    fn seabed(&self) -> Option<crate::config::Seabed> {
+        (self.model == 1).then_some(crate::config::Seabed { depth: self.depth, friction: self.friction, restitution: self.restitution })
+    }
+
+    fn value_mut(&mut self, vr: u32) -> Option<&mut f64> {
+        match vr {
+            VR_SEABED_DEPTH => Some(&mut self.depth),
+            VR_SEABED_FRICTION => Some(&mut self.friction),
+            VR_SEABED_RESTITUTION => Some(&mut self.restitution),
+            _ => None,
+        }
+    }
+}
+
 /// The plant FMU's model: parameters and inputs as set, and the plant once initialized.
 #[derive(Clone, Debug)]
 pub struct PlantModel {
@@ -333,6 +416,7 @@ pub struct PlantModel {
     current: Vec3,
     current_params: CurrentParams,
     thruster_params: ThrusterParams,
+    seabed_params: SeabedParams,
     /// Built by `exit_initialization` from the parameters.
     plant: Option<RapierPlant>,
 }
@@ -409,6 +493,7 @@ impl Model for PlantModel {
             current: Vec3::zeros(),
             current_params: CurrentParams::default(),
             thruster_params: ThrusterParams::default(),
+            seabed_params: SeabedParams::default(),
             plant: None,
         }
     }
@@ -437,6 +522,10 @@ impl Model for PlantModel {
             Ok(*x)
         } else if let Some(x) = self.thruster_params.clone().value_mut(vr) {
             Ok(*x)
+        } else if let Some(x) = self.seabed_params.clone().value_mut(vr) {
+            Ok(*x)
+        } else if let Some(i) = index(vr, VR_CONTACT_FORCE, 3) {
+            Ok(self.plant.as_ref().map_or(0.0, |p| p.contact().1[i]))
         } else {
             Err(ModelError::error(format!("no Real variable with value reference {vr}")))
         }
@@ -473,6 +562,8 @@ impl Model for PlantModel {
             *x = value;
         } else if let Some(x) = self.thruster_params.value_mut(vr) {
             *x = value;
+        } else if let Some(x) = self.seabed_params.value_mut(vr) {
+            *x = value;
         } else {
             return Err(ModelError::error(format!("Real value reference {vr} cannot be set")));
         }
@@ -484,6 +575,7 @@ impl Model for PlantModel {
             current_ned: self.current,
             current_process: self.current_params.process()?,
             thruster_dynamics: self.thruster_params.dynamics(),
+            seabed: self.seabed_params.seabed(),
             ..self.config
         };
         let mut plant = RapierPlant::new(config).map_err(plant_error)?;
@@ -527,6 +619,12 @@ impl Model for PlantModel {
                 return Err(ModelError::error(format!("{name} must be > 0, got {value}")));
             }
         }
+        if vr == VR_SEABED_FRICTION && value < 0.0 {
+            return Err(ModelError::error(format!("seabed_friction must be >= 0, got {value}")));
+        }
+        if vr == VR_SEABED_RESTITUTION && !(0.0..=1.0).contains(&value) {
+            return Err(ModelError::error(format!("seabed_restitution must be in [0, 1], got {value}")));
+        }
         if vr == VR_THRUSTER_DEAD_ZONE && value < 0.0 {
             return Err(ModelError::error(format!("thruster_dead_zone must be >= 0, got {value}")));
         }
@@ -540,6 +638,7 @@ impl Model for PlantModel {
         match vr {
             VR_CURRENT_MODEL => Ok(self.current_params.model),
             VR_THRUSTER_MODEL => Ok(self.thruster_params.model),
+            VR_SEABED_MODEL => Ok(self.seabed_params.model),
             VR_CURRENT_SEED => Ok(self.current_params.seed),
             _ => Err(ModelError::error(format!("no Integer variable with value reference {vr}"))),
         }
@@ -552,6 +651,8 @@ impl Model for PlantModel {
             VR_CURRENT_SEED => self.current_params.seed = value,
             VR_THRUSTER_MODEL if (0..=1).contains(&value) => self.thruster_params.model = value,
             VR_THRUSTER_MODEL => return Err(ModelError::error(format!("thruster_model must be 0 (lag) or 1 (Yoerger's rotor), got {value}"))),
+            VR_SEABED_MODEL if (0..=1).contains(&value) => self.seabed_params.model = value,
+            VR_SEABED_MODEL => return Err(ModelError::error(format!("seabed_model must be 0 (open water) or 1 (a flat seabed), got {value}"))),
             _ => return Err(ModelError::error(format!("Integer value reference {vr} cannot be set"))),
         }
         Ok(())
@@ -561,6 +662,13 @@ impl Model for PlantModel {
         self.clone().set_integer(vr, value)
     }
 
+    fn get_boolean(&mut self, vr: u32) -> ModelResult<bool> {
+        match vr {
+            VR_CONTACT => Ok(self.plant.as_ref().is_some_and(|p| p.contact().0)),
+            _ => Err(ModelError::error(format!("no Boolean variable with value reference {vr}"))),
+        }
+    }
+
     fn serialize(&self) -> ModelResult<Vec<u8>> {
         let mut numbers = config_numbers(&self.config);
         numbers.extend(self.command.iter());
@@ -568,6 +676,7 @@ impl Model for PlantModel {
         numbers.extend(self.current.iter());
         numbers.extend(self.current_params.numbers());
         numbers.extend(self.thruster_params.numbers());
+        numbers.extend(self.seabed_params.numbers());
         match &self.plant {
             Some(p) => {
                 numbers.push(1.0);
@@ -585,7 +694,7 @@ impl Model for PlantModel {
             return Err(bad());
         }
         let n: Vec<f64> = bytes.chunks_exact(8).map(|c| f64::from_le_bytes(c.try_into().expect("8 bytes"))).collect();
-        let head = CONFIG_NUMBERS + 2 * N_THRUSTERS + 3 + CurrentParams::NUMBERS + ThrusterParams::NUMBERS + 1;
+        let head = CONFIG_NUMBERS + 2 * N_THRUSTERS + 3 + CurrentParams::NUMBERS + ThrusterParams::NUMBERS + SeabedParams::NUMBERS + 1;
         if n.len() < head {
             return Err(bad());
         }
@@ -607,6 +716,11 @@ impl Model for PlantModel {
             return Err(ModelError::error("OdinPlant: serialized state refused: thruster_model is not 0 or 1, or a thruster parameter is NaN"));
         }
         k += ThrusterParams::NUMBERS;
+        let seabed_params = SeabedParams::from_numbers(&n[k..k + SeabedParams::NUMBERS]);
+        if seabed_params.numbers()[..] != n[k..k + SeabedParams::NUMBERS] || !(0..=1).contains(&seabed_params.model) {
+            return Err(ModelError::error("OdinPlant: serialized state refused: seabed_model is not 0 or 1, or a seabed parameter is NaN"));
+        }
+        k += SeabedParams::NUMBERS;
         // The checks fmi2SetReal applies to these inputs, and the parameters' own.
         let refuse = |what: String| ModelError::error(format!("OdinPlant: serialized state refused: {what}"));
         for (name, values) in [
@@ -626,17 +740,16 @@ impl Model for PlantModel {
         // The other parameters are checked where the plant is built (from_snapshot below, or
         // exit_initialization), as they are when set.
         let process = if n[k] == 1.0 { current_params.process()? } else { None };
-        let snapshot_len = SNAPSHOT_LEN + if process.is_some() { CURRENT_SNAPSHOT_LEN } else { 0 };
+        let built = PlantConfig { current_process: process, thruster_dynamics: thruster_params.dynamics(), seabed: seabed_params.seabed(), ..config };
+        let snapshot_len = crate::plant::snapshot_len(&built);
         let plant = if n[k] == 0.0 && n.len() == head {
             None
         } else if n[k] == 1.0 && n.len() == head + snapshot_len {
-            let built = PlantConfig { current_process: process, thruster_dynamics: thruster_params.dynamics(), ..config };
             Some(RapierPlant::from_snapshot(built, &n[k + 1..]).map_err(plant_error)?)
         } else {
             return Err(bad());
         };
-        let config = PlantConfig { current_process: process, thruster_dynamics: thruster_params.dynamics(), ..config };
-        Ok(Self { config, command, health, current, current_params, thruster_params, plant })
+        Ok(Self { config: built, command, health, current, current_params, thruster_params, seabed_params, plant })
     }
 }
 
@@ -678,6 +791,7 @@ fn config_from_numbers(n: &[f64]) -> PlantConfig {
         // Rebuilt from the FMU's own parameters (CurrentParams, ThrusterParams).
         current_process: None,
         thruster_dynamics: ThrusterDynamics::Lag,
+        seabed: None,
     }
 }
 

@@ -12,7 +12,7 @@ use crate::ocean::{CurrentProcess, CURRENT_SNAPSHOT_LEN};
 use crate::thrusters::ThrusterBank;
 use nalgebra::UnitQuaternion;
 use rapier3d_f64::math::{Pose, Vector};
-use rapier3d_f64::prelude::{MassProperties, PhysicsWorld, RigidBodyBuilder, RigidBodyHandle};
+use rapier3d_f64::prelude::{ColliderBuilder, MassProperties, PhysicsWorld, RigidBodyBuilder, RigidBodyHandle};
 use vehicle::dynamics::relative_velocity;
 use vehicle::{Mat3, Odin, Thrust, Vec3, Vec6};
 
@@ -44,6 +44,9 @@ pub struct RapierPlant {
     current: Vec3,
     /// The varying part of the current, if the configuration has one.
     current_process: Option<CurrentProcess>,
+    /// The force the seabed put on the hull over the last sub-step (N, earth frame; 0 without
+    /// contact or without a seabed).
+    contact_force: Vec3,
     time: f64,
     /// η and ν at `time`; the Euler angles continued without jumps (θ may leave ±90°), see [`crate::frames::euler_continuous`].
     eta: Vec6,
@@ -79,6 +82,21 @@ fn build_world(config: &PlantConfig, pose: Pose, linvel: Vector, angvel: Vector)
         .additional_mass_properties(MassProperties::new(r_c.into(), m_total, inertia.into()))
         .build();
     let handle = world.insert_body(body);
+    if let Some(b) = &config.seabed {
+        // The hull: a ball of ODIN's radius about the body origin, massless (the body's mass
+        // properties are set above), with the seabed's material.
+        let hull = ColliderBuilder::ball(config.params.radius).density(0.0).friction(b.friction).restitution(b.restitution);
+        world.insert_collider(hull, Some(handle));
+        // The seabed: the half-space below z = depth (NED, +z down), its normal pointing up.
+        let floor = ColliderBuilder::halfspace(nalgebra::Unit::new_unchecked(Vector::NEG_Z))
+            .translation(Vector::new(0.0, 0.0, b.depth))
+            .friction(b.friction)
+            .restitution(b.restitution);
+        world.insert_collider(floor, None);
+        // No warm start: the contact solver then depends on the pose and velocities alone, so a
+        // snapshot (which holds no contact impulses) repeats a run bit for bit.
+        world.integration_parameters.warmstart_coefficient = 0.0;
+    }
     (world, handle)
 }
 
@@ -101,6 +119,7 @@ impl RapierPlant {
             thrusters: ThrusterBank::with_dynamics(config.f_max, config.time_constant, config.thruster_dynamics),
             current: config.current_ned,
             current_process: config.current_process.map(CurrentProcess::new).transpose()?,
+            contact_force: Vec3::zeros(),
             time: 0.0,
             eta: config.eta0,
             nu: config.nu0,
@@ -240,7 +259,30 @@ impl RapierPlant {
         rb.add_force(force.into(), true);
         rb.add_torque(torque.into(), true);
         self.world.step();
+        if self.config.seabed.is_some() {
+            self.contact_force = self.hull_contact_force(h);
+        }
         self.read_state();
+    }
+
+    /// The normal force the colliders in contact with the hull put on it over the last
+    /// sub-step of length h: rapier's contact impulses divided by h.
+    fn hull_contact_force(&self, h: f64) -> Vec3 {
+        let mut impulse = Vec3::zeros();
+        for &c in self.world.bodies[self.body].colliders() {
+            for pair in self.world.narrow_phase.contact_pairs_with(c) {
+                // The impulse pushes the two apart along the normal from collider1 to collider2.
+                let j: Vec3 = pair.total_impulse().into();
+                impulse += if pair.collider1 == c { -j } else { j };
+            }
+        }
+        impulse / h
+    }
+
+    /// The seabed's force on the hull over the last sub-step (N, earth frame, NED), and whether
+    /// the hull touches it.
+    pub fn contact(&self) -> (bool, Vec3) {
+        (self.contact_force != Vec3::zeros(), self.contact_force)
     }
 
     fn rotation_matrix(&self) -> Mat3 {
@@ -293,6 +335,12 @@ impl RapierPlant {
 /// Length of [`RapierPlant::snapshot`].
 pub const SNAPSHOT_LEN: usize = 3 + 4 + 3 + 3 + 8 * 3 + 3 + 1 + 6 + 6;
 
+/// The length of a snapshot of a plant built from `config`: SNAPSHOT_LEN, plus the varying
+/// current's state, plus the contact force with a seabed.
+pub fn snapshot_len(config: &PlantConfig) -> usize {
+    SNAPSHOT_LEN + if config.current_process.is_some() { CURRENT_SNAPSHOT_LEN } else { 0 } + if config.seabed.is_some() { 3 } else { 0 }
+}
+
 impl RapierPlant {
     /// The whole dynamic state as numbers: rapier's pose (translation, quaternion x y z w) and
     /// velocities, the thrusters' command, health and lag state, the current, the time, and the
@@ -315,12 +363,15 @@ impl RapierPlant {
         if let Some(p) = &self.current_process {
             out.extend(p.snapshot());
         }
+        if self.config.seabed.is_some() {
+            out.extend(self.contact_force.iter());
+        }
         out
     }
 
     /// A plant of `config` in the state [`Self::snapshot`] returned.
     pub fn from_snapshot(config: PlantConfig, s: &[f64]) -> Result<Self, PlantError> {
-        let expected = SNAPSHOT_LEN + if config.current_process.is_some() { CURRENT_SNAPSHOT_LEN } else { 0 };
+        let expected = snapshot_len(&config);
         if s.len() != expected {
             return Err(PlantError::OutOfRange {
                 what: "snapshot length",
@@ -347,8 +398,13 @@ impl RapierPlant {
         plant.time = s[40];
         plant.eta = Vec6::from_column_slice(&s[41..47]);
         plant.nu = Vec6::from_column_slice(&s[47..53]);
+        let mut at = SNAPSHOT_LEN;
         if let Some(c) = config.current_process {
-            plant.current_process = Some(CurrentProcess::from_snapshot(c, &s[SNAPSHOT_LEN..])?);
+            plant.current_process = Some(CurrentProcess::from_snapshot(c, &s[at..at + CURRENT_SNAPSHOT_LEN])?);
+            at += CURRENT_SNAPSHOT_LEN;
+        }
+        if config.seabed.is_some() {
+            plant.contact_force = Vec3::new(s[at], s[at + 1], s[at + 2]);
         }
         Ok(plant)
     }
@@ -370,6 +426,7 @@ impl Clone for RapierPlant {
             thrusters: self.thrusters.clone(),
             current: self.current,
             current_process: self.current_process.clone(),
+            contact_force: self.contact_force,
             time: self.time,
             eta: self.eta,
             nu: self.nu,

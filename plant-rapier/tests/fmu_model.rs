@@ -15,14 +15,19 @@ fn variable_table_is_the_specified_one() {
     assert!(vars.windows(2).all(|w| w[0].value_reference < w[1].value_reference));
     let count = |c: Causality| vars.iter().filter(|v| v.causality == c).count();
     assert_eq!(count(Causality::Input), 8 + 8 + 3);
-    assert_eq!(count(Causality::Output), 12);
+    // η, ν and the seabed's contact flag and force.
+    assert_eq!(count(Causality::Output), 12 + 1 + 3);
     // 14 of the plant, 16 Reals and 2 Integers of the varying current, 4 Reals and an Integer of
-    // the thrusters' dynamics.
-    assert_eq!(count(Causality::Parameter), 14 + 16 + 2 + 4 + 1);
+    // the thrusters' dynamics, 3 Reals and an Integer of the seabed.
+    assert_eq!(count(Causality::Parameter), 14 + 16 + 2 + 4 + 1 + 3 + 1);
     for v in vars {
-        let integer = ["current_model", "current_seed", "thruster_model"].contains(&v.name.as_str());
-        assert!(matches!(v.start, Start::Real(_)) != integer, "{}", v.name);
+        let not_real = ["current_model", "current_seed", "thruster_model", "seabed_model", "contact"].contains(&v.name.as_str());
+        assert!(matches!(v.start, Start::Real(_)) != not_real, "{}", v.name);
         match v.causality {
+            Causality::Output if v.name == "contact" => {
+                assert!(!v.feedthrough && v.initial == Some(Initial::Calculated) && v.start == Start::Boolean(None));
+                assert_eq!(v.variability, Variability::Discrete);
+            }
             Causality::Output => {
                 assert!(!v.feedthrough && v.initial == Some(Initial::Calculated) && v.start == Start::Real(None), "{}", v.name);
                 assert_eq!(v.variability, Variability::Continuous);

@@ -47,6 +47,26 @@ pub struct ScenarioFile {
     /// `[yoerger_thrusters]` table. Absent, the default: the lag of `thruster_time_constant`.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub yoerger_thrusters: Option<YoergerFile>,
+    /// A flat seabed, the hull a rapier ball collider (docs/ocean.md): a `[seabed]` table.
+    /// Absent, the default: open water.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub seabed: Option<SeabedFile>,
+}
+
+/// `[seabed]` of a scenario file.
+#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct SeabedFile {
+    /// Depth (m, NED z, positive down).
+    pub depth: f64,
+    #[serde(default = "default_friction")]
+    pub friction: f64,
+    #[serde(default)]
+    pub restitution: f64,
+}
+
+fn default_friction() -> f64 {
+    0.5
 }
 
 /// `[yoerger_thrusters]` of a scenario file (`plant_rapier::thrusters::Yoerger`).
@@ -140,6 +160,7 @@ impl Default for ScenarioFile {
             law: 0,
             current_process: None,
             yoerger_thrusters: None,
+            seabed: None,
         }
     }
 }
@@ -187,6 +208,7 @@ impl ScenarioFile {
                     dead_zone: y.dead_zone,
                 }),
             },
+            seabed: self.seabed.as_ref().map(|b| plant_rapier::config::Seabed { depth: b.depth, friction: b.friction, restitution: b.restitution }),
             ..PlantConfig::default()
         };
         plant.validate().context("plant parameters of the scenario")?;
@@ -395,5 +417,16 @@ mod tests {
         assert!(toml::from_str::<ScenarioFile>("[yoerger_thrusters]\nalpha = 0.05\n").unwrap_err().to_string().contains("k_forward"));
         let bad: ScenarioFile = toml::from_str("[yoerger_thrusters]\nalpha = -1\nk_forward = 1e-3\nk_reverse = 5e-4\n").unwrap();
         assert!(format!("{:#}", bad.runs().unwrap_err()).contains("thruster alpha"));
+    }
+
+    #[test]
+    fn a_seabed_table_reaches_the_plant_and_one_above_the_start_is_refused() {
+        let s: ScenarioFile = toml::from_str("[seabed]\ndepth = 3.0\n").unwrap();
+        let b = s.runs().unwrap()[0].plant.seabed.expect("a seabed");
+        assert_eq!((b.depth, b.friction, b.restitution), (3.0, 0.5, 0.0));
+        assert!(ScenarioFile::default().runs().unwrap()[0].plant.seabed.is_none());
+        // The paper's start is at z = -1.2 m: a seabed at -1.3 m would hold the hull inside it.
+        let above: ScenarioFile = toml::from_str("[seabed]\ndepth = -1.3\n").unwrap();
+        assert!(format!("{:#}", above.runs().unwrap_err()).contains("seabed depth"));
     }
 }

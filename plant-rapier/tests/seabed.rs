@@ -1,0 +1,96 @@
+//! The seabed as a rapier collider (docs/ocean.md): ODIN, slightly heavy (W − B ≈ 2 N), dropped
+//! above a flat seabed comes to rest on it at the right height with its net weight balanced by
+//! the contact force; driven into it by its thrusters it does not sink in beyond rapier's
+//! tolerance; rollback through the FMU state repeats a run with contact bit for bit.
+
+use fmi_shell::Model;
+use plant_rapier::config::Seabed;
+use plant_rapier::fmu::*;
+use plant_rapier::{PlantConfig, PlantModel, RapierPlant, Thrust, Vec6};
+
+const DEPTH: f64 = 10.0;
+
+fn on_the_seabed(thrust: Thrust, seconds: f64) -> (RapierPlant, f64) {
+    let d = PlantConfig::default();
+    let r = d.params.radius;
+    let config = PlantConfig {
+        eta0: Vec6::new(0.0, 0.0, DEPTH - r - 0.3, 0.0, 0.0, 0.0),
+        seabed: Some(Seabed { depth: DEPTH, friction: 0.5, restitution: 0.0 }),
+        ..d
+    };
+    let mut plant = RapierPlant::new(config).unwrap();
+    plant.set_thrust_command(&thrust);
+    let mut deepest = f64::NEG_INFINITY;
+    for _ in 0..(seconds / 0.01) as usize {
+        plant.step(0.01);
+        deepest = deepest.max(plant.eta()[2]);
+    }
+    (plant, deepest)
+}
+
+#[test]
+fn dropped_onto_the_seabed_it_rests_on_it_with_its_net_weight_balanced() {
+    let p = PlantConfig::default().params;
+    let net_weight = p.weight() - p.buoyancy();
+    assert!(net_weight > 0.5, "ODIN sinks: W - B = {net_weight} N");
+    let (plant, _) = on_the_seabed(Thrust::zeros(), 60.0);
+    let (touching, force) = plant.contact();
+    let rest = DEPTH - p.radius;
+    println!("rest depth {:.5} m (expected {rest:.5}), contact force {force:?} N, W - B = {net_weight:.4} N", plant.eta()[2]);
+    assert!(touching);
+    assert!((plant.eta()[2] - rest).abs() < 2e-3, "z = {} m, the hull's bottom should be at {DEPTH} m", plant.eta()[2]);
+    assert!(plant.nu().fixed_rows::<3>(0).norm() < 1e-3, "at rest: {}", plant.nu());
+    // The seabed pushes up (NED −z) with the net weight.
+    assert!((force[2] + net_weight).abs() < 0.02 * net_weight, "{force:?} vs {net_weight}");
+    assert!(force[0].abs() < 1e-6 && force[1].abs() < 1e-6, "{force:?}");
+}
+
+#[test]
+fn driven_down_into_the_seabed_it_stops_at_it() {
+    // All four vertical thrusters push down with 20 N (E's vertical columns are −1 in z: a
+    // negative command pushes towards +z, down): the seabed carries 80 N more than the net weight.
+    let (plant, deepest) = on_the_seabed(Thrust::from([0.0, 0.0, 0.0, 0.0, -20.0, -20.0, -20.0, -20.0]), 20.0);
+    let p = PlantConfig::default().params;
+    let bottom = deepest + p.radius;
+    println!("deepest hull bottom {bottom:.5} m (seabed at {DEPTH} m), contact force {:?}", plant.contact().1);
+    assert!(bottom < DEPTH + 5e-3, "the hull went {} m into the seabed", bottom - DEPTH);
+    assert!(plant.contact().1[2] < -50.0, "the seabed carries the thrust: {:?}", plant.contact().1);
+}
+
+#[test]
+fn with_a_seabed_the_fmu_rolls_back_bit_for_bit_and_reports_the_contact() {
+    let mut m = PlantModel::new();
+    m.set_integer(VR_SEABED_MODEL, 1).unwrap();
+    m.set_real(VR_SEABED_DEPTH, 2.0).unwrap();
+    m.set_real(VR_ETA_START + 2, 1.2).unwrap();
+    m.exit_initialization(0.0).unwrap();
+    // Start at 1.2 m: the hull's bottom at 1.51 m; push it down onto the seabed at 2 m.
+    for vr in VR_F_TH + 4..VR_F_TH + 8 {
+        m.set_real(vr, -10.0).unwrap();
+    }
+    for k in 0..300 {
+        m.do_step(k as f64 * 0.01, 0.01).unwrap();
+    }
+    assert!(m.get_boolean(VR_CONTACT).unwrap(), "on the seabed after 3 s");
+    assert!(m.get_real(VR_CONTACT_FORCE + 2).unwrap() < 0.0);
+    let mut copy = PlantModel::deserialize(&m.serialize().unwrap()).unwrap();
+    assert_eq!(copy.get_real(VR_CONTACT_FORCE + 2).unwrap(), m.get_real(VR_CONTACT_FORCE + 2).unwrap());
+    // Then drive sideways along the seabed: friction, contact, all repeated exactly.
+    for mm in [&mut m, &mut copy] {
+        mm.set_real(VR_F_TH, 15.0).unwrap();
+    }
+    for k in 300..600 {
+        m.do_step(k as f64 * 0.01, 0.01).unwrap();
+        copy.do_step(k as f64 * 0.01, 0.01).unwrap();
+    }
+    for vr in (VR_ETA..VR_ETA + 6).chain(VR_NU..VR_NU + 6).chain(VR_CONTACT_FORCE..VR_CONTACT_FORCE + 3) {
+        assert_eq!(m.get_real(vr).unwrap(), copy.get_real(vr).unwrap(), "vr {vr}");
+    }
+    // A hull that starts in the seabed is refused, naming why; bad materials when set.
+    let mut bad = PlantModel::new();
+    bad.set_integer(VR_SEABED_MODEL, 1).unwrap();
+    bad.set_real(VR_SEABED_DEPTH, -1.0).unwrap();
+    assert!(bad.exit_initialization(0.0).unwrap_err().message.contains("seabed depth"));
+    assert!(bad.check_real(VR_SEABED_RESTITUTION, 1.5).unwrap_err().message.contains("seabed_restitution"));
+    assert!(bad.check_real(VR_SEABED_FRICTION, -0.1).unwrap_err().message.contains("seabed_friction"));
+}
