@@ -28,6 +28,9 @@ pub struct PlantConfig {
     /// A flat seabed at this depth, with ODIN's hull as a ball collider of its radius: rapier's
     /// contact solver then gives the contact force. None, the default: open water, no colliders.
     pub seabed: Option<Seabed>,
+    /// Noisy sensors ([`crate::sensors`]): the plant then also reports a measured η and ν.
+    /// None, the default: the measured state is the true one.
+    pub sensors: Option<crate::sensors::SensorsConfig>,
 }
 
 /// A horizontal seabed (a rapier half-space) and the contact's material.
@@ -63,6 +66,7 @@ impl Default for PlantConfig {
             current_process: None,
             thruster_dynamics: crate::thrusters::ThrusterDynamics::Lag,
             seabed: None,
+            sensors: None,
         }
     }
 }
@@ -157,6 +161,9 @@ impl PlantConfig {
         positive("max_substep", self.max_substep)?;
         if let Some(c) = &self.current_process {
             c.validate()?;
+        }
+        if let Some(s) = &self.sensors {
+            s.validate()?;
         }
         if let Some(b) = &self.seabed {
             finite("seabed depth", b.depth)?;

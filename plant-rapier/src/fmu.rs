@@ -792,6 +792,7 @@ fn config_from_numbers(n: &[f64]) -> PlantConfig {
         current_process: None,
         thruster_dynamics: ThrusterDynamics::Lag,
         seabed: None,
+        sensors: None,
     }
 }
 

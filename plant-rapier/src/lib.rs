@@ -10,6 +10,7 @@ pub mod fmu;
 pub mod frames;
 pub mod ocean;
 pub mod plant;
+pub mod sensors;
 pub mod thrusters;
 
 pub use config::{PlantConfig, PlantError, DEFAULT_F_MAX, DEFAULT_MAX_SUBSTEP};

@@ -9,6 +9,7 @@
 use crate::config::{PlantConfig, PlantError};
 use crate::frames::{euler_continuous, nu_from_rapier, quaternion_from_euler, rapier_from_nu};
 use crate::ocean::{CurrentProcess, CURRENT_SNAPSHOT_LEN};
+use crate::sensors::{Sensors, SENSORS_SNAPSHOT_LEN};
 use crate::thrusters::ThrusterBank;
 use nalgebra::UnitQuaternion;
 use rapier3d_f64::math::{Pose, Vector};
@@ -47,6 +48,8 @@ pub struct RapierPlant {
     /// The force the seabed put on the hull over the last sub-step (N, earth frame; 0 without
     /// contact or without a seabed).
     contact_force: Vec3,
+    /// The sensors, if the configuration has them.
+    sensors: Option<Sensors>,
     time: f64,
     /// η and ν at `time`; the Euler angles continued without jumps (θ may leave ±90°), see [`crate::frames::euler_continuous`].
     eta: Vec6,
@@ -120,6 +123,10 @@ impl RapierPlant {
             current: config.current_ned,
             current_process: config.current_process.map(CurrentProcess::new).transpose()?,
             contact_force: Vec3::zeros(),
+            sensors: match config.sensors {
+                Some(c) => Some(Sensors::new(c, &truth(&config.eta0, &config.nu0))?),
+                None => None,
+            },
             time: 0.0,
             eta: config.eta0,
             nu: config.nu0,
@@ -198,6 +205,9 @@ impl RapierPlant {
         for k in 0..n {
             self.substep(h);
             self.time = t0 + (k + 1) as f64 * h;
+            if let Some(s) = &mut self.sensors {
+                s.update(self.time, &truth(&self.eta, &self.nu));
+            }
             self.check_state()?;
         }
         self.time = t0 + dt;
@@ -279,6 +289,12 @@ impl RapierPlant {
         impulse / h
     }
 
+    /// What the sensors report (η_m, ν_m): the held noisy readings with sensors, the true state
+    /// without.
+    pub fn measured(&self) -> (Vec6, Vec6) {
+        self.sensors.as_ref().map_or((self.eta, self.nu), Sensors::measured)
+    }
+
     /// The seabed's force on the hull over the last sub-step (N, earth frame, NED), and whether
     /// the hull touches it.
     pub fn contact(&self) -> (bool, Vec3) {
@@ -335,10 +351,18 @@ impl RapierPlant {
 /// Length of [`RapierPlant::snapshot`].
 pub const SNAPSHOT_LEN: usize = 3 + 4 + 3 + 3 + 8 * 3 + 3 + 1 + 6 + 6;
 
+/// [η, ν] as the sensors' truth.
+fn truth(eta: &Vec6, nu: &Vec6) -> [f64; 12] {
+    std::array::from_fn(|i| if i < 6 { eta[i] } else { nu[i - 6] })
+}
+
 /// The length of a snapshot of a plant built from `config`: SNAPSHOT_LEN, plus the varying
 /// current's state, plus the contact force with a seabed.
 pub fn snapshot_len(config: &PlantConfig) -> usize {
-    SNAPSHOT_LEN + if config.current_process.is_some() { CURRENT_SNAPSHOT_LEN } else { 0 } + if config.seabed.is_some() { 3 } else { 0 }
+    SNAPSHOT_LEN
+        + if config.current_process.is_some() { CURRENT_SNAPSHOT_LEN } else { 0 }
+        + if config.seabed.is_some() { 3 } else { 0 }
+        + if config.sensors.is_some() { SENSORS_SNAPSHOT_LEN } else { 0 }
 }
 
 impl RapierPlant {
@@ -365,6 +389,9 @@ impl RapierPlant {
         }
         if self.config.seabed.is_some() {
             out.extend(self.contact_force.iter());
+        }
+        if let Some(s) = &self.sensors {
+            out.extend(s.snapshot());
         }
         out
     }
@@ -405,6 +432,10 @@ impl RapierPlant {
         }
         if config.seabed.is_some() {
             plant.contact_force = Vec3::new(s[at], s[at + 1], s[at + 2]);
+            at += 3;
+        }
+        if let Some(c) = config.sensors {
+            plant.sensors = Some(Sensors::from_snapshot(c, &s[at..at + SENSORS_SNAPSHOT_LEN])?);
         }
         Ok(plant)
     }
@@ -427,6 +458,7 @@ impl Clone for RapierPlant {
             current: self.current,
             current_process: self.current_process.clone(),
             contact_force: self.contact_force,
+            sensors: self.sensors.clone(),
             time: self.time,
             eta: self.eta,
             nu: self.nu,

@@ -51,6 +51,20 @@ pub struct ScenarioFile {
     /// Absent, the default: open water.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub seabed: Option<SeabedFile>,
+    /// What the controller is given: "ideal" (the true η, ν; the default) or "noisy" (the
+    /// plant's sensors with the defaults of docs/ocean.md, seeded by `sensor_seed`).
+    #[serde(skip_serializing_if = "is_ideal")]
+    pub sensors: String,
+    #[serde(skip_serializing_if = "is_zero")]
+    pub sensor_seed: u64,
+}
+
+fn is_ideal(s: &str) -> bool {
+    s == "ideal"
+}
+
+fn is_zero(x: &u64) -> bool {
+    *x == 0
 }
 
 /// `[seabed]` of a scenario file.
@@ -161,6 +175,8 @@ impl Default for ScenarioFile {
             current_process: None,
             yoerger_thrusters: None,
             seabed: None,
+            sensors: "ideal".into(),
+            sensor_seed: 0,
         }
     }
 }
@@ -184,6 +200,11 @@ impl ScenarioFile {
 
     /// The four runs with a chosen call order and reference source (to compare with engines).
     pub fn runs_with(&self, coupling: Coupling, reference: ReferenceMode) -> Result<Vec<RunSpec>> {
+        let sensors = match self.sensors.as_str() {
+            "ideal" => None,
+            "noisy" => Some(plant_rapier::sensors::SensorsConfig { seed: self.sensor_seed, ..plant_rapier::sensors::SensorsConfig::default() }),
+            other => bail!("sensors must be \"ideal\" or \"noisy\", got {other:?}"),
+        };
         if !(0..=1).contains(&self.law) {
             bail!("law must be 0 (the paper's law) or 1 (the robust region law), got {}", self.law);
         }
@@ -209,6 +230,7 @@ impl ScenarioFile {
                 }),
             },
             seabed: self.seabed.as_ref().map(|b| plant_rapier::config::Seabed { depth: b.depth, friction: b.friction, restitution: b.restitution }),
+            sensors,
             ..PlantConfig::default()
         };
         plant.validate().context("plant parameters of the scenario")?;
@@ -417,6 +439,17 @@ mod tests {
         assert!(toml::from_str::<ScenarioFile>("[yoerger_thrusters]\nalpha = 0.05\n").unwrap_err().to_string().contains("k_forward"));
         let bad: ScenarioFile = toml::from_str("[yoerger_thrusters]\nalpha = -1\nk_forward = 1e-3\nk_reverse = 5e-4\n").unwrap();
         assert!(format!("{:#}", bad.runs().unwrap_err()).contains("thruster alpha"));
+    }
+
+    #[test]
+    fn sensors_are_ideal_unless_asked_and_a_typo_is_named() {
+        assert!(ScenarioFile::default().runs().unwrap()[0].plant.sensors.is_none());
+        let s: ScenarioFile = toml::from_str("sensors = \"noisy\"\nsensor_seed = 5\n").unwrap();
+        let c = s.runs().unwrap()[0].plant.sensors.expect("noisy sensors");
+        assert_eq!(c.seed, 5);
+        let typo: ScenarioFile = toml::from_str("sensors = \"noisey\"\n").unwrap();
+        let e = format!("{:#}", typo.runs().unwrap_err());
+        assert!(e.contains("sensors") && e.contains("noisey"), "{e}");
     }
 
     #[test]

@@ -130,8 +130,10 @@ struct Command {
 impl Controller {
     fn set_inputs(&mut self, t: f64, plant: &RapierPlant, health: &Thrust) -> Result<[f64; 6]> {
         let (eta_d, eta_d_dot, eta_d_ddot) = self.path.at(t);
-        self.slave.set_real(&self.ports.eta, plant.eta().as_slice())?;
-        self.slave.set_real(&self.ports.nu, plant.nu().as_slice())?;
+        // What the sensors report (the true state when the plant has no sensors).
+        let (eta, nu) = plant.measured();
+        self.slave.set_real(&self.ports.eta, eta.as_slice())?;
+        self.slave.set_real(&self.ports.nu, nu.as_slice())?;
         self.slave.set_real(&self.ports.health, health.as_slice())?;
         if self.reference == ReferenceMode::Inputs {
             let mut r = [0.0; 18];

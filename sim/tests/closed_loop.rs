@@ -79,3 +79,13 @@ fn a_scenario_with_a_varying_current_replays_from_its_seed_through_the_fmu() {
     let steady = end(&ScenarioFile { current_process: None, ..with(3) });
     assert_ne!(a, steady, "the varying current changes the runs");
 }
+
+#[test]
+fn noisy_sensors_reach_the_controller_and_replay_from_their_seed() {
+    let with = |sensors: &str, seed: u64| ScenarioFile { duration: 20.0, faults: vec!["1@10".into()], sensors: sensors.into(), sensor_seed: seed, ..ScenarioFile::default() };
+    let thrust = |s: &ScenarioFile| -> Vec<[f64; 8]> { run_all(&fmu(), &s.runs().unwrap(), quiet).unwrap().iter().map(|r| r.samples.last().unwrap().f_th).collect() };
+    let (a, b, c) = (thrust(&with("noisy", 2)), thrust(&with("noisy", 2)), thrust(&with("noisy", 3)));
+    assert_eq!(a, b, "one seed, the same readings, the same commands");
+    assert_ne!(a, c, "another seed, other readings");
+    assert_ne!(a, thrust(&with("ideal", 2)), "the controller sees the noisy readings, not the truth");
+}
