@@ -47,6 +47,16 @@ pub const VR_SEABED_FRICTION: u32 = 71;
 pub const VR_SEABED_RESTITUTION: u32 = 72;
 pub const VR_CONTACT: u32 = 73;
 pub const VR_CONTACT_FORCE: u32 = 74;
+/// The sensors (docs/ocean.md): Integer `sensors_model` (0 ideal, 1 noisy), Integer
+/// `sensors_seed`, per group (position, depth, attitude, velocity, angular rate) `sensor_sigma`,
+/// `sensor_bias_walk`, `sensor_rate`; outputs `eta_measured[6]`, `nu_measured[6]`.
+pub const VR_SENSORS_MODEL: u32 = 77;
+pub const VR_SENSORS_SEED: u32 = 78;
+pub const VR_SENSOR_SIGMA: u32 = 79;
+pub const VR_SENSOR_BIAS_WALK: u32 = 84;
+pub const VR_SENSOR_RATE: u32 = 89;
+pub const VR_ETA_MEASURED: u32 = 94;
+pub const VR_NU_MEASURED: u32 = 100;
 
 static INFO: ModelInfo = ModelInfo {
     model_name: "OdinPlant",
@@ -67,6 +77,7 @@ static INFO: ModelInfo = ModelInfo {
         Unit { name: "m-1", kg: 0, m: -1, s: 0, rad: 0, display: None },
         Unit { name: "rad-1", kg: 0, m: 0, s: 0, rad: -1, display: None },
         Unit { name: "N.s2/rad2", kg: 1, m: 1, s: 0, rad: -2, display: None },
+        Unit { name: "Hz", kg: 0, m: 0, s: -1, rad: 0, display: None },
     ],
     default_experiment: (0.0, 300.0, 0.01),
     can_get_and_set_fmu_state: true,
@@ -234,6 +245,27 @@ fn variables() -> Vec<Variable> {
             .map(|axis| el(None, Some("N"), format!("force of the seabed on the hull, earth frame ({axis}), over the last rapier sub-step"))),
     );
     debug_assert_eq!(vr, VR_CONTACT_FORCE);
+    let sp = SensorParams::default();
+    let vr = t.push(integer("sensors_model", sp.model, 0.0, 1.0, "0: eta_measured, nu_measured are the true state; 1: noisy sensors (docs/ocean.md)"));
+    debug_assert_eq!(vr, VR_SENSORS_MODEL);
+    let vr = t.push(Variable { min: None, max: None, ..integer("sensors_seed", sp.seed, 0.0, 0.0, "seed of the sensors' noise") });
+    debug_assert_eq!(vr, VR_SENSORS_SEED);
+    // The bias walk's unit (the reading's per square root of a second) has a half exponent,
+    // which a unit definition cannot say: it is given in the description.
+    const GROUP_UNITS: [Option<&str>; 5] = [Some("m"), Some("m"), Some("rad"), Some("m/s"), Some("rad/s")];
+    for (first, name, values, units, words) in [
+        (VR_SENSOR_SIGMA, "sensor_sigma", sp.sigma, GROUP_UNITS, "white noise sigma (>= 0) of the"),
+        (VR_SENSOR_BIAS_WALK, "sensor_bias_walk", sp.bias_walk, [None; 5], "bias random walk (>= 0; the reading's unit per sqrt(s)) of the"),
+        (VR_SENSOR_RATE, "sensor_rate", sp.rate, [Some("Hz"); 5], "readings per second (> 0) of the"),
+    ] {
+        let vr = t.reals(name, Parameter, Fixed, (0..5).map(|i| el(Some(values[i]), units[i], format!("{words} {} sensor", crate::sensors::GROUPS[i].0))));
+        debug_assert_eq!(vr, first);
+        t.bound(first, 5, Some(0.0), None);
+    }
+    let vr = t.reals("eta_measured", Output, Continuous, (0..6).map(|i| el(None, Some(ETA_UNITS[i]), format!("measured pose: {} (the sensors' held reading)", ETA_NAMES[i]))));
+    debug_assert_eq!(vr, VR_ETA_MEASURED);
+    let vr = t.reals("nu_measured", Output, Continuous, (0..6).map(|i| el(None, Some(NU_UNITS[i]), format!("measured velocity: {} (the sensors' held reading)", NU_NAMES[i]))));
+    debug_assert_eq!(vr, VR_NU_MEASURED);
     t.into_vec()
 }
 
@@ -407,6 +439,62 @@ impl SeabedParams {
     }
 }
 
+/// The sensors as the FMU holds them (per group: position, depth, attitude, velocity, rate).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SensorParams {
+    pub model: i32,
+    pub seed: i32,
+    pub sigma: [f64; 5],
+    pub bias_walk: [f64; 5],
+    pub rate: [f64; 5],
+}
+
+impl Default for SensorParams {
+    fn default() -> Self {
+        let d = crate::sensors::SensorsConfig::default();
+        Self {
+            model: 0,
+            seed: 0,
+            sigma: d.groups.map(|g| g.sigma),
+            bias_walk: d.groups.map(|g| g.bias_walk),
+            rate: d.groups.map(|g| g.rate),
+        }
+    }
+}
+
+impl SensorParams {
+    const NUMBERS: usize = 2 + 15;
+
+    fn numbers(&self) -> Vec<f64> {
+        let mut v = vec![f64::from(self.model), f64::from(self.seed)];
+        v.extend(self.sigma);
+        v.extend(self.bias_walk);
+        v.extend(self.rate);
+        v
+    }
+
+    fn from_numbers(n: &[f64]) -> Self {
+        let a = |i: usize| -> [f64; 5] { std::array::from_fn(|k| n[i + k]) };
+        Self { model: n[0] as i32, seed: n[1] as i32, sigma: a(2), bias_walk: a(7), rate: a(12) }
+    }
+
+    fn sensors(&self) -> Option<crate::sensors::SensorsConfig> {
+        (self.model == 1).then(|| crate::sensors::SensorsConfig {
+            groups: std::array::from_fn(|g| crate::sensors::Sensor { sigma: self.sigma[g], bias_walk: self.bias_walk[g], rate: self.rate[g] }),
+            seed: u64::from(self.seed as u32),
+        })
+    }
+
+    fn value_mut(&mut self, vr: u32) -> Option<&mut f64> {
+        for (first, a) in [(VR_SENSOR_SIGMA, &mut self.sigma), (VR_SENSOR_BIAS_WALK, &mut self.bias_walk), (VR_SENSOR_RATE, &mut self.rate)] {
+            if let Some(i) = index(vr, first, 5) {
+                return Some(&mut a[i]);
+            }
+        }
+        None
+    }
+}
+
 /// The plant FMU's model: parameters and inputs as set, and the plant once initialized.
 #[derive(Clone, Debug)]
 pub struct PlantModel {
@@ -417,6 +505,7 @@ pub struct PlantModel {
     current_params: CurrentParams,
     thruster_params: ThrusterParams,
     seabed_params: SeabedParams,
+    sensor_params: SensorParams,
     /// Built by `exit_initialization` from the parameters.
     plant: Option<RapierPlant>,
 }
@@ -494,6 +583,7 @@ impl Model for PlantModel {
             current_params: CurrentParams::default(),
             thruster_params: ThrusterParams::default(),
             seabed_params: SeabedParams::default(),
+            sensor_params: SensorParams::default(),
             plant: None,
         }
     }
@@ -526,6 +616,12 @@ impl Model for PlantModel {
             Ok(*x)
         } else if let Some(i) = index(vr, VR_CONTACT_FORCE, 3) {
             Ok(self.plant.as_ref().map_or(0.0, |p| p.contact().1[i]))
+        } else if let Some(x) = self.sensor_params.clone().value_mut(vr) {
+            Ok(*x)
+        } else if let Some(i) = index(vr, VR_ETA_MEASURED, 6) {
+            Ok(self.plant.as_ref().map_or(self.config.eta0[i], |p| p.measured().0[i]))
+        } else if let Some(i) = index(vr, VR_NU_MEASURED, 6) {
+            Ok(self.plant.as_ref().map_or(self.config.nu0[i], |p| p.measured().1[i]))
         } else {
             Err(ModelError::error(format!("no Real variable with value reference {vr}")))
         }
@@ -564,6 +660,8 @@ impl Model for PlantModel {
             *x = value;
         } else if let Some(x) = self.seabed_params.value_mut(vr) {
             *x = value;
+        } else if let Some(x) = self.sensor_params.value_mut(vr) {
+            *x = value;
         } else {
             return Err(ModelError::error(format!("Real value reference {vr} cannot be set")));
         }
@@ -576,6 +674,7 @@ impl Model for PlantModel {
             current_process: self.current_params.process()?,
             thruster_dynamics: self.thruster_params.dynamics(),
             seabed: self.seabed_params.seabed(),
+            sensors: self.sensor_params.sensors(),
             ..self.config
         };
         let mut plant = RapierPlant::new(config).map_err(plant_error)?;
@@ -619,6 +718,21 @@ impl Model for PlantModel {
                 return Err(ModelError::error(format!("{name} must be > 0, got {value}")));
             }
         }
+        if let Some(i) = index(vr, VR_SENSOR_SIGMA, 5) {
+            if value < 0.0 {
+                return Err(ModelError::error(format!("sensor_sigma[{}] must be >= 0, got {value}", i + 1)));
+            }
+        }
+        if let Some(i) = index(vr, VR_SENSOR_BIAS_WALK, 5) {
+            if value < 0.0 {
+                return Err(ModelError::error(format!("sensor_bias_walk[{}] must be >= 0, got {value}", i + 1)));
+            }
+        }
+        if let Some(i) = index(vr, VR_SENSOR_RATE, 5) {
+            if value <= 0.0 {
+                return Err(ModelError::error(format!("sensor_rate[{}] must be > 0, got {value}", i + 1)));
+            }
+        }
         if vr == VR_SEABED_FRICTION && value < 0.0 {
             return Err(ModelError::error(format!("seabed_friction must be >= 0, got {value}")));
         }
@@ -639,6 +753,8 @@ impl Model for PlantModel {
             VR_CURRENT_MODEL => Ok(self.current_params.model),
             VR_THRUSTER_MODEL => Ok(self.thruster_params.model),
             VR_SEABED_MODEL => Ok(self.seabed_params.model),
+            VR_SENSORS_MODEL => Ok(self.sensor_params.model),
+            VR_SENSORS_SEED => Ok(self.sensor_params.seed),
             VR_CURRENT_SEED => Ok(self.current_params.seed),
             _ => Err(ModelError::error(format!("no Integer variable with value reference {vr}"))),
         }
@@ -653,6 +769,9 @@ impl Model for PlantModel {
             VR_THRUSTER_MODEL => return Err(ModelError::error(format!("thruster_model must be 0 (lag) or 1 (Yoerger's rotor), got {value}"))),
             VR_SEABED_MODEL if (0..=1).contains(&value) => self.seabed_params.model = value,
             VR_SEABED_MODEL => return Err(ModelError::error(format!("seabed_model must be 0 (open water) or 1 (a flat seabed), got {value}"))),
+            VR_SENSORS_MODEL if (0..=1).contains(&value) => self.sensor_params.model = value,
+            VR_SENSORS_MODEL => return Err(ModelError::error(format!("sensors_model must be 0 (ideal) or 1 (noisy), got {value}"))),
+            VR_SENSORS_SEED => self.sensor_params.seed = value,
             _ => return Err(ModelError::error(format!("Integer value reference {vr} cannot be set"))),
         }
         Ok(())
@@ -677,6 +796,7 @@ impl Model for PlantModel {
         numbers.extend(self.current_params.numbers());
         numbers.extend(self.thruster_params.numbers());
         numbers.extend(self.seabed_params.numbers());
+        numbers.extend(self.sensor_params.numbers());
         match &self.plant {
             Some(p) => {
                 numbers.push(1.0);
@@ -694,7 +814,7 @@ impl Model for PlantModel {
             return Err(bad());
         }
         let n: Vec<f64> = bytes.chunks_exact(8).map(|c| f64::from_le_bytes(c.try_into().expect("8 bytes"))).collect();
-        let head = CONFIG_NUMBERS + 2 * N_THRUSTERS + 3 + CurrentParams::NUMBERS + ThrusterParams::NUMBERS + SeabedParams::NUMBERS + 1;
+        let head = CONFIG_NUMBERS + 2 * N_THRUSTERS + 3 + CurrentParams::NUMBERS + ThrusterParams::NUMBERS + SeabedParams::NUMBERS + SensorParams::NUMBERS + 1;
         if n.len() < head {
             return Err(bad());
         }
@@ -721,6 +841,11 @@ impl Model for PlantModel {
             return Err(ModelError::error("OdinPlant: serialized state refused: seabed_model is not 0 or 1, or a seabed parameter is NaN"));
         }
         k += SeabedParams::NUMBERS;
+        let sensor_params = SensorParams::from_numbers(&n[k..k + SensorParams::NUMBERS]);
+        if sensor_params.numbers() != n[k..k + SensorParams::NUMBERS] || !(0..=1).contains(&sensor_params.model) {
+            return Err(ModelError::error("OdinPlant: serialized state refused: sensors_model is not 0 or 1, sensors_seed not an integer, or a sensor parameter is NaN"));
+        }
+        k += SensorParams::NUMBERS;
         // The checks fmi2SetReal applies to these inputs, and the parameters' own.
         let refuse = |what: String| ModelError::error(format!("OdinPlant: serialized state refused: {what}"));
         for (name, values) in [
@@ -740,7 +865,13 @@ impl Model for PlantModel {
         // The other parameters are checked where the plant is built (from_snapshot below, or
         // exit_initialization), as they are when set.
         let process = if n[k] == 1.0 { current_params.process()? } else { None };
-        let built = PlantConfig { current_process: process, thruster_dynamics: thruster_params.dynamics(), seabed: seabed_params.seabed(), ..config };
+        let built = PlantConfig {
+            current_process: process,
+            thruster_dynamics: thruster_params.dynamics(),
+            seabed: seabed_params.seabed(),
+            sensors: if n[k] == 1.0 { sensor_params.sensors() } else { None },
+            ..config
+        };
         let snapshot_len = crate::plant::snapshot_len(&built);
         let plant = if n[k] == 0.0 && n.len() == head {
             None
@@ -749,7 +880,7 @@ impl Model for PlantModel {
         } else {
             return Err(bad());
         };
-        Ok(Self { config: built, command, health, current, current_params, thruster_params, seabed_params, plant })
+        Ok(Self { config: built, command, health, current, current_params, thruster_params, seabed_params, sensor_params, plant })
     }
 }
 

@@ -15,13 +15,14 @@ fn variable_table_is_the_specified_one() {
     assert!(vars.windows(2).all(|w| w[0].value_reference < w[1].value_reference));
     let count = |c: Causality| vars.iter().filter(|v| v.causality == c).count();
     assert_eq!(count(Causality::Input), 8 + 8 + 3);
-    // η, ν and the seabed's contact flag and force.
-    assert_eq!(count(Causality::Output), 12 + 1 + 3);
+    // η, ν, the seabed's contact flag and force, the measured η and ν.
+    assert_eq!(count(Causality::Output), 12 + 1 + 3 + 12);
     // 14 of the plant, 16 Reals and 2 Integers of the varying current, 4 Reals and an Integer of
     // the thrusters' dynamics, 3 Reals and an Integer of the seabed.
-    assert_eq!(count(Causality::Parameter), 14 + 16 + 2 + 4 + 1 + 3 + 1);
+    // ... and 15 Reals and 2 Integers of the sensors.
+    assert_eq!(count(Causality::Parameter), 14 + 16 + 2 + 4 + 1 + 3 + 1 + 15 + 2);
     for v in vars {
-        let not_real = ["current_model", "current_seed", "thruster_model", "seabed_model", "contact"].contains(&v.name.as_str());
+        let not_real = ["current_model", "current_seed", "thruster_model", "seabed_model", "contact", "sensors_model", "sensors_seed"].contains(&v.name.as_str());
         assert!(matches!(v.start, Start::Real(_)) != not_real, "{}", v.name);
         match v.causality {
             Causality::Output if v.name == "contact" => {
@@ -236,4 +237,38 @@ fn yoergers_rotor_in_the_fmu_slows_small_commands_and_its_state_survives_seriali
     assert!(m.check_real(VR_THRUSTER_ALPHA, 0.0).unwrap_err().message.contains("thruster_alpha"));
     assert!(m.check_real(VR_THRUSTER_DEAD_ZONE, -1.0).unwrap_err().message.contains("thruster_dead_zone"));
     assert!(m.check_integer(VR_THRUSTER_MODEL, 3).unwrap_err().message.contains("thruster_model"));
+}
+
+#[test]
+fn the_fmu_reports_what_its_sensors_measure_and_replays_them() {
+    let run = |model: i32, seed: i32| {
+        let mut m = PlantModel::new();
+        m.set_integer(VR_SENSORS_MODEL, model).unwrap();
+        m.set_integer(VR_SENSORS_SEED, seed).unwrap();
+        m.exit_initialization(0.0).unwrap();
+        m.set_real(VR_F_TH, 5.0).unwrap();
+        for k in 0..300 {
+            m.do_step(k as f64 * 0.01, 0.01).unwrap();
+        }
+        m
+    };
+    let measured = |m: &mut PlantModel| (VR_ETA_MEASURED..VR_ETA_MEASURED + 12).map(|vr| m.get_real(vr).unwrap()).collect::<Vec<_>>();
+    let truth = |m: &mut PlantModel| (VR_ETA..VR_ETA + 6).chain(VR_NU..VR_NU + 6).map(|vr| m.get_real(vr).unwrap()).collect::<Vec<_>>();
+    // Ideal: the measured state is the true one.
+    let mut ideal = run(0, 1);
+    assert_eq!(measured(&mut ideal), truth(&mut ideal));
+    // Noisy: off the truth by about the sensors' sigma, and the same for the same seed.
+    let (mut a, mut b, mut c) = (run(1, 1), run(1, 1), run(1, 2));
+    let (ma, ta) = (measured(&mut a), truth(&mut a));
+    assert!((ma[0] - ta[0]).abs() < 0.5 && ma[0] != ta[0], "x: {} vs {}", ma[0], ta[0]);
+    assert_eq!(ma, measured(&mut b));
+    assert_ne!(ma, measured(&mut c));
+    // The readings continue from a serialized state.
+    let mut copy = PlantModel::deserialize(&a.serialize().unwrap()).unwrap();
+    for k in 300..500 {
+        a.do_step(k as f64 * 0.01, 0.01).unwrap();
+        copy.do_step(k as f64 * 0.01, 0.01).unwrap();
+    }
+    assert_eq!(measured(&mut a), measured(&mut copy));
+    assert!(PlantModel::new().check_real(VR_SENSOR_RATE + 3, 0.0).unwrap_err().message.contains("sensor_rate[4]"));
 }
