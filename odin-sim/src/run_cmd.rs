@@ -16,7 +16,7 @@ use std::process::ExitCode;
 
 #[derive(Args, Clone)]
 pub struct RunArgs {
-    /// Scenario file (TOML; keys: duration, step, kappa_region, kappa_conventional, faults, eta0, f_max, thruster_time_constant, current, l_d_scale, allocator, controller_f_max, law, sensors ("ideal" | "noisy"), sensor_seed, and the tables [current_process], [yoerger_thrusters] and [seabed]: docs/ocean.md).
+    /// Scenario file (TOML; keys: duration, step, kappa_region, kappa_conventional, faults, eta0, f_max, thruster_time_constant, current, l_d_scale, allocator, controller_f_max, law, sensors ("ideal" | "noisy"), sensor_seed, and the tables [current_process], [yoerger_thrusters], [seabed] and [waves]: docs/ocean.md).
     #[arg(long)]
     scenario: Option<PathBuf>,
     /// Duration of each run (s).

@@ -31,6 +31,8 @@ pub struct PlantConfig {
     /// Noisy sensors ([`crate::sensors`]): the plant then also reports a measured η and ν.
     /// None, the default: the measured state is the true one.
     pub sensors: Option<crate::sensors::SensorsConfig>,
+    /// Linear waves from a JONSWAP spectrum ([`crate::waves`]). None, the default: a flat sea.
+    pub waves: Option<crate::waves::WaveConfig>,
 }
 
 /// A horizontal seabed (a rapier half-space) and the contact's material.
@@ -67,6 +69,7 @@ impl Default for PlantConfig {
             thruster_dynamics: crate::thrusters::ThrusterDynamics::Lag,
             seabed: None,
             sensors: None,
+            waves: None,
         }
     }
 }
@@ -164,6 +167,9 @@ impl PlantConfig {
         }
         if let Some(s) = &self.sensors {
             s.validate()?;
+        }
+        if let Some(w) = &self.waves {
+            w.validate()?;
         }
         if let Some(b) = &self.seabed {
             finite("seabed depth", b.depth)?;

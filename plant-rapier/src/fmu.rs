@@ -57,6 +57,14 @@ pub const VR_SENSOR_BIAS_WALK: u32 = 84;
 pub const VR_SENSOR_RATE: u32 = 89;
 pub const VR_ETA_MEASURED: u32 = 94;
 pub const VR_NU_MEASURED: u32 = 100;
+/// The waves (docs/ocean.md): Integers `wave_model` (0 flat, 1 JONSWAP), `wave_seed`,
+/// `wave_components`, then Reals `wave_height`, `wave_period`, `wave_gamma`, `wave_direction`,
+/// `wave_spreading`, `wave_surface_z`.
+pub const VR_WAVE_MODEL: u32 = 106;
+pub const VR_WAVE_SEED: u32 = 107;
+pub const VR_WAVE_COMPONENTS: u32 = 108;
+pub const VR_WAVE_HEIGHT: u32 = 109;
+pub const VR_WAVE_SURFACE_Z: u32 = 114;
 
 static INFO: ModelInfo = ModelInfo {
     model_name: "OdinPlant",
@@ -266,6 +274,29 @@ fn variables() -> Vec<Variable> {
     debug_assert_eq!(vr, VR_ETA_MEASURED);
     let vr = t.reals("nu_measured", Output, Continuous, (0..6).map(|i| el(None, Some(NU_UNITS[i]), format!("measured velocity: {} (the sensors' held reading)", NU_NAMES[i]))));
     debug_assert_eq!(vr, VR_NU_MEASURED);
+    let wp = WaveParams::default();
+    let vr = t.push(integer("wave_model", wp.model, 0.0, 1.0, "0: a flat sea; 1: linear waves from a JONSWAP spectrum (docs/ocean.md)"));
+    debug_assert_eq!(vr, VR_WAVE_MODEL);
+    let vr = t.push(Variable {
+        min: None,
+        max: None,
+        ..integer("wave_seed", wp.seed, 0.0, 0.0, "seed of the wave components' phases, frequencies and directions")
+    });
+    debug_assert_eq!(vr, VR_WAVE_SEED);
+    let vr = t.push(integer("wave_components", wp.components, 1.0, 1000.0, "number of wave components"));
+    debug_assert_eq!(vr, VR_WAVE_COMPONENTS);
+    for (name, value, unit, words, min) in [
+        ("wave_height", wp.reals[0], Some("m"), "significant wave height Hs; > 0", Some(0.0)),
+        ("wave_period", wp.reals[1], Some("s"), "peak period Tp; > 0", Some(0.0)),
+        ("wave_gamma", wp.reals[2], None, "JONSWAP peak enhancement (3.3 North Sea, 1 Pierson-Moskowitz); >= 1", Some(1.0)),
+        ("wave_direction", wp.reals[3], Some("rad"), "direction the waves travel to, from north towards east", None),
+        ("wave_spreading", wp.reals[4], Some("rad"), "standard deviation of the components' directions (0: long-crested); >= 0", Some(0.0)),
+        ("wave_surface_z", wp.reals[5], Some("m"), "NED z of the mean free surface (the depth below it is z - wave_surface_z)", None),
+    ] {
+        let vr = t.reals(name, Parameter, Fixed, [el(Some(value), unit, words.into())]);
+        t.bound(vr, 1, min, None);
+    }
+    debug_assert_eq!(t.next_vr(), VR_WAVE_SURFACE_Z + 1);
     t.into_vec()
 }
 
@@ -495,6 +526,55 @@ impl SensorParams {
     }
 }
 
+/// The waves as the FMU holds them: model, seed, components, then [Hs, Tp, γ, β, spreading,
+/// surface z].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WaveParams {
+    pub model: i32,
+    pub seed: i32,
+    pub components: i32,
+    pub reals: [f64; 6],
+}
+
+impl Default for WaveParams {
+    /// A moderate sea (Hs 0.5 m, Tp 5 s, γ 3.3) towards north, long-crested, 100 components, the
+    /// mean surface 2.4 m above the NED origin (the paper's path at z = −1.2 m is then 1.2 m deep).
+    fn default() -> Self {
+        Self { model: 0, seed: 0, components: 100, reals: [0.5, 5.0, 3.3, 0.0, 0.0, -2.4] }
+    }
+}
+
+impl WaveParams {
+    const NUMBERS: usize = 3 + 6;
+
+    fn numbers(&self) -> Vec<f64> {
+        let mut v = vec![f64::from(self.model), f64::from(self.seed), f64::from(self.components)];
+        v.extend(self.reals);
+        v
+    }
+
+    fn from_numbers(n: &[f64]) -> Self {
+        Self { model: n[0] as i32, seed: n[1] as i32, components: n[2] as i32, reals: std::array::from_fn(|i| n[3 + i]) }
+    }
+
+    fn waves(&self) -> Option<crate::waves::WaveConfig> {
+        (self.model == 1).then(|| crate::waves::WaveConfig {
+            significant_height: self.reals[0],
+            peak_period: self.reals[1],
+            gamma: self.reals[2],
+            direction: self.reals[3],
+            spreading: self.reals[4],
+            components: self.components.max(0) as usize,
+            surface_z: self.reals[5],
+            seed: u64::from(self.seed as u32),
+        })
+    }
+
+    fn value_mut(&mut self, vr: u32) -> Option<&mut f64> {
+        index(vr, VR_WAVE_HEIGHT, 6).map(|i| &mut self.reals[i])
+    }
+}
+
 /// The plant FMU's model: parameters and inputs as set, and the plant once initialized.
 #[derive(Clone, Debug)]
 pub struct PlantModel {
@@ -506,6 +586,7 @@ pub struct PlantModel {
     thruster_params: ThrusterParams,
     seabed_params: SeabedParams,
     sensor_params: SensorParams,
+    wave_params: WaveParams,
     /// Built by `exit_initialization` from the parameters.
     plant: Option<RapierPlant>,
 }
@@ -584,6 +665,7 @@ impl Model for PlantModel {
             thruster_params: ThrusterParams::default(),
             seabed_params: SeabedParams::default(),
             sensor_params: SensorParams::default(),
+            wave_params: WaveParams::default(),
             plant: None,
         }
     }
@@ -617,6 +699,8 @@ impl Model for PlantModel {
         } else if let Some(i) = index(vr, VR_CONTACT_FORCE, 3) {
             Ok(self.plant.as_ref().map_or(0.0, |p| p.contact().1[i]))
         } else if let Some(x) = self.sensor_params.clone().value_mut(vr) {
+            Ok(*x)
+        } else if let Some(x) = self.wave_params.clone().value_mut(vr) {
             Ok(*x)
         } else if let Some(i) = index(vr, VR_ETA_MEASURED, 6) {
             Ok(self.plant.as_ref().map_or(self.config.eta0[i], |p| p.measured().0[i]))
@@ -662,6 +746,8 @@ impl Model for PlantModel {
             *x = value;
         } else if let Some(x) = self.sensor_params.value_mut(vr) {
             *x = value;
+        } else if let Some(x) = self.wave_params.value_mut(vr) {
+            *x = value;
         } else {
             return Err(ModelError::error(format!("Real value reference {vr} cannot be set")));
         }
@@ -675,6 +761,7 @@ impl Model for PlantModel {
             thruster_dynamics: self.thruster_params.dynamics(),
             seabed: self.seabed_params.seabed(),
             sensors: self.sensor_params.sensors(),
+            waves: self.wave_params.waves(),
             ..self.config
         };
         let mut plant = RapierPlant::new(config).map_err(plant_error)?;
@@ -733,6 +820,18 @@ impl Model for PlantModel {
                 return Err(ModelError::error(format!("sensor_rate[{}] must be > 0, got {value}", i + 1)));
             }
         }
+        let wave_positive = [(VR_WAVE_HEIGHT, "wave_height"), (VR_WAVE_HEIGHT + 1, "wave_period")];
+        if let Some((_, name)) = wave_positive.iter().find(|(v, _)| *v == vr) {
+            if value <= 0.0 {
+                return Err(ModelError::error(format!("{name} must be > 0, got {value}")));
+            }
+        }
+        if vr == VR_WAVE_HEIGHT + 2 && value < 1.0 {
+            return Err(ModelError::error(format!("wave_gamma must be >= 1, got {value}")));
+        }
+        if vr == VR_WAVE_HEIGHT + 4 && value < 0.0 {
+            return Err(ModelError::error(format!("wave_spreading must be >= 0, got {value}")));
+        }
         if vr == VR_SEABED_FRICTION && value < 0.0 {
             return Err(ModelError::error(format!("seabed_friction must be >= 0, got {value}")));
         }
@@ -755,6 +854,9 @@ impl Model for PlantModel {
             VR_SEABED_MODEL => Ok(self.seabed_params.model),
             VR_SENSORS_MODEL => Ok(self.sensor_params.model),
             VR_SENSORS_SEED => Ok(self.sensor_params.seed),
+            VR_WAVE_MODEL => Ok(self.wave_params.model),
+            VR_WAVE_SEED => Ok(self.wave_params.seed),
+            VR_WAVE_COMPONENTS => Ok(self.wave_params.components),
             VR_CURRENT_SEED => Ok(self.current_params.seed),
             _ => Err(ModelError::error(format!("no Integer variable with value reference {vr}"))),
         }
@@ -772,6 +874,11 @@ impl Model for PlantModel {
             VR_SENSORS_MODEL if (0..=1).contains(&value) => self.sensor_params.model = value,
             VR_SENSORS_MODEL => return Err(ModelError::error(format!("sensors_model must be 0 (ideal) or 1 (noisy), got {value}"))),
             VR_SENSORS_SEED => self.sensor_params.seed = value,
+            VR_WAVE_MODEL if (0..=1).contains(&value) => self.wave_params.model = value,
+            VR_WAVE_MODEL => return Err(ModelError::error(format!("wave_model must be 0 (flat) or 1 (JONSWAP), got {value}"))),
+            VR_WAVE_SEED => self.wave_params.seed = value,
+            VR_WAVE_COMPONENTS if (1..=1000).contains(&value) => self.wave_params.components = value,
+            VR_WAVE_COMPONENTS => return Err(ModelError::error(format!("wave_components must be in 1..=1000, got {value}"))),
             _ => return Err(ModelError::error(format!("Integer value reference {vr} cannot be set"))),
         }
         Ok(())
@@ -797,6 +904,7 @@ impl Model for PlantModel {
         numbers.extend(self.thruster_params.numbers());
         numbers.extend(self.seabed_params.numbers());
         numbers.extend(self.sensor_params.numbers());
+        numbers.extend(self.wave_params.numbers());
         match &self.plant {
             Some(p) => {
                 numbers.push(1.0);
@@ -814,7 +922,8 @@ impl Model for PlantModel {
             return Err(bad());
         }
         let n: Vec<f64> = bytes.chunks_exact(8).map(|c| f64::from_le_bytes(c.try_into().expect("8 bytes"))).collect();
-        let head = CONFIG_NUMBERS + 2 * N_THRUSTERS + 3 + CurrentParams::NUMBERS + ThrusterParams::NUMBERS + SeabedParams::NUMBERS + SensorParams::NUMBERS + 1;
+        let head =
+            CONFIG_NUMBERS + 2 * N_THRUSTERS + 3 + CurrentParams::NUMBERS + ThrusterParams::NUMBERS + SeabedParams::NUMBERS + SensorParams::NUMBERS + WaveParams::NUMBERS + 1;
         if n.len() < head {
             return Err(bad());
         }
@@ -846,6 +955,11 @@ impl Model for PlantModel {
             return Err(ModelError::error("OdinPlant: serialized state refused: sensors_model is not 0 or 1, sensors_seed not an integer, or a sensor parameter is NaN"));
         }
         k += SensorParams::NUMBERS;
+        let wave_params = WaveParams::from_numbers(&n[k..k + WaveParams::NUMBERS]);
+        if wave_params.numbers() != n[k..k + WaveParams::NUMBERS] || !(0..=1).contains(&wave_params.model) {
+            return Err(ModelError::error("OdinPlant: serialized state refused: wave_model, wave_seed or wave_components is not an integer in range, or a wave parameter is NaN"));
+        }
+        k += WaveParams::NUMBERS;
         // The checks fmi2SetReal applies to these inputs, and the parameters' own.
         let refuse = |what: String| ModelError::error(format!("OdinPlant: serialized state refused: {what}"));
         for (name, values) in [
@@ -870,6 +984,7 @@ impl Model for PlantModel {
             thruster_dynamics: thruster_params.dynamics(),
             seabed: seabed_params.seabed(),
             sensors: if n[k] == 1.0 { sensor_params.sensors() } else { None },
+            waves: if n[k] == 1.0 { wave_params.waves() } else { None },
             ..config
         };
         let snapshot_len = crate::plant::snapshot_len(&built);
@@ -880,7 +995,18 @@ impl Model for PlantModel {
         } else {
             return Err(bad());
         };
-        Ok(Self { config: built, command, health, current, current_params, thruster_params, seabed_params, sensor_params, plant })
+        Ok(Self {
+            config: built,
+            command,
+            health,
+            current,
+            current_params,
+            thruster_params,
+            seabed_params,
+            sensor_params,
+            wave_params,
+            plant,
+        })
     }
 }
 
@@ -924,6 +1050,7 @@ fn config_from_numbers(n: &[f64]) -> PlantConfig {
         thruster_dynamics: ThrusterDynamics::Lag,
         seabed: None,
         sensors: None,
+        waves: None,
     }
 }
 

@@ -12,6 +12,7 @@ pub mod ocean;
 pub mod plant;
 pub mod sensors;
 pub mod thrusters;
+pub mod waves;
 
 pub use config::{PlantConfig, PlantError, DEFAULT_F_MAX, DEFAULT_MAX_SUBSTEP};
 pub use fmu::PlantModel;

@@ -11,6 +11,7 @@ use crate::frames::{euler_continuous, nu_from_rapier, quaternion_from_euler, rap
 use crate::ocean::{CurrentProcess, CURRENT_SNAPSHOT_LEN};
 use crate::sensors::{Sensors, SENSORS_SNAPSHOT_LEN};
 use crate::thrusters::ThrusterBank;
+use crate::waves::Waves;
 use nalgebra::UnitQuaternion;
 use rapier3d_f64::math::{Pose, Vector};
 use rapier3d_f64::prelude::{ColliderBuilder, MassProperties, PhysicsWorld, RigidBodyBuilder, RigidBodyHandle};
@@ -50,6 +51,8 @@ pub struct RapierPlant {
     contact_force: Vec3,
     /// The sensors, if the configuration has them.
     sensors: Option<Sensors>,
+    /// The wave field, if the configuration has one (its components, drawn once from the seed).
+    waves: Option<Waves>,
     time: f64,
     /// η and ν at `time`; the Euler angles continued without jumps (θ may leave ±90°), see [`crate::frames::euler_continuous`].
     eta: Vec6,
@@ -127,6 +130,7 @@ impl RapierPlant {
                 Some(c) => Some(Sensors::new(c, &truth(&config.eta0, &config.nu0))?),
                 None => None,
             },
+            waves: config.waves.map(Waves::new).transpose()?,
             time: 0.0,
             eta: config.eta0,
             nu: config.nu0,
@@ -249,6 +253,15 @@ impl RapierPlant {
                 c
             }
         };
+        // Waves: the orbital velocity adds to the current, and the water's acceleration pushes
+        // with the Froude–Krylov and added-mass force (ρ∇ + X_u̇) a_w at the origin.
+        let (current, wave_force) = match &self.waves {
+            None => (current, Vec3::zeros()),
+            Some(w) => {
+                let (v, a) = w.kinematics(&Vec3::new(eta[0], eta[1], eta[2]), self.time);
+                (current + v, a * (p.buoyancy() / p.gravity + p.added_mass()))
+            }
+        };
         let nu_r = relative_velocity(&eta, &nu, &current);
         let tau = self.odin.config * thrust - self.odin.damping_diagonal(&nu_r).component_mul(&nu_r);
         let f_b = Vec3::new(tau[0], tau[1], tau[2]);
@@ -260,8 +273,8 @@ impl RapierPlant {
         let weight = Vec3::new(0.0, 0.0, p.weight());
         let buoyancy = Vec3::new(0.0, 0.0, -p.buoyancy());
         let r_g = Vec3::new(0.0, 0.0, p.z_g);
-        force += weight + buoyancy;
-        torque += (r * (r_g - self.r_c)).cross(&weight) + (r * (-self.r_c)).cross(&buoyancy);
+        force += weight + buoyancy + wave_force;
+        torque += (r * (r_g - self.r_c)).cross(&weight) + (r * (-self.r_c)).cross(&(buoyancy + wave_force));
 
         let rb = &mut self.world.bodies[self.body];
         rb.reset_forces(false);
@@ -459,6 +472,7 @@ impl Clone for RapierPlant {
             current_process: self.current_process.clone(),
             contact_force: self.contact_force,
             sensors: self.sensors.clone(),
+            waves: self.waves.clone(),
             time: self.time,
             eta: self.eta,
             nu: self.nu,

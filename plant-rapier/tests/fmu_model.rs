@@ -20,9 +20,12 @@ fn variable_table_is_the_specified_one() {
     // 14 of the plant, 16 Reals and 2 Integers of the varying current, 4 Reals and an Integer of
     // the thrusters' dynamics, 3 Reals and an Integer of the seabed.
     // ... and 15 Reals and 2 Integers of the sensors.
-    assert_eq!(count(Causality::Parameter), 14 + 16 + 2 + 4 + 1 + 3 + 1 + 15 + 2);
+    // ... and 6 Reals and 3 Integers of the waves.
+    assert_eq!(count(Causality::Parameter), 14 + 16 + 2 + 4 + 1 + 3 + 1 + 15 + 2 + 6 + 3);
     for v in vars {
-        let not_real = ["current_model", "current_seed", "thruster_model", "seabed_model", "contact", "sensors_model", "sensors_seed"].contains(&v.name.as_str());
+        let not_real =
+            ["current_model", "current_seed", "thruster_model", "seabed_model", "contact", "sensors_model", "sensors_seed", "wave_model", "wave_seed", "wave_components"]
+                .contains(&v.name.as_str());
         assert!(matches!(v.start, Start::Real(_)) != not_real, "{}", v.name);
         match v.causality {
             Causality::Output if v.name == "contact" => {
@@ -271,4 +274,33 @@ fn the_fmu_reports_what_its_sensors_measure_and_replays_them() {
     }
     assert_eq!(measured(&mut a), measured(&mut copy));
     assert!(PlantModel::new().check_real(VR_SENSOR_RATE + 3, 0.0).unwrap_err().message.contains("sensor_rate[4]"));
+}
+
+#[test]
+fn waves_in_the_fmu_move_the_vehicle_repeatably_and_continue_from_a_serialized_state() {
+    let run = |seed: i32| {
+        let mut m = PlantModel::new();
+        m.set_integer(VR_WAVE_MODEL, 1).unwrap();
+        m.set_integer(VR_WAVE_SEED, seed).unwrap();
+        m.exit_initialization(0.0).unwrap();
+        for k in 0..500 {
+            m.do_step(k as f64 * 0.01, 0.01).unwrap();
+        }
+        m
+    };
+    let state = |m: &mut PlantModel| (VR_ETA..VR_ETA + 6).chain(VR_NU..VR_NU + 6).map(|vr| m.get_real(vr).unwrap()).collect::<Vec<_>>();
+    let (mut a, mut b, mut c) = (run(1), run(1), run(2));
+    let sa = state(&mut a);
+    assert_eq!(sa, state(&mut b));
+    assert_ne!(sa, state(&mut c));
+    assert!(sa[6].abs() > 0.01, "the waves move the water and the vehicle with it: u = {}", sa[6]);
+    let mut copy = PlantModel::deserialize(&a.serialize().unwrap()).unwrap();
+    for k in 500..800 {
+        a.do_step(k as f64 * 0.01, 0.01).unwrap();
+        copy.do_step(k as f64 * 0.01, 0.01).unwrap();
+    }
+    assert_eq!(state(&mut a), state(&mut copy));
+    let m = PlantModel::new();
+    assert!(m.check_real(VR_WAVE_HEIGHT, 0.0).unwrap_err().message.contains("wave_height"));
+    assert!(m.check_integer(VR_WAVE_COMPONENTS, 0).unwrap_err().message.contains("wave_components"));
 }

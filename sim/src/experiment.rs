@@ -57,6 +57,44 @@ pub struct ScenarioFile {
     pub sensors: String,
     #[serde(skip_serializing_if = "is_zero")]
     pub sensor_seed: u64,
+    /// Linear waves from a JONSWAP spectrum (docs/ocean.md): a `[waves]` table. Absent: a flat sea.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub waves: Option<WavesFile>,
+}
+
+/// `[waves]` of a scenario file; every key but `height` and `period` optional.
+#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct WavesFile {
+    /// Significant height Hs (m) and peak period Tp (s).
+    pub height: f64,
+    pub period: f64,
+    #[serde(default = "default_gamma")]
+    pub gamma: f64,
+    /// Direction the waves travel to (rad, from north towards east).
+    #[serde(default)]
+    pub direction: f64,
+    #[serde(default)]
+    pub spreading: f64,
+    #[serde(default = "default_components")]
+    pub components: usize,
+    /// NED z of the mean surface (m); the default puts the paper's path 1.2 m deep.
+    #[serde(default = "default_surface_z")]
+    pub surface_z: f64,
+    #[serde(default)]
+    pub seed: u64,
+}
+
+fn default_gamma() -> f64 {
+    3.3
+}
+
+fn default_components() -> usize {
+    100
+}
+
+fn default_surface_z() -> f64 {
+    -2.4
 }
 
 fn is_ideal(s: &str) -> bool {
@@ -177,6 +215,7 @@ impl Default for ScenarioFile {
             seabed: None,
             sensors: "ideal".into(),
             sensor_seed: 0,
+            waves: None,
         }
     }
 }
@@ -231,6 +270,16 @@ impl ScenarioFile {
             },
             seabed: self.seabed.as_ref().map(|b| plant_rapier::config::Seabed { depth: b.depth, friction: b.friction, restitution: b.restitution }),
             sensors,
+            waves: self.waves.as_ref().map(|w| plant_rapier::waves::WaveConfig {
+                significant_height: w.height,
+                peak_period: w.period,
+                gamma: w.gamma,
+                direction: w.direction,
+                spreading: w.spreading,
+                components: w.components,
+                surface_z: w.surface_z,
+                seed: w.seed,
+            }),
             ..PlantConfig::default()
         };
         plant.validate().context("plant parameters of the scenario")?;
@@ -439,6 +488,16 @@ mod tests {
         assert!(toml::from_str::<ScenarioFile>("[yoerger_thrusters]\nalpha = 0.05\n").unwrap_err().to_string().contains("k_forward"));
         let bad: ScenarioFile = toml::from_str("[yoerger_thrusters]\nalpha = -1\nk_forward = 1e-3\nk_reverse = 5e-4\n").unwrap();
         assert!(format!("{:#}", bad.runs().unwrap_err()).contains("thruster alpha"));
+    }
+
+    #[test]
+    fn a_waves_table_reaches_the_plant_with_its_defaults_and_is_checked() {
+        let s: ScenarioFile = toml::from_str("[waves]\nheight = 0.5\nperiod = 5.0\nseed = 3\n").unwrap();
+        let w = s.runs().unwrap()[0].plant.waves.expect("waves");
+        assert_eq!((w.significant_height, w.peak_period, w.gamma, w.components, w.surface_z, w.seed), (0.5, 5.0, 3.3, 100, -2.4, 3));
+        assert!(ScenarioFile::default().runs().unwrap()[0].plant.waves.is_none());
+        let bad: ScenarioFile = toml::from_str("[waves]\nheight = 0.5\nperiod = -1.0\n").unwrap();
+        assert!(format!("{:#}", bad.runs().unwrap_err()).contains("wave peak period"));
     }
 
     #[test]
