@@ -89,3 +89,20 @@ fn noisy_sensors_reach_the_controller_and_replay_from_their_seed() {
     assert_ne!(a, c, "another seed, other readings");
     assert_ne!(a, thrust(&with("ideal", 2)), "the controller sees the noisy readings, not the truth");
 }
+
+#[test]
+fn the_harbour_scenario_runs_end_to_end_with_every_ocean_model_on() {
+    let path = PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../scenarios/harbour.toml"));
+    let s = ScenarioFile { duration: 20.0, faults: vec!["1@10".into()], ..ScenarioFile::load(&path).unwrap() };
+    let runs = s.runs().unwrap();
+    let p = &runs[0].plant;
+    assert!(p.seabed.is_some() && p.current_process.is_some() && p.waves.is_some() && p.sensors.is_some(), "{p:?}");
+    for r in run_all(&fmu(), &runs, quiet).unwrap() {
+        assert_eq!(r.samples.len(), 2001);
+        for smp in &r.samples {
+            assert!(smp.eta.iter().chain(&smp.f_th).all(|x| x.is_finite()));
+            // The hull never goes into the seabed beyond rapier's tolerance.
+            assert!(smp.eta[2] + 0.31 <= -0.2 + 5e-3, "hull bottom at {} m", smp.eta[2] + 0.31);
+        }
+    }
+}
