@@ -6,6 +6,7 @@ mod docs;
 mod fmus;
 mod header;
 mod package;
+mod ssp;
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -49,7 +50,8 @@ fn run(args: &[String]) -> Result<()> {
             for fmu in &ready {
                 package::package(&paths, fmu, release)?;
             }
-            header::headers(&paths, &ready)
+            header::headers(&paths, &ready)?;
+            ssp::write(&paths)
         }
         "header" => {
             let ready = build::build_ready(&paths, release)?;
