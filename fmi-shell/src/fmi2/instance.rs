@@ -1,12 +1,18 @@
-//! One FMU instance: the model with its clock and state, plus what the environment handed
-//! over at fmi2Instantiate (callbacks, name, logging switches).
+//! One FMI 2.0 instance: the shared [`crate::shared::Instance`] under this adapter's [`Fmi2`]
+//! description of the standard, which keeps what the environment handed over at
+//! fmi2Instantiate (the callbacks and the instance name, for the logger).
 
 use std::ffi::CString;
 
 use super::state::{allowed, Call, State};
 use super::types::*;
-use crate::logging::{category_for, LogFilter};
-use crate::{Message, Model, Status};
+use crate::shared::instance::{unknown_value_reference, wrong_type};
+use crate::shared::snapshot::Header;
+use crate::shared::{Fmi, Resolved};
+use crate::{Model, Status, VarType};
+
+pub(crate) use crate::shared::refusal::c_string;
+pub use crate::shared::refusal::{CallResult, Refusal};
 
 /// Tells a pointer to an instance of this shell from an arbitrary one (cheap sanity check,
 /// it cannot make a dangling pointer safe).
@@ -15,81 +21,61 @@ pub(crate) const INSTANCE_TAG: u64 = 0x4f44_494e_464d_4932; // "ODINFMI2"
 /// What fmi2GetFMUstate saves: everything that changes while simulating.
 pub type Core<M> = crate::shared::Core<M, State>;
 
-pub struct Instance<M> {
-    pub(crate) tag: u64,
-    pub core: Core<M>,
-    pub(crate) name: CString,
+pub type Instance<M> = crate::shared::Instance<M, Fmi2>;
+
+/// The FMI 2.0 logger: the environment's callbacks and the instance name it is called with.
+#[derive(Clone)]
+pub struct Logger {
     pub(crate) callbacks: fmi2CallbackFunctions,
-    pub filter: LogFilter,
+    pub(crate) name: CString,
 }
 
-pub(crate) use crate::shared::refusal::c_string;
-pub use crate::shared::refusal::{CallResult, Refusal};
+/// FMI 2.0 as the shared core sees it.
+pub struct Fmi2;
 
-impl<M: Model> Instance<M> {
-    pub fn new(name: &str, callbacks: fmi2CallbackFunctions, logging_on: bool) -> Self {
-        Self { tag: INSTANCE_TAG, core: Core::fresh(), name: c_string(name), callbacks, filter: LogFilter::new(logging_on) }
-    }
-
-    pub fn state(&self) -> State {
-        self.core.state
-    }
-
-    /// Refuses `call` if the state does not allow it (the entry point prefixes the
-    /// function's name to the message).
-    pub fn check_state(&self, call: Call) -> CallResult {
-        if allowed(call, self.core.state) {
-            Ok(())
-        } else {
-            Err(Refusal::error(format!("not allowed in state {}", self.core.state)))
-        }
-    }
-
-    pub fn log(&self, status: Status, category: &str, text: &str) {
-        if !self.filter.passes(status, category) {
-            return;
-        }
-        log_raw(&self.callbacks, &self.name, status, category, text);
-    }
-
-    /// Logs what the model queued during the last call.
-    pub fn drain_model_messages(&mut self) {
-        let mut queued: Vec<Message> = Vec::new();
-        self.core.model.drain_messages(&mut |m| queued.push(m));
-        for m in queued {
-            let category = if crate::logging::is_category(m.category) { m.category } else { category_for(m.status) };
-            self.log(m.status, category, &m.text);
-        }
-    }
-}
-
-/// Calls the environment's logger with format `"%s"` and `text` as the vararg.
-pub(crate) fn log_raw(callbacks: &fmi2CallbackFunctions, name: &CString, status: Status, category: &str, text: &str) {
-    let Some(logger) = callbacks.logger else { return };
-    let category = c_string(category);
-    let text = c_string(text);
-    // SAFETY: the logger was checked non-null at instantiate and the environment promises it
-    // stays callable for the life of the instance; all strings outlive the call.
-    unsafe {
-        logger(callbacks.componentEnvironment, name.as_ptr(), fmi2Status::from(status), category.as_ptr(), c"%s".as_ptr(), text.as_ptr());
-    }
-}
-
-impl<M: Model> crate::shared::Guarded for Instance<M> {
+impl Fmi for Fmi2 {
     type State = State;
-    fn state(&self) -> State {
-        self.core.state
+    type Call = Call;
+    type Logger = Logger;
+    type Extra = ();
+    const INSTANCE_TAG: u64 = INSTANCE_TAG;
+    const FMU_STATE: &'static str = "FMUstate";
+    const EXIT_INITIALIZATION: &'static str = "fmi2ExitInitializationMode";
+    const VR_ARG: &'static str = "vr";
+    const VALUES_ARG: &'static str = "value";
+    const HAS_N_VALUES: bool = false;
+    const TYPE_NAMES: [&'static str; 3] = ["Real", "Integer", "Boolean"];
+
+    fn allowed(call: Call, state: State) -> bool {
+        allowed(call, state)
     }
-    fn set_state(&mut self, state: State) {
-        self.core.state = state;
+
+    /// Calls the environment's logger with format `"%s"` and `text` as the vararg.
+    fn log_raw(logger: &Logger, status: Status, category: &str, text: &str) {
+        let Some(log) = logger.callbacks.logger else { return };
+        let category = c_string(category);
+        let text = c_string(text);
+        // SAFETY: the logger was checked non-null at instantiate and the environment promises it
+        // stays callable for the life of the instance; all strings outlive the call.
+        unsafe {
+            log(logger.callbacks.componentEnvironment, logger.name.as_ptr(), fmi2Status::from(status), category.as_ptr(), c"%s".as_ptr(), text.as_ptr());
+        }
     }
-    fn filter(&self) -> &LogFilter {
-        &self.filter
+
+    fn extra<M: Model>() {}
+
+    /// An FMI 2.0 value reference is one scalar of the table, of type `t`.
+    fn resolve<M: Model>((): (), vr: u32, t: VarType) -> CallResult<Resolved> {
+        match crate::shared::checks::find_variable(M::variables(), vr) {
+            None => Err(unknown_value_reference::<Fmi2>(vr, t)),
+            Some(v) if v.var_type() != t => Err(wrong_type::<Fmi2>(vr, &v.name, v.var_type(), t)),
+            Some(v) => Ok(Resolved::Scalars(std::slice::from_ref(v))),
+        }
     }
-    fn log(&self, status: Status, category: &str, text: &str) {
-        Instance::log(self, status, category, text)
-    }
-    fn drain_model_messages(&mut self) {
-        Instance::drain_model_messages(self)
+
+    /// Magic `FMISHELL`, the format's original magic, so bytes serialized before the FMI 3.0
+    /// adapter existed still read back.
+    fn snapshot_header<M: Model>() -> Header {
+        Header { magic: b"FMISHELL", model_identifier: M::info().model_identifier }
     }
 }

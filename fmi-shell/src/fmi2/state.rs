@@ -2,46 +2,18 @@
 //! may be called in which state). `stepInProgress` never occurs: every fmi2DoStep is
 //! synchronous, so it is not represented.
 
-use std::fmt;
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum State {
-    Instantiated,
-    InitializationMode,
-    StepComplete,
-    StepFailed,
-    StepCanceled,
-    Terminated,
-    Error,
-    Fatal,
-}
-
-impl fmt::Display for State {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(match self {
-            State::Instantiated => "instantiated",
-            State::InitializationMode => "initializationMode",
-            State::StepComplete => "stepComplete",
-            State::StepFailed => "stepFailed",
-            State::StepCanceled => "stepCanceled",
-            State::Terminated => "terminated",
-            State::Error => "error",
-            State::Fatal => "fatal",
-        })
+crate::shared::machine::machine_states! {
+    pub enum State {
+        Instantiated => "instantiated",
+        InitializationMode => "initializationMode",
+        StepComplete => "stepComplete",
+        StepFailed => "stepFailed",
+        StepCanceled => "stepCanceled",
+        Terminated => "terminated",
+        Error => "error",
+        Fatal => "fatal",
     }
-}
-
-impl crate::shared::MachineState for State {
-    const INSTANTIATED: Self = State::Instantiated;
-    const FATAL: Self = State::Fatal;
-    const SNAPSHOT_TAG: u64 = crate::shared::snapshot::TAG_FMI2;
-    fn to_byte(self) -> u8 {
-        self as u8
-    }
-    fn from_byte(b: u8) -> Option<State> {
-        use State::*;
-        [Instantiated, InitializationMode, StepComplete, StepFailed, StepCanceled, Terminated, Error, Fatal].get(b as usize).copied()
-    }
+    instantiated: Instantiated, initialization: InitializationMode, fatal: Fatal, tag: crate::shared::snapshot::TAG_FMI2,
 }
 
 /// The functions whose permission depends on the state (fmi2GetTypesPlatform and

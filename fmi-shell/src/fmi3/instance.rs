@@ -1,15 +1,17 @@
-//! One FMI 3.0 instance: the shared [`Core`] with this adapter's states, plus what the
-//! importer handed over at fmi3InstantiateCoSimulation (environment, logMessage, logging
-//! switches) and the model's FMI 3.0 variable view. The instance name is not kept: FMI 3.0's
-//! logMessage has no name argument (the environment pointer identifies the instance).
+//! One FMI 3.0 instance: the shared [`crate::shared::Instance`] under this adapter's [`Fmi3`]
+//! description of the standard, which keeps what the importer handed over at
+//! fmi3InstantiateCoSimulation (environment, logMessage) and the model's FMI 3.0 variable view.
+//! The instance name is not kept: FMI 3.0's logMessage has no name argument (the environment
+//! pointer identifies the instance).
 
-use super::arrays::View;
+use super::arrays::{Target, View};
 use super::state::{allowed, Call, State};
 use super::types::*;
-use crate::logging::{category_for, LogFilter};
+use crate::shared::instance::{unknown_value_reference, wrong_type};
 use crate::shared::refusal::c_string;
-use crate::shared::{CallResult, Refusal};
-use crate::{Message, Model, Status};
+use crate::shared::snapshot::Header;
+use crate::shared::{CallResult, Fmi, Refusal, Resolved};
+use crate::{Model, Status, VarType};
 
 /// Tells a pointer to an FMI 3.0 instance of this shell from an arbitrary one (and from an
 /// FMI 2.0 instance of the same library, whose tag is "ODINFMI2").
@@ -17,84 +19,79 @@ pub(crate) const INSTANCE_TAG: u64 = 0x4f44_494e_464d_4933; // "ODINFMI3"
 
 pub type Core<M> = crate::shared::Core<M, State>;
 
-pub struct Instance<M: 'static> {
-    pub(crate) tag: u64,
-    pub core: Core<M>,
+pub type Instance<M> = crate::shared::Instance<M, Fmi3>;
+
+/// The FMI 3.0 logger: logMessage (NULL: the importer wants no messages) and the environment
+/// pointer it is called with.
+#[derive(Clone, Copy)]
+pub struct Logger {
     pub(crate) environment: fmi3InstanceEnvironment,
     pub(crate) log_message: fmi3LogMessageCallback,
-    pub filter: LogFilter,
-    pub view: &'static View,
 }
 
-impl<M: Model> Instance<M> {
-    pub fn new(environment: fmi3InstanceEnvironment, log_message: fmi3LogMessageCallback, logging_on: bool) -> Self {
-        Self {
-            tag: INSTANCE_TAG,
-            core: Core::fresh(),
-            environment,
-            log_message,
-            filter: LogFilter::new(logging_on),
-            view: View::of::<M>(),
-        }
-    }
+/// FMI 3.0 as the shared core sees it.
+pub struct Fmi3;
 
-    pub fn state(&self) -> State {
-        self.core.state
-    }
-
-    /// Refuses `call` if the state does not allow it (the entry point prefixes the
-    /// function's name to the message).
-    pub fn check_state(&self, call: Call) -> CallResult {
-        if allowed(call, self.core.state) {
-            Ok(())
-        } else {
-            Err(Refusal::error(format!("not allowed in state {}", self.core.state)))
-        }
-    }
-
-    pub fn log(&self, status: Status, category: &str, text: &str) {
-        if self.filter.passes(status, category) {
-            log_raw(self.log_message, self.environment, status, category, text);
-        }
-    }
-
-    /// Logs what the model queued during the last call.
-    pub fn drain_model_messages(&mut self) {
-        let mut queued: Vec<Message> = Vec::new();
-        self.core.model.drain_messages(&mut |m| queued.push(m));
-        for m in queued {
-            let category = if crate::logging::is_category(m.category) { m.category } else { category_for(m.status) };
-            self.log(m.status, category, &m.text);
-        }
-    }
-}
-
-/// Calls the importer's logMessage (not variadic in FMI 3.0: the text is passed as is).
-/// A NULL logMessage means the importer does not want messages.
-pub(crate) fn log_raw(log_message: fmi3LogMessageCallback, environment: fmi3InstanceEnvironment, status: Status, category: &str, text: &str) {
-    let Some(log) = log_message else { return };
-    let category = c_string(category);
-    let text = c_string(text);
-    // SAFETY: the importer promises logMessage stays callable for the life of the
-    // instance; both strings outlive the call.
-    unsafe { log(environment, fmi3Status::from(status), category.as_ptr(), text.as_ptr()) }
-}
-
-impl<M: Model> crate::shared::Guarded for Instance<M> {
+impl Fmi for Fmi3 {
     type State = State;
-    fn state(&self) -> State {
-        self.core.state
+    type Call = Call;
+    type Logger = Logger;
+    type Extra = &'static View;
+    const INSTANCE_TAG: u64 = INSTANCE_TAG;
+    const FMU_STATE: &'static str = "FMUState";
+    const EXIT_INITIALIZATION: &'static str = "fmi3ExitInitializationMode";
+    const VR_ARG: &'static str = "valueReferences";
+    const VALUES_ARG: &'static str = "values";
+    const HAS_N_VALUES: bool = true;
+    const TYPE_NAMES: [&'static str; 3] = ["Float64", "Int32", "Boolean"];
+
+    fn allowed(call: Call, state: State) -> bool {
+        allowed(call, state)
     }
-    fn set_state(&mut self, state: State) {
-        self.core.state = state;
+
+    /// Calls the importer's logMessage (not variadic in FMI 3.0: the text is passed as is).
+    fn log_raw(logger: &Logger, status: Status, category: &str, text: &str) {
+        let Some(log) = logger.log_message else { return };
+        let category = c_string(category);
+        let text = c_string(text);
+        // SAFETY: the importer promises logMessage stays callable for the life of the
+        // instance; both strings outlive the call.
+        unsafe { log(logger.environment, fmi3Status::from(status), category.as_ptr(), text.as_ptr()) }
     }
-    fn filter(&self) -> &LogFilter {
-        &self.filter
+
+    fn extra<M: Model>() -> &'static View {
+        View::of::<M>()
     }
-    fn log(&self, status: Status, category: &str, text: &str) {
-        Instance::log(self, status, category, text)
+
+    /// An FMI 3.0 value reference is a scalar, an array (by its first element's value
+    /// reference: all its elements) or the added `time`; an array element's own scalar value
+    /// reference is not one.
+    fn resolve<M: Model>(view: &'static View, vr: u32, t: VarType) -> CallResult<Resolved> {
+        match view.target(vr) {
+            None => Err(unknown_value_reference::<Fmi3>(vr, t)),
+            Some(Target::Element(i, k)) => {
+                let v = &view.variables[i];
+                Err(Refusal::error(format!(
+                    "value reference {vr} is element {} of array {} (value reference {}): an FMI 3.0 array is addressed by its own value reference",
+                    k + 1,
+                    v.name,
+                    v.value_reference
+                )))
+            }
+            Some(Target::Time) if t == VarType::Real => Ok(Resolved::Time),
+            Some(Target::Time) => Err(wrong_type::<Fmi3>(vr, "time", VarType::Real, t)),
+            Some(Target::Variable(i)) => {
+                let v = &view.variables[i];
+                if v.var_type != t {
+                    return Err(wrong_type::<Fmi3>(vr, &v.name, v.var_type, t));
+                }
+                Ok(Resolved::Scalars(&M::variables()[v.first..v.first + v.len]))
+            }
+        }
     }
-    fn drain_model_messages(&mut self) {
-        Instance::drain_model_messages(self)
+
+    /// Magic `FMISHEL3`, so that a state of the FMI 2.0 FMU is refused here.
+    fn snapshot_header<M: Model>() -> Header {
+        Header { magic: b"FMISHEL3", model_identifier: M::info().fmi3_identifier() }
     }
 }

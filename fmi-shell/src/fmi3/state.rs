@@ -9,44 +9,17 @@
 //! says where it is); `Error` and `Fatal` are where fmi3Error and fmi3Fatal of a model call
 //! leave it, with what the standard still allows there.
 
-use std::fmt;
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum State {
-    Instantiated,
-    InitializationMode,
-    StepMode,
-    StepDiscarded,
-    Terminated,
-    Error,
-    Fatal,
-}
-
-impl fmt::Display for State {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(match self {
-            State::Instantiated => "Instantiated",
-            State::InitializationMode => "InitializationMode",
-            State::StepMode => "StepMode",
-            State::StepDiscarded => "StepDiscarded",
-            State::Terminated => "Terminated",
-            State::Error => "Error",
-            State::Fatal => "Fatal",
-        })
+crate::shared::machine::machine_states! {
+    pub enum State {
+        Instantiated => "Instantiated",
+        InitializationMode => "InitializationMode",
+        StepMode => "StepMode",
+        StepDiscarded => "StepDiscarded",
+        Terminated => "Terminated",
+        Error => "Error",
+        Fatal => "Fatal",
     }
-}
-
-impl crate::shared::MachineState for State {
-    const INSTANTIATED: Self = State::Instantiated;
-    const FATAL: Self = State::Fatal;
-    const SNAPSHOT_TAG: u64 = crate::shared::snapshot::TAG_FMI3;
-    fn to_byte(self) -> u8 {
-        self as u8
-    }
-    fn from_byte(b: u8) -> Option<State> {
-        use State::*;
-        [Instantiated, InitializationMode, StepMode, StepDiscarded, Terminated, Error, Fatal].get(b as usize).copied()
-    }
+    instantiated: Instantiated, initialization: InitializationMode, fatal: Fatal, tag: crate::shared::snapshot::TAG_FMI3,
 }
 
 /// The functions whose permission depends on the state (fmi3GetVersion takes no instance,

@@ -18,7 +18,53 @@ pub trait MachineState: Copy + Eq + Display + std::fmt::Debug {
     const SNAPSHOT_TAG: u64;
     fn to_byte(self) -> u8;
     fn from_byte(b: u8) -> Option<Self>;
+    /// Before the end of initialization (instantiated or initialization mode): fixed
+    /// parameters may still be set.
+    fn before_init_end(self) -> bool;
 }
+
+/// Declares an adapter's state enum from its states and the names its standard gives them:
+/// the enum, `Display` (the standard's spelling, used in every "not allowed in state" message)
+/// and [`MachineState`] (the byte an FMU state stores is the position in the list, so the list
+/// order is part of the serialized format). Only the list and the standard's table of
+/// permissions (`allowed`) differ between FMI 2.0 and 3.0.
+macro_rules! machine_states {
+    (
+        $(#[$meta:meta])*
+        pub enum $name:ident { $($state:ident => $text:literal,)+ }
+        instantiated: $inst:ident, initialization: $init:ident, fatal: $fatal:ident, tag: $tag:expr $(,)?
+    ) => {
+        $(#[$meta])*
+        #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+        pub enum $name {
+            $($state,)+
+        }
+
+        impl ::std::fmt::Display for $name {
+            fn fmt(&self, f: &mut ::std::fmt::Formatter<'_>) -> ::std::fmt::Result {
+                f.write_str(match self {
+                    $($name::$state => $text,)+
+                })
+            }
+        }
+
+        impl $crate::shared::MachineState for $name {
+            const INSTANTIATED: Self = $name::$inst;
+            const FATAL: Self = $name::$fatal;
+            const SNAPSHOT_TAG: u64 = $tag;
+            fn to_byte(self) -> u8 {
+                self as u8
+            }
+            fn from_byte(b: u8) -> Option<Self> {
+                [$($name::$state,)+].get(b as usize).copied()
+            }
+            fn before_init_end(self) -> bool {
+                matches!(self, $name::$inst | $name::$init)
+            }
+        }
+    };
+}
+pub(crate) use machine_states;
 
 #[derive(Clone, Debug)]
 pub struct Core<M, S> {

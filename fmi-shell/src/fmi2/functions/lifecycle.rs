@@ -1,13 +1,13 @@
 //! Creation, destruction, logging switches and the initialization / termination calls.
 
 use std::os::raw::c_char;
-use std::panic::{catch_unwind, AssertUnwindSafe};
 
-use super::{instance_mut, panic_text, read_slice, read_str, with_instance};
-use crate::fmi2::instance::{c_string, log_raw, CallResult, Core, Instance, Refusal};
+use crate::fmi2::instance::{c_string, Fmi2, Instance, Logger};
 use crate::fmi2::state::{Call, State};
 use crate::fmi2::types::*;
-use crate::{Model, Status};
+use crate::shared::ffi::read_str;
+use crate::shared::{lifecycle as core, Outcomes};
+use crate::Model;
 
 pub fn get_types_platform() -> *const c_char {
     c"default".as_ptr()
@@ -34,127 +34,73 @@ pub unsafe fn instantiate<M: Model>(
     if callbacks.logger.is_none() {
         return std::ptr::null_mut();
     }
-    let outcome = catch_unwind(AssertUnwindSafe(|| -> Result<Box<Instance<M>>, (String, String)> {
-        let name = read_str(instance_name, "instanceName").map_err(|r| ("?".to_string(), r.message))?;
+    // Until the name is read, messages go out under "?".
+    let logger = |name: &str| Logger { callbacks, name: c_string(name) };
+    core::instantiate::<M, Fmi2>("fmi2Instantiate", &logger("?"), || {
+        let name = read_str(instance_name, "instanceName").map_err(|r| (logger("?"), r.message))?;
         let info = M::info();
         if fmu_type != fmi2Type::fmi2CoSimulation {
             let what = if fmu_type == fmi2Type::fmi2ModelExchange { "fmi2ModelExchange".to_string() } else { format!("fmuType {}", fmu_type.0) };
-            return Err((name, format!("{what} is not supported: {} is a co-simulation FMU only", info.model_identifier)));
+            return Err((logger(&name), format!("{what} is not supported: {} is a co-simulation FMU only", info.model_identifier)));
         }
-        let guid = read_str(fmu_guid, "fmuGUID").map_err(|r| (name.clone(), r.message))?;
+        let guid = read_str(fmu_guid, "fmuGUID").map_err(|r| (logger(&name), r.message))?;
         if guid != info.guid {
-            return Err((name, format!("GUID mismatch: the environment expects {guid}, this binary of {} is {}", info.model_identifier, info.guid)));
+            return Err((logger(&name), format!("GUID mismatch: the environment expects {guid}, this binary of {} is {}", info.model_identifier, info.guid)));
         }
-        Ok(Box::new(Instance::<M>::new(&name, callbacks, logging_on != fmi2False)))
-    }));
-    let refuse = |name: &str, text: &str| {
-        log_raw(&callbacks, &c_string(name), Status::Error, "logStatusError", &format!("fmi2Instantiate: {text}"));
-        std::ptr::null_mut()
-    };
-    match outcome {
-        Ok(Ok(inst)) => Box::into_raw(inst) as fmi2Component,
-        Ok(Err((name, text))) => refuse(&name, &text),
-        Err(payload) => refuse("?", &format!("panic while creating the model: {}", panic_text(payload.as_ref()))),
-    }
+        Ok(Instance::<M>::new(logger(&name), logging_on != fmi2False))
+    })
 }
 
 /// # Safety
 /// `c` must be NULL or a live component of this model; it is invalid afterwards.
 pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
-    let Some(inst) = instance_mut::<M>(c) else { return };
-    // Clear the tag so that a second free of the same pointer is recognised (while the
-    // allocator has not reused the memory).
-    inst.tag = 0;
-    let boxed = Box::from_raw(inst as *mut Instance<M>);
-    let callbacks = boxed.callbacks;
-    let name = boxed.name.clone();
-    if let Err(payload) = catch_unwind(AssertUnwindSafe(move || drop(boxed))) {
-        log_raw(&callbacks, &name, Status::Fatal, "logStatusFatal", &format!("fmi2FreeInstance: panic while dropping the model: {}", panic_text(payload.as_ref())));
-    }
+    core::free_instance::<M, Fmi2>(c, "fmi2FreeInstance")
 }
 
 /// # Safety
 /// `c` a component of this model; `categories` NULL or `n_categories` valid C strings.
 pub unsafe fn set_debug_logging<M: Model>(c: fmi2Component, logging_on: fmi2Boolean, n_categories: usize, categories: *const fmi2String) -> fmi2Status {
-    with_instance::<M>(c, "fmi2SetDebugLogging", |inst| {
-        inst.check_state(Call::SetDebugLogging)?;
-        let names = read_slice(categories, n_categories, "categories")?
-            .iter()
-            .enumerate()
-            .map(|(i, &s)| read_str(s, &format!("categories[{i}]")))
-            .collect::<CallResult<Vec<String>>>()?;
-        inst.filter.set(logging_on != fmi2False, &names).map_err(Refusal::error)?;
-        Ok(Status::Ok)
-    })
+    core::set_debug_logging::<M, Fmi2>(c, "fmi2SetDebugLogging", Call::SetDebugLogging, logging_on != fmi2False, n_categories, categories).into()
 }
 
+/// The start time (the clock) and the stop time (checked); the state stays `instantiated`,
+/// the only one this call is allowed in.
+///
 /// # Safety
 /// `c` must be NULL or a live component of this model.
 pub unsafe fn setup_experiment<M: Model>(
     c: fmi2Component, _tolerance_defined: fmi2Boolean, _tolerance: fmi2Real, start_time: fmi2Real, stop_time_defined: fmi2Boolean, stop_time: fmi2Real,
 ) -> fmi2Status {
-    with_instance::<M>(c, "fmi2SetupExperiment", |inst| {
-        inst.check_state(Call::SetupExperiment)?;
-        if !start_time.is_finite() {
-            return Err(Refusal::error(format!("startTime {start_time} is not finite")));
-        }
-        let stop = if stop_time_defined != fmi2False {
-            if !stop_time.is_finite() || stop_time < start_time {
-                return Err(Refusal::error(format!("stopTime {stop_time} is not a finite time after startTime {start_time}")));
-            }
-            Some(stop_time)
-        } else {
-            None
-        };
-        inst.core.start_time = start_time;
-        inst.core.time = start_time;
-        inst.core.stop_time = stop;
-        Ok(Status::Ok)
-    })
+    let set_up = |core: &mut crate::fmi2::instance::Core<M>| core::set_up_experiment(core, start_time, stop_time_defined != fmi2False, stop_time);
+    core::move_to::<M, Fmi2>(c, "fmi2SetupExperiment", Call::SetupExperiment, State::Instantiated, set_up).into()
 }
 
 /// # Safety
 /// `c` must be NULL or a live component of this model.
 pub unsafe fn enter_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
-    with_instance::<M>(c, "fmi2EnterInitializationMode", |inst| {
-        inst.check_state(Call::EnterInitializationMode)?;
-        inst.core.time = inst.core.start_time;
-        inst.core.state = State::InitializationMode;
-        Ok(Status::Ok)
-    })
+    let rewind = |core: &mut crate::fmi2::instance::Core<M>| {
+        core.time = core.start_time;
+        Ok(())
+    };
+    core::move_to::<M, Fmi2>(c, "fmi2EnterInitializationMode", Call::EnterInitializationMode, State::InitializationMode, rewind).into()
+}
+
+/// The states a model call leads to: `ok` on success (or a warning), `discarded` on
+/// fmi2Discard, `error` on fmi2Error, `fatal` on fmi2Fatal.
+pub(crate) fn outcomes(ok: State, discarded: State) -> Outcomes<State> {
+    Outcomes { ok, discarded, error: State::Error, fatal: State::Fatal }
 }
 
 /// # Safety
 /// `c` must be NULL or a live component of this model.
 pub unsafe fn exit_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
-    with_instance::<M>(c, "fmi2ExitInitializationMode", |inst| {
-        inst.check_state(Call::ExitInitializationMode)?;
-        let start = inst.core.start_time;
-        model_transition(inst, |m| m.exit_initialization(start), State::StepComplete, State::Error)
-    })
-}
-
-/// Runs a model function that moves the state machine: to `ok` on success (or a warning),
-/// to `discarded` on fmi2Discard, `error` on fmi2Error, `fatal` on fmi2Fatal.
-pub(crate) fn model_transition<M: Model>(inst: &mut Instance<M>, f: impl FnOnce(&mut M) -> crate::ModelResult<()>, ok: State, discarded: State) -> CallResult<Status> {
-    let to = crate::shared::Outcomes { ok, discarded, error: State::Error, fatal: State::Fatal };
-    match crate::shared::transition(&mut inst.core, f, to)? {
-        None => Ok(Status::Ok),
-        Some(warning) => {
-            inst.log(Status::Warning, "logStatusWarning", &warning);
-            Ok(Status::Warning)
-        }
-    }
+    core::exit_initialization_mode::<M, Fmi2>(c, "fmi2ExitInitializationMode", Call::ExitInitializationMode, outcomes(State::StepComplete, State::Error)).into()
 }
 
 /// # Safety
 /// `c` must be NULL or a live component of this model.
 pub unsafe fn terminate<M: Model>(c: fmi2Component) -> fmi2Status {
-    with_instance::<M>(c, "fmi2Terminate", |inst| {
-        inst.check_state(Call::Terminate)?;
-        inst.core.state = State::Terminated;
-        Ok(Status::Ok)
-    })
+    core::move_to::<M, Fmi2>(c, "fmi2Terminate", Call::Terminate, State::Terminated, |_| Ok(())).into()
 }
 
 /// Back to `instantiated` with every start value; the logging switches are kept.
@@ -162,9 +108,5 @@ pub unsafe fn terminate<M: Model>(c: fmi2Component) -> fmi2Status {
 /// # Safety
 /// `c` must be NULL or a live component of this model.
 pub unsafe fn reset<M: Model>(c: fmi2Component) -> fmi2Status {
-    with_instance::<M>(c, "fmi2Reset", |inst| {
-        inst.check_state(Call::Reset)?;
-        inst.core = Core::fresh();
-        Ok(Status::Ok)
-    })
+    core::reset::<M, Fmi2>(c, "fmi2Reset", Call::Reset).into()
 }

@@ -1,44 +1,28 @@
 //! fmi2DoStep, the functions this FMU declares it does not provide (derivatives,
 //! asynchronous stepping), and the fmi2Get*Status inquiries.
 
-use super::{lifecycle::model_transition, with_instance, write_slice};
-use crate::fmi2::instance::Refusal;
+use super::{lifecycle::outcomes, with_instance};
+use crate::fmi2::instance::{Fmi2, Refusal};
 use crate::fmi2::state::{Call, State};
 use crate::fmi2::types::*;
+use crate::shared::ffi::write_slice;
+use crate::shared::lifecycle::not_provided as refused;
 use crate::{Model, Status};
 
-/// Relative tolerance between currentCommunicationPoint and the FMU's clock.
-pub const TIME_TOLERANCE: f64 = 1e-9;
+pub use crate::shared::stepping::TIME_TOLERANCE;
 
 /// # Safety
 /// `c` must be NULL or a live component of this model.
 pub unsafe fn do_step<M: Model>(c: fmi2Component, t: fmi2Real, h: fmi2Real, _no_set_prior: fmi2Boolean) -> fmi2Status {
     with_instance::<M>(c, "fmi2DoStep", |inst| {
         inst.check_state(Call::DoStep)?;
-        if !(h.is_finite() && h > 0.0) {
-            return Err(Refusal::error(format!("communicationStepSize {h} must be finite and > 0")));
-        }
-        let max_h = inst.core.model.max_step_size();
-        if h > max_h {
-            return Err(Refusal::error(format!("communicationStepSize {h} is longer than this FMU's longest step, {max_h} s (the instance is unchanged)")));
-        }
-        let now = inst.core.time;
-        if !t.is_finite() || (t - now).abs() > TIME_TOLERANCE * now.abs().max(1.0) {
-            return Err(Refusal::error(format!("currentCommunicationPoint {t} differs from the FMU time {now}")));
-        }
-        // A discarded step leaves the clock where it was (fmi2LastSuccessfulTime).
-        let status = model_transition(inst, |m| m.do_step(t, h), State::StepComplete, State::StepFailed)?;
-        // The master's clock wins within the tolerance, so rounding cannot accumulate.
-        inst.core.time = t + h;
-        Ok(status)
+        // A discarded step goes to stepFailed, the clock where it was (fmi2LastSuccessfulTime).
+        crate::shared::stepping::do_step(inst, t, h, outcomes(State::StepComplete, State::StepFailed))
     })
 }
 
 unsafe fn not_provided<M: Model>(c: fmi2Component, function: &str, call: Call, why: &'static str) -> fmi2Status {
-    with_instance::<M>(c, function, |inst| {
-        inst.check_state(call)?;
-        Err(Refusal::error(why))
-    })
+    refused::<M, Fmi2>(c, function, call, why).into()
 }
 
 /// # Safety

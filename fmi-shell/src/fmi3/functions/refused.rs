@@ -2,10 +2,9 @@
 //! and logs `"<function>: <reason>"` (the state is checked first, so a call in `Fatal` says
 //! that instead); none touches its other arguments, so NULL pointers there are harmless.
 
-use super::with_instance;
+use crate::fmi3::instance::Fmi3;
 use crate::fmi3::state::Call;
 use crate::fmi3::types::*;
-use crate::shared::Refusal;
 use crate::Model;
 
 pub const NO_MODEL_EXCHANGE: &str = "a Model Exchange function: this FMU is co-simulation only (no <ModelExchange> element)";
@@ -23,22 +22,21 @@ pub const NO_OUTPUT_DERIVATIVES: &str = "not provided (maxOutputDerivativeOrder=
 /// # Safety
 /// `c` must be NULL or a live instance of this model.
 pub unsafe fn not_provided<M: Model>(c: fmi3Instance, function: &str, why: &'static str) -> fmi3Status {
-    with_instance::<M>(c, function, |inst| {
-        inst.check_state(Call::NotProvided)?;
-        Err(Refusal::error(why))
-    })
+    crate::shared::lifecycle::not_provided::<M, Fmi3>(c, function, Call::NotProvided, why).into()
 }
 
-/// fmi3Get/Set of a type the model has no variables of: see [`super::values::no_such_type`].
+/// fmi3Get/Set of a type the model has no variables of (Float32, the other integer types,
+/// String, Binary, Clock): see [`crate::shared::values::no_such_type`]; the values are never
+/// read, so they are not checked.
 ///
 /// # Safety
 /// `c` NULL or a live instance; `vr` NULL or valid for `nvr` elements.
 pub unsafe fn no_such_type_get<M: Model>(c: fmi3Instance, function: &str, type_name: &str, vr: *const fmi3ValueReference, nvr: usize) -> fmi3Status {
-    super::values::no_such_type::<M>(c, function, Call::Get, type_name, vr, nvr)
+    crate::shared::values::no_such_type::<M, Fmi3>(c, function, Call::Get, type_name, vr, nvr, false).into()
 }
 
 /// # Safety
 /// As [`no_such_type_get`].
 pub unsafe fn no_such_type_set<M: Model>(c: fmi3Instance, function: &str, type_name: &str, vr: *const fmi3ValueReference, nvr: usize) -> fmi3Status {
-    super::values::no_such_type::<M>(c, function, Call::Set, type_name, vr, nvr)
+    crate::shared::values::no_such_type::<M, Fmi3>(c, function, Call::Set, type_name, vr, nvr, false).into()
 }

@@ -1,14 +1,13 @@
 //! fmi3DoStep, and fmi3EnterStepMode (only from Event Mode, which this FMU has not).
 
-use super::lifecycle::model_transition;
+use super::lifecycle::outcomes;
 use super::with_instance;
 use crate::fmi3::state::{Call, State};
 use crate::fmi3::types::*;
 use crate::shared::Refusal;
 use crate::Model;
 
-/// Relative tolerance between currentCommunicationPoint and the FMU's clock (as FMI 2.0).
-pub const TIME_TOLERANCE: f64 = crate::fmi2::functions::TIME_TOLERANCE;
+pub use crate::shared::stepping::TIME_TOLERANCE;
 
 /// One communication step. The four out-arguments are required (NULL is refused before
 /// anything happens) and written whenever the step was attempted: `eventHandlingNeeded`,
@@ -36,22 +35,9 @@ pub unsafe fn do_step<M: Model>(
         *event_handling_needed = fmi3False;
         *terminate_simulation = fmi3False;
         *early_return = fmi3False;
-        let now = inst.core.time;
-        *last_successful_time = now;
-        if !(h.is_finite() && h > 0.0) {
-            return Err(Refusal::error(format!("communicationStepSize {h} must be finite and > 0")));
-        }
-        let max_h = inst.core.model.max_step_size();
-        if h > max_h {
-            return Err(Refusal::error(format!("communicationStepSize {h} is longer than this FMU's longest step, {max_h} s (the instance is unchanged)")));
-        }
-        if !t.is_finite() || (t - now).abs() > TIME_TOLERANCE * now.abs().max(1.0) {
-            return Err(Refusal::error(format!("currentCommunicationPoint {t} differs from the FMU time {now}")));
-        }
+        *last_successful_time = inst.core.time;
         // A discarded or failed step leaves the clock where it was.
-        let status = model_transition(inst, |m| m.do_step(t, h), State::StepMode)?;
-        // The importer's clock wins within the tolerance, so rounding cannot accumulate.
-        inst.core.time = t + h;
+        let status = crate::shared::stepping::do_step(inst, t, h, outcomes(State::StepMode))?;
         *last_successful_time = inst.core.time;
         Ok(status)
     })
