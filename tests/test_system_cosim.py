@@ -10,11 +10,11 @@ What is exact and what is not (docs/cosim.md has the numbers):
 - same calls with the same doubles give the same bits: libcosim == fmpy (jacobi, nanosecond clock)
   and Rust jacobi == fmpy (jacobi, float clock), every sample of eta, nu, F_th, theta_hat;
 - libcosim keeps time in integer nanoseconds and hands doStep h = t_{k+1} - t_k, which is 0.01 only
-  to within ~5e-14. Both FMUs cut a step into ceil(h / max_substep) sub-steps, so on 11 152 of the
-  30 000 steps the plant takes 5 rapier sub-steps instead of 4 and the controller 2 theta_hat
-  sub-steps instead of 1. That, and not the order of calls, separates libcosim from the Rust master
-  (measured 7.7e-3 m over 300 s with region control, 1.2e-5 m conventional); the test of the 1e-6
-  requirement xfails with the measured number while the FMUs have that sensitivity.
+  to within ~5e-14. Both FMUs count a step's sub-steps as ceil(h / max_substep) with a relative
+  slack of 1e-9 (plant-rapier/src/plant.rs, region-control/src/controller.rs), so such an h is 4
+  rapier sub-steps and 1 theta_hat sub-step, as 0.01 is; without the slack the plant took 5 and the
+  controller 2 on 11 152 of the 30 000 steps (7.7e-3 m over 300 s with region control). libcosim
+  and the master now agree to ~5e-13 m: the 1e-6 requirement is a plain test.
 """
 import importlib.util
 import pathlib
@@ -169,27 +169,13 @@ def test_controller_time_rounding_alone_is_harmless(controller_fmu, plant_fmu, f
 
 
 @pytest.mark.parametrize("run", IDS)
-def test_libcosim_matches_rust_master(run, lc_runs, rust_jacobi, fmpy_jacobi, controller_fmu, plant_fmu):
+def test_libcosim_matches_rust_master(run, lc_runs, rust_jacobi):
     """The requirement: libcosim and the master with the same step and the same order of
-    calls agree on eta within 1e-6 over the whole 300 s.
-
-    Both FMUs cut a step into ceil(h / max_substep) sub-steps (plant-rapier/src/plant.rs,
-    region-control/src/controller.rs), so libcosim's h = 0.01 + ~1 ulp takes 5 rapier sub-steps
-    instead of 4 and 2 theta_hat sub-steps instead of 1 on about a third of the steps. With both
-    ceil()s made tolerant to rounding (tried on a copy: docs/cosim.md) the gap is 4.8e-13 m. Until
-    then this xfails, but only when the gap is shown to come from h alone: libcosim is fmpy with
-    libcosim's (t, h) bit for bit, and libcosim's t with h = 0.01 stays within 1e-9 of the master."""
-    c, k, kappa = RUNS[IDS.index(run)]
+    calls agree on eta within 1e-6 over the whole 300 s (measured 4.7e-13 m with region control,
+    5.8e-14 m conventional: docs/cosim.md). libcosim's h = 0.01 +- a few ulps counts as 0.01 in both
+    FMUs' sub-step counts; a count that jumped showed here as 1e-5 to 1e-2 m."""
     lc = lc_block(lc_runs[run], "plant", "eta", 6)
     d = np.abs(lc - block(rust_jacobi[run], "eta", 6)).max()
-    if d > REQUIRED:
-        same_calls = np.array_equal(lc, block(fmpy_jacobi["ns", run], "eta", 6))
-        rows, _ = lockstep.run(plant_fmu, controller_fmu, c, kappa, DURATION, "jacobi", "built-in", "ns-times")
-        t_only = np.abs(block(fmpy_table(rows), "eta", 6) - block(rust_jacobi[run], "eta", 6)).max()
-        if same_calls and t_only < 1e-9:
-            pytest.xfail(f"max |d eta| = {d:.3g} m, all of it from libcosim's ulp-level step sizes "
-                         f"(its times alone: {t_only:.2g} m): the FMUs' ceil(h / max_substep) sub-step "
-                         f"counts jump; see docs/cosim.md")
     assert d <= REQUIRED, f"{run}: max |d eta| = {d:.3g} m"
 
 

@@ -65,6 +65,12 @@ pub const VR_WAVE_SEED: u32 = 107;
 pub const VR_WAVE_COMPONENTS: u32 = 108;
 pub const VR_WAVE_HEIGHT: u32 = 109;
 pub const VR_WAVE_SURFACE_Z: u32 = 114;
+/// A fault the plant schedules itself (docs/cosim.md, "SSP"): Real `fault_time`, Reals
+/// `fault_health[1..8]` (the health of each thruster from `fault_time` on), and outputs
+/// `reported_health[1..8]` (what the schedule says now), for a controller's `thruster_health`.
+pub const VR_FAULT_TIME: u32 = 115;
+pub const VR_FAULT_HEALTH: u32 = 116;
+pub const VR_REPORTED_HEALTH: u32 = 124;
 
 static INFO: ModelInfo = ModelInfo {
     model_name: "OdinPlant",
@@ -297,6 +303,32 @@ fn variables() -> Vec<Variable> {
         t.bound(vr, 1, min, None);
     }
     debug_assert_eq!(t.next_vr(), VR_WAVE_SURFACE_Z + 1);
+    // A system structure (SSP) has no time events: the fault of the paper's case 2 is a parameter
+    // of the plant, and the plant reports it to the controller through a connection.
+    let vr = t.reals(
+        "fault_time",
+        Parameter,
+        Fixed,
+        [el(Some(0.0), Some("s"), "time from which the thrusters have the health fault_health (reached when t >= fault_time - 1e-9 max(1, |fault_time|))".into())],
+    );
+    debug_assert_eq!(vr, VR_FAULT_TIME);
+    let vr = t.reals(
+        "fault_health",
+        Parameter,
+        Fixed,
+        (1..=N_THRUSTERS).map(|i| el(Some(1.0), None, format!("health of thruster {i} from fault_time on (1: no fault); the thruster delivers min(thruster_health[{i}], this)"))),
+    );
+    debug_assert_eq!(vr, VR_FAULT_HEALTH);
+    t.bound(VR_FAULT_HEALTH, N_THRUSTERS, Some(0.0), Some(1.0));
+    let vr = t.reals(
+        "reported_health",
+        Output,
+        Discrete,
+        (1..=N_THRUSTERS).map(|i| {
+            el(None, None, format!("health of thruster {i} by the fault schedule now: 1 before fault_time, fault_health[{i}] from then (for a controller's thruster_health[{i}])"))
+        }),
+    );
+    debug_assert_eq!(vr, VR_REPORTED_HEALTH);
     t.into_vec()
 }
 
@@ -575,6 +607,50 @@ impl WaveParams {
     }
 }
 
+/// The fault the plant schedules itself: from `time` on, thruster i delivers at most `health[i]`.
+/// Off by default (every health 1), so that the plant is the one without it bit for bit.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FaultParams {
+    pub time: f64,
+    pub health: Thrust,
+}
+
+impl Default for FaultParams {
+    fn default() -> Self {
+        Self { time: 0.0, health: Thrust::repeat(1.0) }
+    }
+}
+
+impl FaultParams {
+    const NUMBERS: usize = 1 + N_THRUSTERS;
+    /// Relative slack of the fault time: an importer's clock a rounding error short of it (libcosim
+    /// keeps integer nanoseconds, fmpy adds h up) still reaches it on the step that starts there.
+    pub const TIME_SLACK: f64 = 1e-9;
+
+    pub fn active(&self, t: f64) -> bool {
+        t >= self.time - Self::TIME_SLACK * self.time.abs().max(1.0)
+    }
+
+    /// The health the schedule gives every thruster at `t`.
+    pub fn reported(&self, t: f64) -> Thrust {
+        if self.active(t) {
+            self.health
+        } else {
+            Thrust::repeat(1.0)
+        }
+    }
+
+    fn numbers(&self) -> Vec<f64> {
+        let mut v = vec![self.time];
+        v.extend(self.health.iter());
+        v
+    }
+
+    fn from_numbers(n: &[f64]) -> Self {
+        Self { time: n[0], health: Thrust::from_column_slice(&n[1..1 + N_THRUSTERS]) }
+    }
+}
+
 /// The plant FMU's model: parameters and inputs as set, and the plant once initialized.
 #[derive(Clone, Debug)]
 pub struct PlantModel {
@@ -587,6 +663,10 @@ pub struct PlantModel {
     seabed_params: SeabedParams,
     sensor_params: SensorParams,
     wave_params: WaveParams,
+    fault: FaultParams,
+    /// The FMU's time: the start time from exit_initialization on (0 before), then t + h of the
+    /// last step; the fault schedule is read at it.
+    time: f64,
     /// Built by `exit_initialization` from the parameters.
     plant: Option<RapierPlant>,
 }
@@ -628,6 +708,11 @@ impl PlantModel {
         (vr == VR_CURRENT_DEPTH_GRADIENT).then_some(&g.depth_gradient)
     }
 
+    /// What the thrusters deliver at `t`: the input health, or less where the scheduled fault says so.
+    fn effective_health(&self, t: f64) -> Thrust {
+        self.health.zip_map(&self.fault.reported(t), f64::min)
+    }
+
     fn eta(&self) -> Vec6 {
         self.plant.as_ref().map_or(self.config.eta0, |p| p.eta())
     }
@@ -666,6 +751,8 @@ impl Model for PlantModel {
             seabed_params: SeabedParams::default(),
             sensor_params: SensorParams::default(),
             wave_params: WaveParams::default(),
+            fault: FaultParams::default(),
+            time: 0.0,
             plant: None,
         }
     }
@@ -706,6 +793,12 @@ impl Model for PlantModel {
             Ok(self.plant.as_ref().map_or(self.config.eta0[i], |p| p.measured().0[i]))
         } else if let Some(i) = index(vr, VR_NU_MEASURED, 6) {
             Ok(self.plant.as_ref().map_or(self.config.nu0[i], |p| p.measured().1[i]))
+        } else if vr == VR_FAULT_TIME {
+            Ok(self.fault.time)
+        } else if let Some(i) = index(vr, VR_FAULT_HEALTH, N_THRUSTERS) {
+            Ok(self.fault.health[i])
+        } else if let Some(i) = index(vr, VR_REPORTED_HEALTH, N_THRUSTERS) {
+            Ok(self.fault.reported(self.time)[i])
         } else {
             Err(ModelError::error(format!("no Real variable with value reference {vr}")))
         }
@@ -748,13 +841,18 @@ impl Model for PlantModel {
             *x = value;
         } else if let Some(x) = self.wave_params.value_mut(vr) {
             *x = value;
+        } else if vr == VR_FAULT_TIME {
+            self.fault.time = value;
+        } else if let Some(i) = index(vr, VR_FAULT_HEALTH, N_THRUSTERS) {
+            self.check_real(vr, value)?;
+            self.fault.health[i] = value;
         } else {
             return Err(ModelError::error(format!("Real value reference {vr} cannot be set")));
         }
         Ok(())
     }
 
-    fn exit_initialization(&mut self, _start_time: f64) -> ModelResult<()> {
+    fn exit_initialization(&mut self, start_time: f64) -> ModelResult<()> {
         let config = PlantConfig {
             current_ned: self.current,
             current_process: self.current_params.process()?,
@@ -766,16 +864,25 @@ impl Model for PlantModel {
         };
         let mut plant = RapierPlant::new(config).map_err(plant_error)?;
         plant.try_set_thrust_command(&self.command).map_err(plant_error)?;
-        plant.try_set_health(&self.health).map_err(plant_error)?;
+        plant.try_set_health(&self.effective_health(start_time)).map_err(plant_error)?;
         self.plant = Some(plant);
+        self.time = start_time;
         Ok(())
     }
 
-    fn do_step(&mut self, _t: f64, h: f64) -> ModelResult<()> {
+    fn do_step(&mut self, t: f64, h: f64) -> ModelResult<()> {
+        // The scheduled fault acts from the step that starts at fault_time, as a master's health
+        // input set at that step would (sim's health_at).
+        let health = self.effective_health(t);
         match &mut self.plant {
-            Some(p) => p.try_step(h).map_err(plant_error),
-            None => Err(ModelError::error("OdinPlant: do_step before initialization")),
+            Some(p) => {
+                p.try_set_health(&health).map_err(plant_error)?;
+                p.try_step(h).map_err(plant_error)?;
+            }
+            None => return Err(ModelError::error("OdinPlant: do_step before initialization")),
         }
+        self.time = t + h;
+        Ok(())
     }
 
     /// The longest step the plant takes in one call: MAX_SUBSTEPS_PER_CALL sub-steps.
@@ -787,6 +894,11 @@ impl Model for PlantModel {
         if let Some(i) = index(vr, VR_HEALTH, N_THRUSTERS) {
             if !(0.0..=1.0).contains(&value) {
                 return Err(ModelError::error(format!("thruster_health[{}] = {value} is outside [0, 1]", i + 1)));
+            }
+        }
+        if let Some(i) = index(vr, VR_FAULT_HEALTH, N_THRUSTERS) {
+            if !(0.0..=1.0).contains(&value) {
+                return Err(ModelError::error(format!("fault_health[{}] = {value} is outside [0, 1]", i + 1)));
             }
         }
         if let Some(i) = index(vr, VR_CURRENT_SIGMA, 3) {
@@ -905,6 +1017,8 @@ impl Model for PlantModel {
         numbers.extend(self.seabed_params.numbers());
         numbers.extend(self.sensor_params.numbers());
         numbers.extend(self.wave_params.numbers());
+        numbers.extend(self.fault.numbers());
+        numbers.push(self.time);
         match &self.plant {
             Some(p) => {
                 numbers.push(1.0);
@@ -922,8 +1036,17 @@ impl Model for PlantModel {
             return Err(bad());
         }
         let n: Vec<f64> = bytes.chunks_exact(8).map(|c| f64::from_le_bytes(c.try_into().expect("8 bytes"))).collect();
-        let head =
-            CONFIG_NUMBERS + 2 * N_THRUSTERS + 3 + CurrentParams::NUMBERS + ThrusterParams::NUMBERS + SeabedParams::NUMBERS + SensorParams::NUMBERS + WaveParams::NUMBERS + 1;
+        let head = CONFIG_NUMBERS
+            + 2 * N_THRUSTERS
+            + 3
+            + CurrentParams::NUMBERS
+            + ThrusterParams::NUMBERS
+            + SeabedParams::NUMBERS
+            + SensorParams::NUMBERS
+            + WaveParams::NUMBERS
+            + FaultParams::NUMBERS
+            + 1
+            + 1;
         if n.len() < head {
             return Err(bad());
         }
@@ -960,6 +1083,10 @@ impl Model for PlantModel {
             return Err(ModelError::error("OdinPlant: serialized state refused: wave_model, wave_seed or wave_components is not an integer in range, or a wave parameter is NaN"));
         }
         k += WaveParams::NUMBERS;
+        let fault = FaultParams::from_numbers(&n[k..k + FaultParams::NUMBERS]);
+        k += FaultParams::NUMBERS;
+        let time = n[k];
+        k += 1;
         // The checks fmi2SetReal applies to these inputs, and the parameters' own.
         let refuse = |what: String| ModelError::error(format!("OdinPlant: serialized state refused: {what}"));
         for (name, values) in [
@@ -975,6 +1102,14 @@ impl Model for PlantModel {
         }
         if let Some((i, x)) = health.iter().enumerate().find(|(_, x)| !(0.0..=1.0).contains(*x)) {
             return Err(refuse(format!("thruster_health[{}] = {x} is outside [0, 1]", i + 1)));
+        }
+        if let Some((i, x)) = fault.health.iter().enumerate().find(|(_, x)| !(0.0..=1.0).contains(*x)) {
+            return Err(refuse(format!("fault_health[{}] = {x} is outside [0, 1]", i + 1)));
+        }
+        for (name, x) in [("fault_time", fault.time), ("the FMU's time", time)] {
+            if !x.is_finite() {
+                return Err(refuse(format!("{name} = {x} is not finite")));
+            }
         }
         // The other parameters are checked where the plant is built (from_snapshot below, or
         // exit_initialization), as they are when set.
@@ -1005,6 +1140,8 @@ impl Model for PlantModel {
             seabed_params,
             sensor_params,
             wave_params,
+            fault,
+            time,
             plant,
         })
     }

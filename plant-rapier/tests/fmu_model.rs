@@ -15,13 +15,13 @@ fn variable_table_is_the_specified_one() {
     assert!(vars.windows(2).all(|w| w[0].value_reference < w[1].value_reference));
     let count = |c: Causality| vars.iter().filter(|v| v.causality == c).count();
     assert_eq!(count(Causality::Input), 8 + 8 + 3);
-    // η, ν, the seabed's contact flag and force, the measured η and ν.
-    assert_eq!(count(Causality::Output), 12 + 1 + 3 + 12);
+    // η, ν, the seabed's contact flag and force, the measured η and ν, the reported health.
+    assert_eq!(count(Causality::Output), 12 + 1 + 3 + 12 + 8);
     // 14 of the plant, 16 Reals and 2 Integers of the varying current, 4 Reals and an Integer of
     // the thrusters' dynamics, 3 Reals and an Integer of the seabed.
     // ... and 15 Reals and 2 Integers of the sensors.
-    // ... and 6 Reals and 3 Integers of the waves.
-    assert_eq!(count(Causality::Parameter), 14 + 16 + 2 + 4 + 1 + 3 + 1 + 15 + 2 + 6 + 3);
+    // ... and 6 Reals and 3 Integers of the waves, and the fault's time and 8 healths.
+    assert_eq!(count(Causality::Parameter), 14 + 16 + 2 + 4 + 1 + 3 + 1 + 15 + 2 + 6 + 3 + 1 + 8);
     for v in vars {
         let not_real =
             ["current_model", "current_seed", "thruster_model", "seabed_model", "contact", "sensors_model", "sensors_seed", "wave_model", "wave_seed", "wave_components"]
@@ -34,7 +34,9 @@ fn variable_table_is_the_specified_one() {
             }
             Causality::Output => {
                 assert!(!v.feedthrough && v.initial == Some(Initial::Calculated) && v.start == Start::Real(None), "{}", v.name);
-                assert_eq!(v.variability, Variability::Continuous);
+                // The fault schedule's health changes only at fault_time.
+                let discrete = v.name.starts_with("reported_health[");
+                assert_eq!(v.variability, if discrete { Variability::Discrete } else { Variability::Continuous }, "{}", v.name);
             }
             Causality::Parameter => assert_eq!(v.variability, Variability::Fixed, "{}", v.name),
             _ => {}
@@ -303,4 +305,75 @@ fn waves_in_the_fmu_move_the_vehicle_repeatably_and_continue_from_a_serialized_s
     let m = PlantModel::new();
     assert!(m.check_real(VR_WAVE_HEIGHT, 0.0).unwrap_err().message.contains("wave_height"));
     assert!(m.check_integer(VR_WAVE_COMPONENTS, 0).unwrap_err().message.contains("wave_components"));
+}
+
+/// `fault_time` and `fault_health` (for a system structure, which has no time events) act as
+/// the health input set from the step that starts at fault_time does, bit for bit, also on a
+/// clock in integer nanoseconds (libcosim's) and across a serialized state; `reported_health`
+/// says so from the end of the step before.
+#[test]
+fn a_scheduled_fault_is_the_health_input_set_at_fault_time() {
+    let f = Thrust::from([3.0, -2.0, 1.0, 0.5, 2.0, 1.5, 2.5, 1.0]);
+    let scheduled = || {
+        let mut m = PlantModel::new();
+        m.set_real(VR_FAULT_TIME, 1.2).unwrap();
+        m.set_real(VR_FAULT_HEALTH, 0.0).unwrap();
+        m.set_real(VR_FAULT_HEALTH + 4, 0.0).unwrap();
+        m
+    };
+    let reported = |m: &mut PlantModel| (0..8).map(|i| m.get_real(VR_REPORTED_HEALTH + i).unwrap()).collect::<Vec<_>>();
+    let state = |m: &mut PlantModel| (VR_ETA..VR_ETA + 6).chain(VR_NU..VR_NU + 6).map(|vr| m.get_real(vr).unwrap()).collect::<Vec<_>>();
+    let (mut a, mut b, mut ns) = (scheduled(), PlantModel::new(), scheduled());
+    assert_eq!(reported(&mut a), vec![1.0; 8], "before initialization: read at t = 0");
+    for m in [&mut a, &mut b, &mut ns] {
+        m.exit_initialization(0.0).unwrap();
+    }
+    let mut copy = None;
+    for k in 0..300u32 {
+        let t = f64::from(k) * 0.01;
+        if t >= 1.2 {
+            b.set_real(VR_HEALTH, 0.0).unwrap();
+            b.set_real(VR_HEALTH + 4, 0.0).unwrap();
+        }
+        let c = f * t.cos();
+        for i in 0..8 {
+            for m in [&mut a, &mut b, &mut ns] {
+                m.set_real(VR_F_TH + i, c[i as usize]).unwrap();
+            }
+        }
+        a.do_step(t, 0.01).unwrap();
+        b.do_step(t, 0.01).unwrap();
+        // libcosim: t_k = k 1e7 ns, h_k = t_{k+1} - t_k, off 0.01 by an ulp or a few.
+        let (t0, t1) = (f64::from(k) * 1e7 / 1e9, f64::from(k + 1) * 1e7 / 1e9);
+        ns.do_step(t0, t1 - t0).unwrap();
+        assert_eq!(state(&mut a), state(&mut b), "step {k}");
+        // The sub-steps are h_k / 4 there: the state moves by rounding errors only.
+        let gap = state(&mut ns).iter().zip(state(&mut b)).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
+        assert!(gap < 1e-12, "step {k}, nanosecond clock: {gap}");
+        let expected = if k + 1 >= 120 { [0.0, 1.0, 1.0, 1.0, 0.0, 1.0, 1.0, 1.0].to_vec() } else { vec![1.0; 8] };
+        assert_eq!(reported(&mut a), expected, "after the step from {t} s");
+        assert_eq!(reported(&mut ns), expected, "after the step from {t0} s, nanosecond clock");
+        if k == 100 {
+            copy = Some((PlantModel::deserialize(&a.serialize().unwrap()).unwrap(), state(&mut a)));
+        }
+    }
+    // Serialized before the fault, the copy fails the same thrusters at the same step.
+    let (mut copy, at) = copy.unwrap();
+    let mut fresh = scheduled();
+    fresh.exit_initialization(0.0).unwrap();
+    for k in 101..300u32 {
+        let t = f64::from(k) * 0.01;
+        let c = f * t.cos();
+        for i in 0..8 {
+            copy.set_real(VR_F_TH + i, c[i as usize]).unwrap();
+        }
+        copy.do_step(t, 0.01).unwrap();
+    }
+    assert_ne!(state(&mut copy), at);
+    assert_eq!(state(&mut copy), state(&mut a));
+    assert_eq!(copy.get_real(VR_FAULT_TIME).unwrap(), 1.2);
+    // Refused by name, before and in a serialized state.
+    let e = fresh.check_real(VR_FAULT_HEALTH + 2, 1.5).unwrap_err();
+    assert!(e.message.contains("fault_health[3]"), "{}", e.message);
+    assert!(PlantModel::new().set_real(VR_FAULT_HEALTH + 7, -0.5).is_err());
 }

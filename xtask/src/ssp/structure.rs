@@ -1,0 +1,501 @@
+//! The closed loop as SSP 1.0 XML: `SystemStructure.ssd` and one `.ssv` parameter set per
+//! (run, component), from the model descriptions.
+//!
+//! The importers' SSP readers decide the shape (docs/cosim.md, "SSP"):
+//! - parameter bindings sit on the components (libcosim and Ecos ignore the system's);
+//! - every set is a whole run, named alike on both components: Ecos applies the one set
+//!   `init(parameter_set=...)` names, libcosim the first binding of each component, so sets do not
+//!   stack, and the first is the paper's default run (no fault, region control);
+//! - connectors are declared only for connected variables (fmpy looks for a connection of every
+//!   input connector) and carry their type (libcosim and Ecos read it from the connector);
+//! - the prefixes are `ssd:`, `ssc:`, `ssv:` (libcosim matches the qualified names literally).
+
+use super::description::{Description, UnitDef};
+use crate::docs::Listed;
+use crate::Result;
+
+pub const NAME: &str = "OdinClosedLoop";
+
+/// One FMU of the system: the element's name and the FMU's file stem in `target/fmu/`.
+pub struct Component {
+    pub name: &'static str,
+    pub fmu: &'static str,
+}
+
+impl Component {
+    /// Where the FMU is in the package.
+    pub fn source(&self) -> String {
+        format!("resources/{}.fmu", self.fmu)
+    }
+}
+
+/// The FMI 2.0 FMUs (libcosim has no FMI 3.0), in the order of [`files`]' descriptions.
+pub const COMPONENTS: [Component; 2] = [Component { name: "plant", fmu: "OdinPlant" }, Component { name: "controller", fmu: "OdinRegionController" }];
+
+/// One connection of arrays: every element of `from` (an output) feeds the element of `to` (an
+/// input) of the same index; the arrays must have the same length, type and units.
+pub struct Link {
+    pub from: (&'static str, &'static str),
+    pub to: (&'static str, &'static str),
+}
+
+/// The wiring: the plant's state to the controller, the controller's thrust to the plant, and the
+/// plant's fault schedule to the controller's health input (the paper's controller knows at once
+/// which thrusters failed).
+pub const LINKS: [Link; 4] = [
+    Link { from: ("plant", "eta"), to: ("controller", "eta") },
+    Link { from: ("plant", "nu"), to: ("controller", "nu") },
+    Link { from: ("controller", "F_th"), to: ("plant", "F_th") },
+    Link { from: ("plant", "reported_health"), to: ("controller", "thruster_health") },
+];
+
+/// Conventional tracking: region control with a region so small that it is tracking
+/// (docs/scenario.md; region control's kappa_r is the controller's default).
+pub const CONVENTIONAL_KAPPA_R: f64 = 0.001;
+/// The paper's case 2 (docs/scenario.md): thrusters 1 and 5 fail completely at 120 s.
+pub const FAULT_TIME: f64 = 120.0;
+pub const FAULT_THRUSTERS: [usize; 2] = [1, 5];
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Value {
+    Real(f64),
+    Integer(i32),
+}
+
+/// A whole run: the values it gives each component's parameters.
+#[derive(Debug, PartialEq)]
+pub struct ParameterSet {
+    pub name: String,
+    pub description: String,
+    pub values: Vec<(&'static str, String, Value)>,
+}
+
+fn component<'a>(descriptions: &[&'a Description], name: &str) -> Result<&'a Description> {
+    let i = COMPONENTS.iter().position(|c| c.name == name).ok_or_else(|| format!("no component {name}"))?;
+    descriptions.get(i).copied().ok_or_else(|| format!("no model description for component {name}"))
+}
+
+/// The integer range a description declares for `name` (its min..=max).
+fn integer_range(d: &Description, name: &str) -> Result<std::ops::RangeInclusive<i32>> {
+    let v = d.variable(name)?;
+    let bound = |s: &str, what| s.parse::<i32>().map_err(|_| format!("{}: {name} declares no integer {what} ({s:?})", d.model_name));
+    Ok(bound(&v.min, "min")?..=bound(&v.max, "max")?)
+}
+
+/// The runs: the paper's two cases × region / conventional control with each law, and case 2
+/// with region control and each other allocator. The laws and allocators are those the
+/// controller's description declares (`law`, `allocator`: min..=max); region control's kappa_r is
+/// its default (`kappa_r`'s start).
+pub fn parameter_sets(descriptions: &[&Description]) -> Result<Vec<ParameterSet>> {
+    let plant = component(descriptions, "plant")?;
+    let controller = component(descriptions, "controller")?;
+    let kappa = controller.variable("kappa_r")?;
+    let region: f64 = kappa.start.parse().map_err(|_| format!("{}: kappa_r has no Real start ({:?})", controller.model_name, kappa.start))?;
+    let thrusters = plant.array("fault_health")?.len();
+    let laws = integer_range(controller, "law")?;
+    let allocators = integer_range(controller, "allocator")?;
+
+    let mut runs = Vec::new();
+    for law in laws.clone() {
+        for fault in [false, true] {
+            for (kind, kappa_r) in [("region", region), ("conventional", CONVENTIONAL_KAPPA_R)] {
+                runs.push((fault, kind, kappa_r, law, *allocators.start()));
+            }
+        }
+    }
+    for allocator in allocators.clone().skip(1) {
+        runs.push((true, "region", region, *laws.start(), allocator));
+    }
+
+    let mut sets = Vec::new();
+    for (fault, kind, kappa_r, law, allocator) in runs {
+        let case = if fault { "fault" } else { "no_fault" };
+        let mut name = format!("{case}_{kind}");
+        if law != *laws.start() {
+            name += &format!("_law{law}");
+        }
+        if allocator != *allocators.start() {
+            name += &format!("_allocator{allocator}");
+        }
+        let failed: Vec<String> = FAULT_THRUSTERS.iter().map(|t| t.to_string()).collect();
+        let what = if fault { format!("thrusters {} fail at {FAULT_TIME} s", failed.join(" and ")) } else { "no fault".into() };
+        let description = format!("{what}; {kind} control (kappa_r = {kappa_r}), law {law}, allocator {allocator}; the controller follows its built-in path");
+        let mut values = vec![
+            ("plant", "fault_time".to_string(), Value::Real(if fault { FAULT_TIME } else { 0.0 })),
+            // The controller's eta_d inputs are not connected: it follows its own copy of the path.
+            ("controller", "reference".to_string(), Value::Integer(1)),
+            ("controller", "kappa_r".to_string(), Value::Real(kappa_r)),
+            ("controller", "law".to_string(), Value::Integer(law)),
+            ("controller", "allocator".to_string(), Value::Integer(allocator)),
+        ];
+        for i in 1..=thrusters {
+            let health = if fault && FAULT_THRUSTERS.contains(&i) { 0.0 } else { 1.0 };
+            values.insert(i, ("plant", format!("fault_health[{i}]"), Value::Real(health)));
+        }
+        sets.push(ParameterSet { name, description, values });
+    }
+    for set in &sets {
+        for (c, name, value) in &set.values {
+            check_parameter(component(descriptions, c)?, name, *value).map_err(|e| format!("parameter set {}: {c}.{e}", set.name))?;
+        }
+    }
+    Ok(sets)
+}
+
+/// `value` suits the variable `name`: a parameter of that type, within its declared range.
+fn check_parameter(d: &Description, name: &str, value: Value) -> Result<()> {
+    let v = d.variable(name).map_err(|_| format!("{name}: {} has no such variable", d.model_name))?;
+    if v.causality != "parameter" {
+        return Err(format!("{name}: is a {} of {}, not a parameter", v.causality, d.model_name));
+    }
+    let (kind, x) = match value {
+        Value::Real(x) => ("Real", x),
+        Value::Integer(i) => ("Integer", f64::from(i)),
+    };
+    if v.kind != kind {
+        return Err(format!("{name}: is a {} of {}, the set gives a {kind}", v.kind, d.model_name));
+    }
+    let min = v.min.parse::<f64>().unwrap_or(f64::NEG_INFINITY);
+    let max = v.max.parse::<f64>().unwrap_or(f64::INFINITY);
+    if !(min..=max).contains(&x) {
+        return Err(format!("{name}: {x} is outside [{}, {}]", v.min, v.max));
+    }
+    Ok(())
+}
+
+/// One connector: a variable some link connects.
+struct Connector<'a> {
+    variable: &'a Listed,
+    kind: &'static str,
+}
+
+/// The connections (element, connector, element, connector) and each component's connectors in
+/// its description's order.
+#[allow(clippy::type_complexity)]
+fn wiring<'a>(descriptions: &[&'a Description]) -> Result<(Vec<(&'static str, String, &'static str, String)>, Vec<Vec<Connector<'a>>>)> {
+    let mut connections = Vec::new();
+    let mut connectors: Vec<Vec<Connector>> = COMPONENTS.iter().map(|_| Vec::new()).collect();
+    for link in &LINKS {
+        let (fc, fb) = link.from;
+        let (tc, tb) = link.to;
+        let from = component(descriptions, fc)?.array(fb)?;
+        let to = component(descriptions, tc)?.array(tb)?;
+        if from.len() != to.len() {
+            return Err(format!("{fc}.{fb} has {} elements, {tc}.{tb} has {}", from.len(), to.len()));
+        }
+        for (a, b) in from.iter().zip(&to) {
+            let what = format!("{fc}.{} -> {tc}.{}", a.name, b.name);
+            if a.causality != "output" || b.causality != "input" {
+                return Err(format!("{what}: an output must feed an input, not {} -> {}", a.causality, b.causality));
+            }
+            if a.kind != b.kind {
+                return Err(format!("{what}: {} -> {}", a.kind, b.kind));
+            }
+            if a.unit != b.unit {
+                return Err(format!("{what}: unit {:?} -> {:?} (an SSP connection would convert)", a.unit, b.unit));
+            }
+            connections.push((fc, a.name.clone(), tc, b.name.clone()));
+            for (c, v, kind) in [(fc, *a, "output"), (tc, *b, "input")] {
+                let list = &mut connectors[COMPONENTS.iter().position(|x| x.name == c).expect("a component")];
+                if !list.iter().any(|k| k.variable.name == v.name) {
+                    list.push(Connector { variable: v, kind });
+                }
+            }
+        }
+    }
+    for (list, d) in connectors.iter_mut().zip(descriptions) {
+        list.sort_by_key(|k| d.variables.iter().position(|v| v.name == k.variable.name));
+    }
+    Ok((connections, connectors))
+}
+
+fn escape(s: &str) -> String {
+    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+}
+
+const HEADER: &str = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<!-- Generated by `cargo xtask fmu` (xtask/src/ssp.rs) from the \
+                      model descriptions of the FMUs; do not edit. -->\n";
+const NS_SSD: &str = "http://ssp-standard.org/SSP1/SystemStructureDescription";
+const NS_SSC: &str = "http://ssp-standard.org/SSP1/SystemStructureCommon";
+const NS_SSV: &str = "http://ssp-standard.org/SSP1/SystemStructureParameterValues";
+const NS_OSP: &str = "http://opensimulationplatform.com/SSP/OSPAnnotations";
+
+/// `resources/<set>.<component>.ssv`
+pub fn ssv_path(set: &str, component: &str) -> String {
+    format!("resources/{set}.{component}.ssv")
+}
+
+fn ssv(set: &ParameterSet, component: &str) -> String {
+    let mut x = String::from(HEADER);
+    x += &format!(
+        "<ssv:ParameterSet xmlns:ssv=\"{NS_SSV}\" version=\"1.0\" name=\"{}\" description=\"{}: {}\">\n  <ssv:Parameters>\n",
+        escape(&set.name),
+        escape(component),
+        escape(&set.description)
+    );
+    for (c, name, value) in &set.values {
+        if *c != component {
+            continue;
+        }
+        let typed = match value {
+            Value::Real(v) => format!("<ssv:Real value=\"{v}\"/>"),
+            Value::Integer(i) => format!("<ssv:Integer value=\"{i}\"/>"),
+        };
+        x += &format!("    <ssv:Parameter name=\"{}\">{typed}</ssv:Parameter>\n", escape(name));
+    }
+    x += "  </ssv:Parameters>\n</ssv:ParameterSet>\n";
+    x
+}
+
+/// The units the connectors use, each defined once (the FMUs must agree on a name's meaning).
+fn units<'a>(descriptions: &[&'a Description], connectors: &[Vec<Connector>]) -> Result<Vec<&'a UnitDef>> {
+    let mut out: Vec<&UnitDef> = Vec::new();
+    for (list, d) in connectors.iter().zip(descriptions) {
+        for k in list.iter().filter(|k| !k.variable.unit.is_empty()) {
+            let u = d.unit(&k.variable.unit)?;
+            match out.iter().find(|o| o.name == u.name) {
+                Some(o) if o.base != u.base => return Err(format!("unit {} is defined differently by the FMUs ({:?} and {:?})", u.name, o.base, u.base)),
+                Some(_) => {}
+                None => out.push(u),
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// The default experiment the FMUs agree on: (start, stop, step).
+fn experiment(descriptions: &[&Description]) -> Result<(String, String, String)> {
+    let first = descriptions.first().ok_or("no model descriptions")?;
+    let e = (first.start_time.clone(), first.stop_time.clone(), first.step_size.clone());
+    for d in descriptions {
+        if (d.start_time.as_str(), d.stop_time.as_str(), d.step_size.as_str()) != (e.0.as_str(), e.1.as_str(), e.2.as_str()) {
+            return Err(format!("{} and {} declare different default experiments", first.model_name, d.model_name));
+        }
+        e.2.parse::<f64>().map_err(|_| format!("{}: DefaultExperiment stepSize {:?} is not a number", d.model_name, e.2))?;
+    }
+    Ok(e)
+}
+
+fn ssd(descriptions: &[&Description], sets: &[ParameterSet]) -> Result<String> {
+    let (connections, connectors) = wiring(descriptions)?;
+    let units = units(descriptions, &connectors)?;
+    let (start, stop, step) = experiment(descriptions)?;
+    let mut x = String::from(HEADER);
+    x += &format!(
+        "<ssd:SystemStructureDescription xmlns:ssd=\"{NS_SSD}\" xmlns:ssc=\"{NS_SSC}\" xmlns:osp=\"{NS_OSP}\" version=\"1.0\" name=\"{NAME}\" \
+         generationTool=\"odin-region xtask {}\" description=\"ODIN's closed loop: the rapier plant and the adaptive region \
+         controller (FMI 2.0), at the paper's 0.01 s step; one parameter set per run (docs/cosim.md, SSP)\">\n",
+        env!("CARGO_PKG_VERSION")
+    );
+    x += &format!("  <ssd:System name=\"{NAME}\">\n    <ssd:Elements>\n");
+    for ((c, list), d) in COMPONENTS.iter().zip(&connectors).zip(descriptions) {
+        x += &format!(
+            "      <ssd:Component name=\"{}\" source=\"{}\" implementation=\"CoSimulation\" description=\"{}\">\n        <ssd:Connectors>\n",
+            c.name,
+            c.source(),
+            escape(&d.model_name)
+        );
+        for k in list {
+            let unit = if k.variable.unit.is_empty() { String::new() } else { format!(" unit=\"{}\"", escape(&k.variable.unit)) };
+            let typed = if k.variable.kind == "Real" { format!("<ssc:Real{unit}/>") } else { format!("<ssc:{}/>", k.variable.kind) };
+            x += &format!("          <ssd:Connector name=\"{}\" kind=\"{}\">{typed}</ssd:Connector>\n", escape(&k.variable.name), k.kind);
+        }
+        x += "        </ssd:Connectors>\n        <ssd:ParameterBindings>\n";
+        for set in sets.iter().filter(|s| s.values.iter().any(|(vc, _, _)| *vc == c.name)) {
+            x += &format!("          <ssd:ParameterBinding source=\"{}\"/>\n", ssv_path(&set.name, c.name));
+        }
+        x += "        </ssd:ParameterBindings>\n      </ssd:Component>\n";
+    }
+    x += "    </ssd:Elements>\n    <ssd:Connections>\n";
+    for (a, ac, b, bc) in &connections {
+        x += &format!("      <ssd:Connection startElement=\"{a}\" startConnector=\"{}\" endElement=\"{b}\" endConnector=\"{}\"/>\n", escape(ac), escape(bc));
+    }
+    x += "    </ssd:Connections>\n  </ssd:System>\n  <ssd:Units>\n";
+    for u in units {
+        let base: String = u.base.iter().map(|(k, v)| format!(" {k}=\"{}\"", escape(v))).collect();
+        x += &format!("    <ssc:Unit name=\"{}\"><ssc:BaseUnit{base}/></ssc:Unit>\n", escape(&u.name));
+    }
+    x += "  </ssd:Units>\n";
+    // libcosim takes its base step from this annotation (CosimExecution.from_ssp_file without a step).
+    x += &format!(
+        "  <ssd:DefaultExperiment startTime=\"{start}\" stopTime=\"{stop}\">\n    <ssd:Annotations>\n      <ssc:Annotation type=\"com.opensimulationplatform\">\n        \
+         <osp:Algorithm><osp:FixedStepAlgorithm baseStepSize=\"{step}\"/></osp:Algorithm>\n      </ssc:Annotation>\n    </ssd:Annotations>\n  </ssd:DefaultExperiment>\n"
+    );
+    x += "</ssd:SystemStructureDescription>\n";
+    Ok(x)
+}
+
+/// The package's XML files: (path in the package, text); `SystemStructure.ssd` first.
+pub fn files(descriptions: &[&Description]) -> Result<Vec<(String, String)>> {
+    if descriptions.len() != COMPONENTS.len() {
+        return Err(format!("{} model descriptions for {} components", descriptions.len(), COMPONENTS.len()));
+    }
+    let sets = parameter_sets(descriptions)?;
+    let mut files = vec![("SystemStructure.ssd".to_string(), ssd(descriptions, &sets)?)];
+    for set in &sets {
+        for c in &COMPONENTS {
+            if set.values.iter().any(|(vc, _, _)| *vc == c.name) {
+                files.push((ssv_path(&set.name, c.name), ssv(set, c.name)));
+            }
+        }
+    }
+    Ok(files)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ssp::description::tests::toy;
+
+    fn var(name: &str, causality: &str, typed: &str) -> String {
+        let variability = if causality == "parameter" { " variability=\"fixed\"" } else { "" };
+        format!("<ScalarVariable name=\"{name}\" valueReference=\"0\" causality=\"{causality}\"{variability}>{typed}</ScalarVariable>\n")
+    }
+
+    fn array(base: &str, n: usize, causality: &str, typed: &str) -> String {
+        (1..=n).map(|i| var(&format!("{base}[{i}]"), causality, typed)).collect()
+    }
+
+    /// The plant and controller as small descriptions with the variables the structure uses.
+    fn plant() -> String {
+        let vars = array("F_th", 8, "input", "<Real start=\"0\"/>")
+            + &array("eta", 2, "output", "<Real unit=\"m\"/>")
+            + &array("nu", 2, "output", "<Real/>")
+            + &var("fault_time", "parameter", "<Real start=\"0\" unit=\"s\"/>")
+            + &array("fault_health", 8, "parameter", "<Real start=\"1\" min=\"0\" max=\"1\"/>")
+            + &array("reported_health", 8, "output", "<Real/>");
+        toy("OdinPlant", &vars)
+    }
+
+    fn controller() -> String {
+        let vars = array("eta", 2, "input", "<Real start=\"0\" unit=\"m\"/>")
+            + &array("nu", 2, "input", "<Real start=\"0\"/>")
+            + &array("thruster_health", 8, "input", "<Real start=\"1\"/>")
+            + &var("kappa_r", "parameter", "<Real start=\"0.25\" min=\"0\"/>")
+            + &array("F_th", 8, "output", "<Real/>")
+            + &var("reference", "parameter", "<Integer start=\"0\" min=\"0\" max=\"1\"/>")
+            + &var("allocator", "parameter", "<Integer start=\"0\" min=\"0\" max=\"3\"/>")
+            + &var("law", "parameter", "<Integer start=\"0\" min=\"0\" max=\"1\"/>");
+        toy("OdinRegionController", &vars)
+    }
+
+    fn generate(plant: &str, controller: &str) -> Result<Vec<(String, String)>> {
+        let (p, c) = (Description::parse(plant)?, Description::parse(controller)?);
+        files(&[&p, &c])
+    }
+
+    fn file<'a>(files: &'a [(String, String)], name: &str) -> &'a str {
+        &files.iter().find(|(n, _)| n == name).unwrap_or_else(|| panic!("no {name}")).1
+    }
+
+    #[test]
+    fn the_loop_is_wired_from_the_descriptions() {
+        let files = generate(&plant(), &controller()).unwrap();
+        let ssd = file(&files, "SystemStructure.ssd");
+        assert_eq!(files[0].0, "SystemStructure.ssd");
+        // 2 + 2 + 8 + 8 connections, each element to the element of the same index.
+        assert_eq!(ssd.matches("<ssd:Connection ").count(), 20);
+        assert!(ssd.contains(r#"<ssd:Connection startElement="plant" startConnector="eta[2]" endElement="controller" endConnector="eta[2]"/>"#));
+        assert!(ssd.contains(r#"<ssd:Connection startElement="controller" startConnector="F_th[8]" endElement="plant" endConnector="F_th[8]"/>"#));
+        assert!(ssd.contains(r#"<ssd:Connection startElement="plant" startConnector="reported_health[5]" endElement="controller" endConnector="thruster_health[5]"/>"#));
+        // Connectors: the connected variables only, typed, with their units (defined once).
+        assert!(ssd.contains(r#"<ssd:Connector name="eta[1]" kind="output"><ssc:Real unit="m"/></ssd:Connector>"#));
+        assert!(ssd.contains(r#"<ssd:Connector name="eta[1]" kind="input"><ssc:Real unit="m"/></ssd:Connector>"#));
+        assert!(ssd.contains(r#"<ssd:Connector name="nu[1]" kind="input"><ssc:Real/></ssd:Connector>"#));
+        assert!(!ssd.contains(r#"name="fault_time""#) && !ssd.contains(r#"name="kappa_r""#));
+        assert_eq!(ssd.matches("<ssc:Unit ").count(), 1);
+        assert!(ssd.contains(r#"<ssc:Unit name="m"><ssc:BaseUnit m="1"/></ssc:Unit>"#));
+        assert!(ssd.contains(r#"<ssd:DefaultExperiment startTime="0.0" stopTime="300.0">"#) && ssd.contains(r#"baseStepSize="0.01""#));
+        // Runs: 2 cases x 2 controllers x laws 0, 1, then case 2 with allocators 1..3; each on both.
+        let sets: Vec<&str> = ssd.matches("<ssd:ParameterBinding source=\"resources/").collect();
+        assert_eq!(sets.len(), 2 * 11);
+        assert_eq!(files.len(), 1 + 2 * 11);
+        let first = ssd.find("ParameterBinding source=").unwrap();
+        assert!(ssd[first..].starts_with("ParameterBinding source=\"resources/no_fault_region.plant.ssv\""), "libcosim's default is the first");
+        for name in ["no_fault_conventional", "fault_region", "fault_conventional_law1", "fault_region_allocator3"] {
+            file(&files, &ssv_path(name, "plant"));
+            file(&files, &ssv_path(name, "controller"));
+        }
+        let fault = file(&files, "resources/fault_region.plant.ssv");
+        assert!(fault.contains(r#"name="fault_region""#));
+        assert!(fault.contains(r#"<ssv:Parameter name="fault_time"><ssv:Real value="120"/></ssv:Parameter>"#));
+        assert!(fault.contains(r#"<ssv:Parameter name="fault_health[1]"><ssv:Real value="0"/></ssv:Parameter>"#));
+        assert!(fault.contains(r#"<ssv:Parameter name="fault_health[2]"><ssv:Real value="1"/></ssv:Parameter>"#));
+        assert!(fault.contains(r#"<ssv:Parameter name="fault_health[5]"><ssv:Real value="0"/></ssv:Parameter>"#));
+        let conv = file(&files, "resources/fault_conventional_law1.controller.ssv");
+        for p in [
+            r#"<ssv:Parameter name="reference"><ssv:Integer value="1"/></ssv:Parameter>"#,
+            r#"<ssv:Parameter name="kappa_r"><ssv:Real value="0.001"/></ssv:Parameter>"#,
+            r#"<ssv:Parameter name="law"><ssv:Integer value="1"/></ssv:Parameter>"#,
+            r#"<ssv:Parameter name="allocator"><ssv:Integer value="0"/></ssv:Parameter>"#,
+        ] {
+            assert!(conv.contains(p), "{p} in\n{conv}");
+        }
+        // Generated twice, the same bytes.
+        assert_eq!(generate(&plant(), &controller()).unwrap(), files);
+    }
+
+    #[test]
+    fn region_control_is_the_controllers_default_kappa_r_and_no_fault_has_every_thruster() {
+        let files = generate(&plant(), &controller().replace("start=\"0.25\"", "start=\"0.3\"")).unwrap();
+        assert!(file(&files, "resources/no_fault_region.controller.ssv").contains(r#"<ssv:Real value="0.3"/>"#));
+        let healthy = file(&files, "resources/no_fault_region.plant.ssv");
+        assert_eq!(healthy.matches(r#"<ssv:Real value="1"/>"#).count(), 8);
+        assert!(healthy.contains(r#"<ssv:Parameter name="fault_time"><ssv:Real value="0"/></ssv:Parameter>"#));
+    }
+
+    #[test]
+    fn a_wrong_description_is_refused_by_name() {
+        let cases = [
+            (plant().replace("reported_health", "health_out"), controller(), "no variable reported_health"),
+            (
+                plant(),
+                controller().replace("name=\"eta[1]\" valueReference=\"0\" causality=\"input\"", "name=\"eta[1]\" valueReference=\"0\" causality=\"output\""),
+                "plant.eta[1] -> controller.eta[1]: an output must feed an input",
+            ),
+            (plant(), controller().replace("<Real start=\"0\" unit=\"m\"/>", "<Real start=\"0\" unit=\"s\"/>"), "plant.eta[1] -> controller.eta[1]: unit \"m\" -> \"s\""),
+            (plant().replace("name=\"nu[2]\"", "name=\"nu_x\""), controller(), "plant.nu has 1 elements, controller.nu has 2"),
+            (
+                plant(),
+                controller().replace("name=\"F_th[3]\" valueReference=\"0\" causality=\"output\"><Real/>", "name=\"F_th[3]\" valueReference=\"0\" causality=\"output\"><Integer/>"),
+                "controller.F_th[3] -> plant.F_th[3]: Integer -> Real",
+            ),
+            (
+                plant(),
+                controller()
+                    .replace("<Integer start=\"0\" min=\"0\" max=\"1\"/></ScalarVariable>\n</ModelVariables>", "<Integer start=\"0\"/></ScalarVariable>\n</ModelVariables>"),
+                "law declares no integer min",
+            ),
+            (
+                plant(),
+                controller()
+                    .replace("name=\"kappa_r\" valueReference=\"0\" causality=\"parameter\" variability=\"fixed\"", "name=\"kappa_r\" valueReference=\"0\" causality=\"input\""),
+                "controller.kappa_r: is a input of OdinRegionController, not a parameter",
+            ),
+            (plant().replace("min=\"0\" max=\"1\"", "min=\"0\" max=\"0.5\""), controller(), "parameter set no_fault_region: plant.fault_health[1]: 1 is outside [0, 0.5]"),
+            (plant().replace("<Real start=\"0\" unit=\"s\"/>", "<Integer start=\"0\"/>"), controller(), "plant.fault_time: is a Integer of OdinPlant, the set gives a Real"),
+            (plant(), controller().replace("stepSize=\"0.01\"", "stepSize=\"0.02\""), "OdinPlant and OdinRegionController declare different default experiments"),
+        ];
+        for (p, c, expected) in cases {
+            let e = generate(&p, &c).unwrap_err();
+            assert!(e.contains(expected), "expected {expected:?} in {e:?}");
+        }
+    }
+
+    #[test]
+    fn the_checked_in_folder_holds_exactly_the_generated_files() {
+        let dir = std::env::temp_dir().join(format!("xtask-ssp-test-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(dir.join("resources")).unwrap();
+        std::fs::write(dir.join("resources/gone.plant.ssv"), "old").unwrap();
+        std::fs::write(dir.join("resources/OdinPlant.fmu"), "not ours to remove").unwrap();
+        let files = generate(&plant(), &controller()).unwrap();
+        crate::ssp::write_checked_in(&dir, &files).unwrap();
+        assert!(!dir.join("resources/gone.plant.ssv").exists());
+        assert!(dir.join("resources/OdinPlant.fmu").exists());
+        for (name, text) in &files {
+            assert_eq!(&std::fs::read_to_string(dir.join(name)).unwrap(), text, "{name}");
+        }
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+}
