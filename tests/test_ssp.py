@@ -307,5 +307,5 @@ def test_fmpy_runs_the_package_but_starts_on_zero_inputs(package, master):
     m = eta_of(master["fault_region"])[1:13001]
     d = np.abs(eta - m).max()
     print(f"fmpy fault_region: max |d eta| = {d:.3g} m over 130 s, {wall:.2f} s")
-    # Not the master's trajectory (the first step differs), but on the same path: a region of 0.25.
+    # Not the master's trajectory (the first step differs), but the same path: within 0.5 m of it.
     assert 1e-3 < d < 0.5, d
