@@ -1,0 +1,17 @@
+//! What the tests and benches of the FMU crates need to use a packaged FMU the way an
+//! importer does: [`fmu`] unpacks `target/fmu/<name>.fmu` and dlopens its binary, [`fmi2`] and
+//! [`fmi3`] resolve the C functions, and [`fuzz2`] / [`fuzz3`] are the C-ABI fuzzers (random
+//! call sequences with random arguments: no crash, no fmiFatal, every error logged); [`bench`]
+//! is what the FMU benches share.
+//!
+//! A dev-dependency of `controller-fmu` and `plant-rapier` only: the FMUs never link it, and
+//! `fmi-shell` (the layer below them) does not load anything built above it. The FMUs are
+//! built by `cargo xtask fmu`; a test that finds none says so.
+
+pub mod bench;
+pub mod fmi2;
+pub mod fmi3;
+pub mod fmu;
+pub mod fuzz2;
+pub mod fuzz3;
+mod sequence;
