@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Debian packages the FMUs' tests and the renderer need at run time. Installs what is missing when
+# Debian packages the FMUs' tests and the renderer need at run time, and the Windows linker. Installs what is missing when
 # run as root (CI, containers); otherwise prints the apt-get line to run.
 set -euo pipefail
 packages=(
@@ -9,7 +9,12 @@ packages=(
   fonts-dejavu-core     # text in the plots
   libfontconfig-dev     # plotters' font lookup
   gcc                   # the FMI header check and the importer's logger shim
-  binutils              # nm, for the exported-symbol check
+  binutils              # nm, readelf, objdump: the exported-symbol and platform checks
+  # The FMUs for other platforms (scripts/release.sh, tests/test_platforms.py):
+  gcc-mingw-w64-x86-64  # the Windows DLLs' linker
+  wine                  # runs the Windows DLLs
+  qemu-user             # runs the aarch64 Linux libraries
+  libc6-arm64-cross     # the aarch64 C library qemu-user loads them with
 )
 missing=()
 for p in "${packages[@]}"; do

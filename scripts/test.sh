@@ -25,6 +25,13 @@ cargo clippy --workspace --all-targets --quiet -- -D warnings
 # their dependencies are the ones `cargo test` compiles anyway (opt-level 3 for dependencies).
 cargo xtask fmu --debug
 
+# The FMUs for every platform (release libraries, what scripts/release.sh ships), apart in
+# target/fmu-platforms: tests/test_platforms.py runs them under wine and qemu-user and checks the
+# macOS ones statically. ~15 minutes of the suite's time on 2 cores (docs/fmi.md).
+scripts/cross-toolchains.sh
+cargo xtask fmu --debug --platforms all --out target/fmu-platforms
+export ODIN_REQUIRE_PLATFORMS=1
+
 cargo test --workspace
 # --durations: the slowest tests in every log, to keep the suite inside its time budget.
 .venv/bin/python -m pytest -q --durations=25 tests

@@ -6,3 +6,8 @@
 pub mod fmi2_exports;
 pub mod fmi3_exports;
 pub mod fmu;
+
+// The release binaries for other platforms define the C math functions themselves (portable-math):
+// one FMU, the same bits on every platform.
+#[cfg(feature = "portable-math")]
+portable_math::define_c_math!();

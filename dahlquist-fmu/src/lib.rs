@@ -212,3 +212,8 @@ mod tests {
         assert!(Dahlquist::deserialize(&b[1..]).is_err());
     }
 }
+
+// The release binaries for other platforms define the C math functions themselves (portable-math):
+// one FMU, the same bits on every platform.
+#[cfg(feature = "portable-math")]
+portable_math::define_c_math!();

@@ -18,3 +18,8 @@ pub use config::{PlantConfig, PlantError, DEFAULT_F_MAX, DEFAULT_MAX_SUBSTEP};
 pub use fmu::PlantModel;
 pub use plant::{RapierPlant, SNAPSHOT_LEN};
 pub use vehicle::{Thrust, Vec3, Vec6};
+
+// The release binaries for other platforms define the C math functions themselves (portable-math):
+// one FMU, the same bits on every platform.
+#[cfg(feature = "portable-math")]
+portable_math::define_c_math!();

@@ -1,11 +1,13 @@
-//! `cargo xtask fmu [--debug]` and `cargo xtask header [--debug]`: turn the FMU packages of
-//! the workspace into `target/fmu/<ModelName>.fmu` and `target/fmu/include/<id>.h`.
+//! `cargo xtask fmu [--debug] [--platforms LIST] [--out DIR]` and `cargo xtask header [--debug]`:
+//! turn the FMU packages of the workspace into `target/fmu/<ModelName>.fmu` and
+//! `target/fmu/include/<id>.h`.
 
 mod build;
 mod docs;
 mod fmus;
 mod header;
 mod package;
+mod platforms;
 mod ssp;
 
 use std::path::PathBuf;
@@ -17,38 +19,57 @@ pub type Result<T> = std::result::Result<T, String>;
 pub struct Paths {
     pub root: PathBuf,
     pub target: PathBuf,
+    /// Where the .fmu files, headers and the SSP go (`target/fmu` unless `--out`).
+    fmu: PathBuf,
 }
 
 impl Paths {
     fn new() -> Self {
         let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).parent().expect("xtask lives in the workspace").to_path_buf();
         let target = std::env::var_os("CARGO_TARGET_DIR").map(PathBuf::from).unwrap_or_else(|| root.join("target"));
-        Self { root, target }
+        let fmu = target.join("fmu");
+        Self { root, target, fmu }
     }
     pub fn fmu_dir(&self) -> PathBuf {
-        self.target.join("fmu")
+        self.fmu.clone()
     }
 }
 
-const USAGE: &str = "usage: cargo xtask fmu [--debug]     build, package target/fmu/*.fmu and the headers
+const USAGE: &str = "usage: cargo xtask fmu [--debug] [--platforms host|all|LIST] [--out DIR]
+           build, package target/fmu/*.fmu (or DIR/*.fmu) and the headers. LIST: comma-separated
+           x86_64-linux, x86_64-windows, x86_64-darwin, aarch64-darwin, aarch64-linux; their
+           libraries are always release builds (scripts/release.sh installs the toolchains and
+           builds --platforms all); --debug builds the host in the test profile (its libraries
+           ship only without --platforms; its description binaries write modelDescription.xml)
        cargo xtask header [--debug]  build, generate target/fmu/include/*.h";
 
 fn run(args: &[String]) -> Result<()> {
     let (command, flags) = args.split_first().ok_or_else(|| USAGE.to_string())?;
     let mut release = true;
-    for f in flags {
+    let mut selection = platforms::Selection::Host;
+    let mut paths = Paths::new();
+    let mut flags = flags.iter();
+    while let Some(f) = flags.next() {
         match f.as_str() {
             "--debug" => release = false,
             "--release" => release = true,
+            "--platforms" => {
+                let list = flags.next().ok_or_else(|| format!("--platforms needs a value\n{USAGE}"))?;
+                selection = platforms::parse(list)?;
+            }
+            "--out" => {
+                let dir = flags.next().ok_or_else(|| format!("--out needs a folder\n{USAGE}"))?;
+                paths.fmu = std::env::current_dir().map_err(|e| format!("--out: {e}"))?.join(dir);
+            }
             other => return Err(format!("unknown option {other}\n{USAGE}")),
         }
     }
-    let paths = Paths::new();
     match command.as_str() {
         "fmu" => {
             let ready = build::build_ready(&paths, release)?;
+            let binaries = package::Binaries::build(&paths, &ready, &selection)?;
             for fmu in &ready {
-                package::package(&paths, fmu, release)?;
+                package::package(&paths, fmu, release, &binaries)?;
             }
             header::headers(&paths, &ready)?;
             ssp::write(&paths)

@@ -1,14 +1,69 @@
 //! One `.fmu`: the zip of `modelDescription.xml` (stamped with its generationDateAndTime),
-//! `binaries/<platform>/<id>.so` (`linux64` for FMI 2.0, `x86_64-linux` for FMI 3.0) and
-//! `documentation/` (index.html generated from the description, licenses/license.txt).
+//! `binaries/<platform>/<id>.<so|dll|dylib>` and `documentation/` (index.html generated from the
+//! description, licenses/license.txt). The host build ships the host's library alone (`linux64`
+//! for FMI 2.0, `x86_64-linux` for FMI 3.0); `--platforms` ships each platform's (platforms.rs).
 
 use std::io::Write;
 
 use quick_xml::events::Event;
 
 use crate::build::profile_dir;
-use crate::fmus::Fmu;
+use crate::fmus::{Fmi, Fmu};
+use crate::platforms::{self, Selection};
 use crate::{Paths, Result};
+
+/// The libraries the FMUs ship, per platform; empty for the host build.
+pub struct Binaries {
+    cross: Vec<&'static platforms::Platform>,
+}
+
+impl Binaries {
+    /// Builds the selected platforms' release libraries of every FMU package.
+    /// Release builds only (main refuses `--platforms` with `--debug`).
+    pub fn build(paths: &Paths, ready: &[&Fmu], selection: &Selection) -> Result<Self> {
+        let Selection::Cross(list) = selection else { return Ok(Self { cross: Vec::new() }) };
+        let mut packages: Vec<&str> = Vec::new();
+        for f in ready {
+            if !packages.contains(&f.package) {
+                packages.push(f.package);
+            }
+        }
+        for p in list {
+            platforms::build(paths, p, &packages)?;
+        }
+        Ok(Self { cross: list.clone() })
+    }
+
+    /// `(path in the zip, bytes)` of each library `fmu` ships.
+    fn entries(&self, paths: &Paths, fmu: &Fmu, release: bool) -> Result<Vec<(String, Vec<u8>)>> {
+        let read = |path: &std::path::Path| std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()));
+        let id = fmu.model_identifier;
+        if self.cross.is_empty() {
+            let lib = read(&profile_dir(paths, release).join(fmu.library_file()))?;
+            return Ok(vec![(format!("{}/{id}.so", fmu.binary_dir()), lib)]);
+        }
+        let mut out = Vec::new();
+        let mut darwin: Vec<Vec<u8>> = Vec::new();
+        for p in &self.cross {
+            let lib = read(&p.library_path(paths, fmu.package))?;
+            match (fmu.fmi, p.fmi2_dir) {
+                (Fmi::V3, _) => out.push((format!("binaries/{}/{id}.{}", p.name, p.lib_ext), lib)),
+                (Fmi::V2, Some("darwin64")) => darwin.push(lib),
+                (Fmi::V2, Some(dir)) => out.push((format!("binaries/{dir}/{id}.{}", p.lib_ext), lib)),
+                (Fmi::V2, None) => {}
+            }
+        }
+        match darwin.len() {
+            0 => {}
+            1 => out.push((format!("binaries/darwin64/{id}.dylib"), darwin.remove(0))),
+            _ => {
+                let slices: Vec<&[u8]> = darwin.iter().map(Vec::as_slice).collect();
+                out.push((format!("binaries/darwin64/{id}.dylib"), platforms::universal_macho(&slices)?));
+            }
+        }
+        Ok(out)
+    }
+}
 
 /// The model description printed by the package's `<pkg>-model-description` binary.
 fn model_description(paths: &Paths, fmu: &Fmu, release: bool) -> Result<String> {
@@ -47,14 +102,13 @@ fn model_identifier(xml: &str) -> Result<String> {
     }
 }
 
-pub fn package(paths: &Paths, fmu: &Fmu, release: bool) -> Result<()> {
+pub fn package(paths: &Paths, fmu: &Fmu, release: bool, binaries: &Binaries) -> Result<()> {
     let xml = model_description(paths, fmu, release)?;
     let id = model_identifier(&xml)?;
     if id != fmu.model_identifier {
         return Err(format!("{}: modelIdentifier is {id}, expected {}", fmu.package, fmu.model_identifier));
     }
-    let lib_path = profile_dir(paths, release).join(fmu.library_file());
-    let lib = std::fs::read(&lib_path).map_err(|e| format!("{}: {e}", lib_path.display()))?;
+    let libraries = binaries.entries(paths, fmu, release)?;
 
     let dir = paths.fmu_dir();
     std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
@@ -66,18 +120,17 @@ pub fn package(paths: &Paths, fmu: &Fmu, release: bool) -> Result<()> {
     // gets the time of the commit it was built from.
     let stamped = crate::docs::stamp(&xml, &crate::docs::generation_time(&paths.root))?;
     let index = crate::docs::index_html(fmu, &stamped)?;
-    let entries: [(String, &[u8]); 4] = [
-        ("modelDescription.xml".into(), stamped.as_bytes()),
-        (format!("{}/{id}.so", fmu.binary_dir()), &lib),
-        ("documentation/index.html".into(), index.as_bytes()),
-        ("documentation/licenses/license.txt".into(), crate::docs::LICENSE_TXT.as_bytes()),
-    ];
+    let mut entries: Vec<(String, &[u8])> = vec![("modelDescription.xml".into(), stamped.as_bytes())];
+    entries.extend(libraries.iter().map(|(name, bytes)| (name.clone(), bytes.as_slice())));
+    entries.push(("documentation/index.html".into(), index.as_bytes()));
+    entries.push(("documentation/licenses/license.txt".into(), crate::docs::LICENSE_TXT.as_bytes()));
     for (name, bytes) in entries {
         zip.start_file(name.as_str(), options).map_err(|e| format!("{}: {e}", path.display()))?;
         zip.write_all(bytes).map_err(|e| format!("{}: {e}", path.display()))?;
     }
     zip.finish().map_err(|e| format!("{}: {e}", path.display()))?;
-    println!("wrote {} (modelDescription.xml, {}/{id}.so, documentation/)", path.display(), fmu.binary_dir());
+    let libs: Vec<&str> = libraries.iter().map(|(name, _)| name.as_str()).collect();
+    println!("wrote {} (modelDescription.xml, {}, documentation/)", path.display(), libs.join(", "));
 
     if fmu.top_level_description {
         let top = paths.root.join("modelDescription.xml");
