@@ -376,3 +376,18 @@ def test_the_portable_build_stays_close_to_the_host_build(loop, native):
     deviation = max(abs(a - b) for a, b in zip(_values(host), _values(native)))
     print(f"portable vs host libm, final state after 150 s: max |difference| = {deviation:.3g}")
     assert deviation < 1e-9
+
+
+# --- the importers' own checks on the multi-platform FMUs -----------------------------------------
+
+@pytest.mark.parametrize("name", list(FMUS))
+def test_fmpy_validate_and_fmutool_check_pass(name, tmp_path):
+    fmu = _fmu(name)
+    validation = pytest.importorskip("fmpy.validation")
+    problems = validation.validate_fmu(str(fmu))
+    assert not problems, f"{name}: {problems}"
+    fmutool = shutil.which("fmutool", path=str(pathlib.Path(sys.executable).parent))
+    assert fmutool, "fmutool is missing: pip install -r tests/requirements.txt"
+    r = subprocess.run([fmutool, "-input", str(fmu), "-check"], capture_output=True, text=True, cwd=tmp_path, timeout=300)
+    out = r.stdout + r.stderr
+    assert r.returncode == 0 and "ERROR" not in out and "No semantic error" in out, out[-3000:]
