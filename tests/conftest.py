@@ -4,7 +4,9 @@ The FMUs are built by `cargo xtask fmu`; a test that needs one fails (does not s
 that instruction when it is missing, so a forgotten build cannot pass silently.
 """
 import pathlib
+import shutil
 import subprocess
+import tempfile
 from types import SimpleNamespace
 
 import fmpy
@@ -20,6 +22,20 @@ DEBUG = ROOT / "target" / "debug"
 # and finds everything fresh (seconds). A narrower `cargo build -p campaign` resolves features
 # without the dev-dependencies and recompiles the dependency tree (about ten minutes on CI).
 CARGO_BUILD = ["cargo", "build", "-q", "--workspace", "--lib", "--bins", "--tests", "--examples"]
+
+
+@pytest.fixture(scope="session", autouse=True)
+def _temporary_files_removed_after_the_session(tmp_path_factory):
+    """fmpy's `extract()` unpacks an FMU into `tempfile.mkdtemp()` and never removes it: 75 MB per
+    test-profile plant FMU, about 80 of them per run of the suite, which filled the disk of a
+    machine that ran it often. Every temporary file of the tests' own process goes into one folder
+    that is removed when the session ends."""
+    folder = tmp_path_factory.mktemp("tempfile")
+    before = tempfile.tempdir
+    tempfile.tempdir = str(folder)
+    yield folder
+    tempfile.tempdir = before
+    shutil.rmtree(folder, ignore_errors=True)
 
 
 def _require(path: pathlib.Path) -> pathlib.Path:

@@ -9,8 +9,10 @@
          theta_hat, disturbance_hat, inside -> record -> plant health, F_th -> plant doStep(t, h) -> controller doStep(t, h)
 
 The plant FMU holds the same rapier plant the Rust master steps directly (docs/plant.md)."""
+import atexit
 import math
 import pathlib
+import shutil
 import time
 
 from fmpy import extract, read_model_description
@@ -34,7 +36,11 @@ class _Fmu:
             raise FileNotFoundError(f"{path} not found: run `cargo xtask fmu` first")
         md = read_model_description(path)
         self.vr = {v.name: v.valueReference for v in md.modelVariables}
-        self.slave = FMU2Slave(guid=md.guid, unzipDirectory=extract(path),
+        unzipped = extract(path)
+        # Loaded once per process and kept (a Dask worker runs many runs); the unpacked FMU goes
+        # when the process ends, not left in the temporary folder.
+        atexit.register(shutil.rmtree, unzipped, True)
+        self.slave = FMU2Slave(guid=md.guid, unzipDirectory=unzipped,
                                modelIdentifier=md.coSimulation.modelIdentifier, instanceName="campaign")
 
     def refs(self, *groups):
