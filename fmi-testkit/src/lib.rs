@@ -15,3 +15,21 @@ pub mod fmu;
 pub mod fuzz2;
 pub mod fuzz3;
 mod sequence;
+
+/// The two tests of a fuzzer ([`fuzz2::Fuzz2`] or [`fuzz3::Fuzz3`]) in the test file that
+/// invokes it: `seed_sequences` (the kept corpus) and `$random` (the random sequences, with
+/// proptest's regression file beside that test file).
+#[macro_export]
+macro_rules! fuzz_tests {
+    ($fuzz:expr, $random:ident) => {
+        #[test]
+        fn seed_sequences() {
+            $fuzz.seed_sequences();
+        }
+
+        #[test]
+        fn $random() {
+            $fuzz.random_sequences(file!());
+        }
+    };
+}

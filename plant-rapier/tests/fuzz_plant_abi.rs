@@ -18,12 +18,4 @@ const FUZZ: Fuzz2 = Fuzz2 {
     cases: 2_000,
 };
 
-#[test]
-fn seed_sequences() {
-    FUZZ.seed_sequences();
-}
-
-#[test]
-fn random_call_sequences_never_crash() {
-    FUZZ.random_sequences(file!());
-}
+fmi_testkit::fuzz_tests!(FUZZ, random_call_sequences_never_crash);
