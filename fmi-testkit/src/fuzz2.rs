@@ -13,7 +13,7 @@ use proptest::prelude::*;
 
 use crate::fmi2::Api;
 use crate::fmu::{attr, fmu_path};
-use crate::sequence::{check, corrupted, load_once, log_categories, run_cases, run_sequence, serialize_into, Calls, Env, Log};
+use crate::sequence::{check, corrupted, load_once, run_cases, run_sequence, serialize_into, Calls, Categories, Env, Log};
 
 type Status = fmi2Status;
 
@@ -281,12 +281,7 @@ impl Calls for Target {
                     fmi2False,
                     *logging as i32,
                 );
-                // Only a correct call may give an instance; a refused one gives NULL.
-                let ok = *guid_ok && *kind == 1 && !*null_name && !*null_callbacks;
-                assert_eq!(!inst.is_null(), ok, "fmi2Instantiate {op:?}");
-                env.c = inst;
-                env.time = 0.0;
-                env.states = [std::ptr::null_mut(); 3];
+                env.adopt(inst, *guid_ok && *kind == 1 && !*null_name && !*null_callbacks, "fmi2Instantiate", op);
                 return None;
             }
             Op::Free => {
@@ -294,10 +289,8 @@ impl Calls for Target {
                 return None;
             }
             Op::SetDebugLogging { on, categories, null } => {
-                let owned = log_categories(categories);
-                let ptrs: Vec<fmi2String> = owned.iter().map(|s| s.as_ptr()).collect();
-                let p = if *null { std::ptr::null() } else { ptrs.as_ptr() };
-                (a.set_debug_logging)(c, *on as i32, ptrs.len(), p)
+                let cats = Categories::new(categories);
+                (a.set_debug_logging)(c, *on as i32, cats.count(), cats.array(*null))
             }
             Op::Setup { tol, start, stop } => {
                 let s = (a.setup_experiment)(c, tol.is_some() as i32, tol.unwrap_or(0.0), *start, stop.is_some() as i32, stop.unwrap_or(0.0));

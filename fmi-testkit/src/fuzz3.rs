@@ -15,7 +15,7 @@ use proptest::prelude::*;
 
 use crate::fmi3::Api;
 use crate::fmu::{attr, fmu_path};
-use crate::sequence::{corrupted, load_once, log_categories, run_cases, run_sequence, serialize_into, Calls, Env, Log};
+use crate::sequence::{corrupted, load_once, run_cases, run_sequence, serialize_into, Calls, Categories, Env, Log};
 
 type S = fmi3Status;
 
@@ -316,11 +316,7 @@ impl Calls for Target {
                 let log = &mut *env.log as *mut Log as *mut c_void;
                 let name = if *null_name { std::ptr::null() } else { c"fuzz".as_ptr() };
                 let inst = (a.instantiate)(name, token, std::ptr::null(), 0, 0, *event_mode as u8, 1, req.as_ptr(), *required as usize, log, Some(record), None);
-                let ok = *token_ok && !*event_mode && !*null_name && !*required;
-                assert_eq!(!inst.is_null(), ok, "fmi3InstantiateCoSimulation {op:?}");
-                env.c = inst;
-                env.time = 0.0;
-                env.states = [std::ptr::null_mut(); 3];
+                env.adopt(inst, *token_ok && !*event_mode && !*null_name && !*required, "fmi3InstantiateCoSimulation", op);
                 return None;
             }
             Op::Free => {
@@ -328,9 +324,8 @@ impl Calls for Target {
                 return None;
             }
             Op::SetDebugLogging { on, categories, null } => {
-                let owned = log_categories(categories);
-                let ptrs: Vec<fmi3String> = owned.iter().map(|s| s.as_ptr()).collect();
-                (a.set_debug_logging)(c, *on as u8, ptrs.len(), if *null { std::ptr::null() } else { ptrs.as_ptr() })
+                let cats = Categories::new(categories);
+                (a.set_debug_logging)(c, *on as u8, cats.count(), cats.array(*null))
             }
             Op::EnterInit { start, stop } => {
                 let s = (a.enter_init)(c, 0, 0.0, *start, stop.is_some() as u8, stop.unwrap_or(0.0));

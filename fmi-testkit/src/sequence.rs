@@ -2,7 +2,7 @@
 //! the logged errors, corrupt serialized states, and drive proptest.
 
 use std::any::{Any, TypeId};
-use std::ffi::{c_void, CString};
+use std::ffi::{c_char, c_void, CString};
 use std::fmt::Debug;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
@@ -52,6 +52,16 @@ impl<T: Calls> Env<T> {
         Env { t, c: std::ptr::null_mut(), log: Box::default(), states: [std::ptr::null_mut(); 3], blob: Vec::new(), time: 0.0 }
     }
 
+    /// Takes what an instantiate call (`function`, with `op`) returned: an instance exactly
+    /// when the call was correct (`ok`), a refused one gives NULL. A new instance starts with
+    /// the clock at 0 and no FMU states.
+    pub fn adopt(&mut self, inst: *mut c_void, ok: bool, function: &str, op: &T::Op) {
+        assert_eq!(!inst.is_null(), ok, "{function} {op:?}");
+        self.c = inst;
+        self.time = 0.0;
+        self.states = [std::ptr::null_mut(); 3];
+    }
+
     /// Frees the FMU states and the instance, if there is one.
     pub fn free(&mut self) {
         if self.c.is_null() {
@@ -71,10 +81,32 @@ impl<T: Calls> Env<T> {
 }
 
 /// The categories the fuzzers pass to SetDebugLogging, by index: the declared ones, an
-/// unknown one and an empty name.
-pub(crate) fn log_categories(indices: &[u8]) -> Vec<CString> {
-    let names = ["logEvents", "logStatusWarning", "logStatusDiscard", "logStatusError", "logStatusFatal", "logAll", "nonsense", ""];
-    indices.iter().map(|&i| CString::new(names[i as usize]).expect("no NUL")).collect()
+/// unknown one and an empty name; as the C array of strings the call takes.
+pub(crate) struct Categories {
+    _owned: Vec<CString>,
+    ptrs: Vec<*const c_char>,
+}
+
+impl Categories {
+    pub fn new(indices: &[u8]) -> Categories {
+        let names = ["logEvents", "logStatusWarning", "logStatusDiscard", "logStatusError", "logStatusFatal", "logAll", "nonsense", ""];
+        let owned: Vec<CString> = indices.iter().map(|&i| CString::new(names[i as usize]).expect("no NUL")).collect();
+        let ptrs = owned.iter().map(|s| s.as_ptr()).collect();
+        Categories { _owned: owned, ptrs }
+    }
+
+    pub fn count(&self) -> usize {
+        self.ptrs.len()
+    }
+
+    /// The array, or NULL with the same count when `null`.
+    pub fn array(&self, null: bool) -> *const *const c_char {
+        if null {
+            std::ptr::null()
+        } else {
+            self.ptrs.as_ptr()
+        }
+    }
 }
 
 /// `load()`, run once per `key` and type for the life of the process (a fuzzer loads its FMU
