@@ -15,6 +15,7 @@ Example: python examples/fmpy_lockstep.py --case fault --kappa-r 0.25 --duration
 """
 import argparse
 import csv
+import json
 import math
 import pathlib
 import shutil
@@ -77,10 +78,8 @@ class Fmu:
         shutil.rmtree(self.dir, ignore_errors=True)
 
 
-HEADER = (["t"] + [f"eta_{i}" for i in range(1, 7)] + [f"nu_{i}" for i in range(1, 7)]
-          + [f"eta_d_{i}" for i in range(1, 7)] + [f"F_th_{i}" for i in range(1, 9)]
-          + [f"tau_{i}" for i in range(1, 7)] + ["region_f", "inside_region"]
-          + [f"theta_hat_{i}" for i in range(1, 9)] + [f"health_{i}" for i in range(1, 9)])
+# The Rust master's columns, from the one list both sides read (campaign::schema checks it).
+HEADER = json.loads((ROOT / "python" / "odin_campaign" / "schema.json").read_text())["columns"]
 
 
 def run(plant_fmu, controller_fmu, case="no_fault", kappa_r=0.25, duration=300.0,

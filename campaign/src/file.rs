@@ -2,7 +2,8 @@
 //! message names the line and the key); values are checked here with their spans, so that every
 //! error names the line and the key before any run starts.
 
-use crate::metrics::METRICS;
+use crate::metrics::{default_names, Metrics};
+use scenario::Allocator;
 use serde::Deserialize;
 use std::path::Path;
 use toml::Spanned;
@@ -24,7 +25,7 @@ pub struct CampaignFile {
     pub faults: FaultAxes,
     #[serde(default)]
     pub parameters: ParameterAxes,
-    /// Metrics to record (default: all of `metrics::METRICS`).
+    /// Metrics to record, any of `run_record::Metrics::NAMES` (default: `metrics::default_names`).
     #[serde(default)]
     pub metrics: Option<Vec<Spanned<String>>>,
 }
@@ -65,10 +66,11 @@ pub struct ParameterAxes {
     /// saturation-aware allocators (1-3) are told the same limit (the pseudoinverse ignores it).
     #[serde(default = "default_f_max")]
     pub f_max: Vec<Spanned<f64>>,
-    /// The controller FMU's `allocator`: 0 pseudoinverse (the paper's eq. 20), 1 saturation-
-    /// weighted (eqs. 30-31), 2 l-infinity minimax (Remark 2), 3 box-constrained least squares.
+    /// The controller FMU's `allocator`, by number or name: 0 "pseudoinverse" (the paper's eq.
+    /// 20), 1 "saturation_weighted" (eqs. 30-31), 2 "minimax" (ℓ∞, Remark 2), 3 "box"
+    /// (box-constrained least squares). A bad value is refused by serde, with its line and key.
     #[serde(default = "default_allocator")]
-    pub allocator: Vec<Spanned<i64>>,
+    pub allocator: Vec<Spanned<Allocator>>,
     /// The controller FMU's `law`: 0 the paper's law (21)-(22), 1 the robust region law.
     #[serde(default = "default_law")]
     pub law: Vec<Spanned<i64>>,
@@ -109,8 +111,8 @@ fn default_zero() -> Vec<Spanned<f64>> {
 fn default_f_max() -> Vec<Spanned<f64>> {
     one(plant_rapier::config::DEFAULT_F_MAX)
 }
-fn default_allocator() -> Vec<Spanned<i64>> {
-    vec![Spanned::new(0..0, 0)]
+fn default_allocator() -> Vec<Spanned<Allocator>> {
+    vec![Spanned::new(0..0, Allocator::Pseudoinverse)]
 }
 fn default_law() -> Vec<Spanned<i64>> {
     vec![Spanned::new(0..0, 0)]
@@ -118,9 +120,6 @@ fn default_law() -> Vec<Spanned<i64>> {
 fn default_start_offset() -> Vec<Spanned<String>> {
     vec![Spanned::new(0..0, "0".into())]
 }
-
-/// The allocators the controller FMU knows (its `allocator` parameter's range).
-pub const ALLOCATORS: std::ops::RangeInclusive<i64> = 0..=3;
 
 /// The control laws the controller FMU knows (its `law` parameter's range).
 pub const LAWS: std::ops::RangeInclusive<i64> = 0..=1;
@@ -206,7 +205,7 @@ pub struct Campaign {
     pub current_speed: Vec<f64>,
     pub current_direction_deg: Vec<f64>,
     pub f_max: Vec<f64>,
-    pub allocator: Vec<i32>,
+    pub allocator: Vec<Allocator>,
     pub law: Vec<i32>,
     pub start_offset: Vec<StartOffset>,
     pub metrics: Vec<String>,
@@ -358,14 +357,7 @@ impl Checker<'_> {
         if p.allocator.is_empty() {
             return self.err("parameters.allocator", 0..0, "needs at least one value".into());
         }
-        let mut allocator = Vec::new();
-        for a in &p.allocator {
-            let v = *a.get_ref();
-            if !ALLOCATORS.contains(&v) {
-                return self.err("parameters.allocator", a.span(), format!("{v} is not an allocator (0 pseudoinverse, 1 saturation-weighted, 2 l-infinity, 3 box-constrained)"));
-            }
-            allocator.push(v as i32);
-        }
+        let allocator: Vec<Allocator> = p.allocator.iter().map(|a| *a.get_ref()).collect();
         if p.law.is_empty() {
             return self.err("parameters.law", 0..0, "needs at least one value".into());
         }
@@ -388,12 +380,12 @@ impl Checker<'_> {
             }
         }
         let metrics = match &raw.metrics {
-            None => METRICS.iter().map(|m| m.to_string()).collect(),
+            None => default_names(),
             Some(list) => {
                 let mut names = Vec::new();
                 for m in list {
-                    if !METRICS.contains(&m.get_ref().as_str()) {
-                        return self.err("metrics", m.span(), format!("unknown metric '{}' (known: {})", m.get_ref(), METRICS.join(", ")));
+                    if !Metrics::NAMES.contains(&m.get_ref().as_str()) {
+                        return self.err("metrics", m.span(), crate::metrics::position(m.get_ref()).unwrap_err());
                     }
                     if !names.contains(m.get_ref()) {
                         names.push(m.get_ref().clone());
@@ -568,9 +560,14 @@ mod tests {
     fn allocator_outside_zero_to_three_is_named_with_its_line() {
         let e = parse("duration = 30\n[faults]\nsets = [\"none\"]\n[parameters]\nallocator = [0,\n 4]\n", "t").unwrap_err();
         assert_eq!((e.line, e.key.as_str()), (Some(6), "parameters.allocator"), "{e}");
-        let c = parse("duration = 30\n[faults]\nsets = [\"none\"]\n[parameters]\nallocator = [3, 1]\n", "t").unwrap();
-        assert_eq!(c.allocator, vec![3, 1]);
-        assert_eq!(parse(GOOD, "t").unwrap().allocator, vec![0]);
+        assert!(e.message.contains("got 4: it is not an allocator"), "{e}");
+        let e = parse("duration = 30\n[faults]\nsets = [\"none\"]\n[parameters]\nallocator = [\"boxed\"]\n", "t").unwrap_err();
+        assert_eq!((e.line, e.key.as_str()), (Some(5), "parameters.allocator"), "{e}");
+        assert!(e.message.contains("\"boxed\"") && e.message.contains("3 (box)"), "{e}");
+        // By number or by name, the same allocators.
+        let c = parse("duration = 30\n[faults]\nsets = [\"none\"]\n[parameters]\nallocator = [3, 1, \"minimax\"]\n", "t").unwrap();
+        assert_eq!(c.allocator, vec![Allocator::Box, Allocator::SaturationWeighted, Allocator::Minimax]);
+        assert_eq!(parse(GOOD, "t").unwrap().allocator, vec![Allocator::Pseudoinverse]);
     }
 
     #[test]

@@ -13,3 +13,4 @@ pub mod plan;
 pub mod results;
 pub mod run_json;
 pub mod runner;
+pub mod schema;

@@ -2,6 +2,7 @@
 //! on the order of the file or on the other runs: `--resume` and the Dask runner key results by it.
 
 use crate::file::{Campaign, FaultSet};
+use scenario::{Allocator, Case, ControllerKind};
 use serde::Serialize;
 use sim::master::{Coupling, ReferenceMode, RunSpec};
 use std::collections::HashSet;
@@ -23,8 +24,8 @@ pub struct Run {
     pub current_ned: [f64; 3],
     /// Thruster limit: the plant's saturation and the controller's `F_max`.
     pub f_max: f64,
-    /// The controller's `allocator` (0..=3).
-    pub allocator: i32,
+    /// The controller's `allocator` (its FMU number in JSON: 0..=3).
+    pub allocator: Allocator,
     /// The controller's `law` (0 the paper's law, 1 the robust region law).
     pub law: i32,
     /// The start offset as canonical text ("0", "3m", "yaw90", "3m+yaw90"; file.rs).
@@ -88,7 +89,14 @@ impl Run {
         };
         let mut text = format!(
             "faults={faults};kappa_r={};theta={};current={}@{};f_max={};allocator={};T={};h={}",
-            self.kappa_r, self.theta_hat_fraction, self.current_speed, self.current_direction_deg, self.f_max, self.allocator, self.duration, self.step
+            self.kappa_r,
+            self.theta_hat_fraction,
+            self.current_speed,
+            self.current_direction_deg,
+            self.f_max,
+            self.allocator.index(),
+            self.duration,
+            self.step
         );
         // The axes added later appear only when they differ from the old behaviour, so that
         // every earlier campaign keeps its run ids.
@@ -104,13 +112,7 @@ impl Run {
 
 /// Law 1's default projection bounds [0.5 θ, 1.5 θ] (controller-fmu's `RobustGains::default`).
 pub fn theta_bounds() -> ([f64; 8], [f64; 8]) {
-    let theta = vehicle::OdinParams::paper().theta();
-    let (mut lo, mut hi) = ([0.0; 8], [0.0; 8]);
-    for i in 0..8 {
-        lo[i] = theta[i] * 0.5;
-        hi[i] = theta[i] * 1.5;
-    }
-    (lo, hi)
+    run_record::metrics::theta_bounds(&vehicle::OdinParams::paper().theta().into())
 }
 
 /// The plant's η(0) for a start offset: the scenario's start, `radial_m` added to x (radially
@@ -133,7 +135,7 @@ pub struct Axes<'a> {
     pub current_speed: f64,
     pub current_direction_deg: f64,
     pub f_max: f64,
-    pub allocator: i32,
+    pub allocator: Allocator,
     pub law: i32,
     pub start_offset: &'a crate::file::StartOffset,
     pub duration: f64,
@@ -250,8 +252,11 @@ impl Run {
             Some(time) => self.fault_set.iter().map(|&thruster| scenario::Fault { thruster, time }).collect(),
         };
         RunSpec {
-            case: self.id.clone(),
-            controller: "region".into(),
+            // What the run is follows from its parameters: a fault case when a thruster fails,
+            // conventional tracking at the point-sized κ_r (scenario::ControllerKind::of_kappa_r).
+            case: Case::of_faults(&faults),
+            controller: ControllerKind::of_kappa_r(self.kappa_r),
+            label: self.id.clone(),
             kappa_r: self.kappa_r,
             faults,
             duration: self.duration,
@@ -291,9 +296,11 @@ mod tests {
     fn allocator_and_f_max_reach_the_run_spec() {
         let p = plan("duration = 10\n[faults]\nsets = [\"none\"]\n[parameters]\nallocator = [0, 2]\nf_max = [5, 100]\n");
         assert_eq!(p.runs.len(), 4);
-        let r = p.runs.iter().find(|r| r.allocator == 2 && r.f_max == 5.0).unwrap();
+        let r = p.runs.iter().find(|r| r.allocator == Allocator::Minimax && r.f_max == 5.0).unwrap();
         let spec = r.spec();
-        assert_eq!((spec.allocator, spec.controller_f_max, spec.plant.f_max), (2, Some(5.0), 5.0));
+        assert_eq!((spec.allocator, spec.controller_f_max, spec.plant.f_max), (Allocator::Minimax, Some(5.0), 5.0));
+        // In plan.json (the Dask runner's input) the allocator is the FMU's number.
+        assert_eq!(serde_json::to_value(r).unwrap()["allocator"], serde_json::json!(2));
         let ids: HashSet<_> = p.runs.iter().map(|r| r.id.clone()).collect();
         assert_eq!(ids.len(), 4, "the allocator is part of the id");
     }

@@ -40,15 +40,18 @@ pub struct Resumed {
     pub retried: usize,
 }
 
+/// The first columns of results.csv: what the run was ([`row`] fills them in this order).
+pub const RUN_COLUMNS: [&str; 12] =
+    ["id", "faults", "fault_time", "kappa_r", "theta_hat_fraction", "current_speed", "current_direction_deg", "f_max", "allocator", "law", "start_offset", "lost_rank"];
+
+/// The last columns: how the run went.
+pub const END_COLUMNS: [&str; 2] = ["status", "wall_time_s"];
+
 /// The columns: what the run was, then the chosen metrics, then how it went.
 pub fn header(plan: &Plan) -> Vec<String> {
-    let mut h: Vec<String> =
-        ["id", "faults", "fault_time", "kappa_r", "theta_hat_fraction", "current_speed", "current_direction_deg", "f_max", "allocator", "law", "start_offset", "lost_rank"]
-            .iter()
-            .map(|s| s.to_string())
-            .collect();
+    let mut h: Vec<String> = RUN_COLUMNS.iter().map(|s| s.to_string()).collect();
     h.extend(plan.metrics.iter().cloned());
-    h.extend(["status", "wall_time_s"].iter().map(|s| s.to_string()));
+    h.extend(END_COLUMNS.iter().map(|s| s.to_string()));
     h
 }
 
@@ -65,7 +68,8 @@ pub fn row(run: &Run, metrics: Result<&[f64], &str>, n_metrics: usize, wall: f64
         run.current_speed.to_string(),
         run.current_direction_deg.to_string(),
         run.f_max.to_string(),
-        run.allocator.to_string(),
+        // The FMU's number, as results.csv has always held it.
+        run.allocator.index().to_string(),
         run.law.to_string(),
         run.start_offset.clone(),
         run.lost_rank.to_string(),

@@ -20,7 +20,7 @@
 //! Exit status: 0 every run answered (ok or failed), 2 bad input or flags, 1 another error (the
 //! FMU cannot be loaded, stdout is closed).
 
-use crate::file::{parse_start_offset, ALLOCATORS, LAWS};
+use crate::file::{parse_start_offset, LAWS};
 use crate::plan::{Axes, Run};
 use crate::runner;
 use anyhow::{Context, Result};
@@ -123,7 +123,6 @@ fn parse_fields(text: &str) -> Result<Run, (String, String)> {
     positive("theta_hat_fraction", given.theta_hat_fraction)?;
     positive("f_max", given.f_max)?;
     check(given.current_speed >= 0.0, "current_speed", || format!("{} is negative", given.current_speed))?;
-    check(ALLOCATORS.contains(&(given.allocator as i64)), "allocator", || format!("{} is not an allocator (0..=3)", given.allocator))?;
     check(LAWS.contains(&(given.law as i64)), "law", || format!("{} is not a control law (0..=1)", given.law))?;
     sim::master::step_count(given.duration, given.step).map_err(|(key, m)| (key.to_string(), m))?;
     let offset = parse_start_offset(&given.start_offset).map_err(|m| ("start_offset".to_string(), m))?;
@@ -264,7 +263,8 @@ pub fn die_with_parent() {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::metrics::METRICS;
+    use crate::metrics::Metrics;
+    const METRICS: [&str; Metrics::NAMES.len()] = Metrics::NAMES;
 
     fn plan() -> crate::plan::Plan {
         let text = "duration = 2\n[faults]\nsets = [\"none\", \"1+5\"]\ntimes = [1]\n[parameters]\ncurrent_speed = [0, 0.1]\ncurrent_direction_deg = [30]\nlaw = [0, 1]\nstart_offset = [\"0\", \"3m+yaw90\"]\n";

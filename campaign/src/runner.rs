@@ -2,7 +2,7 @@
 //! metrics written as a CSV row when it ends, its samples dropped then (memory does not grow with
 //! the number of runs).
 
-use crate::metrics::{compute, METRICS};
+use crate::metrics::Metrics;
 use crate::plan::{Plan, Run};
 use crate::results;
 use anyhow::{Context, Result};
@@ -41,12 +41,9 @@ impl Outcome {
     }
 }
 
-/// The positions in [`METRICS`] of the metrics a plan records, in its order.
+/// The positions in [`Metrics::NAMES`] of the metrics a plan records, in its order.
 pub fn pick(metrics: &[String]) -> Result<Vec<usize>> {
-    metrics
-        .iter()
-        .map(|m| METRICS.iter().position(|k| k == m).with_context(|| format!("unknown metric '{m}' (known: {})", METRICS.join(", "))))
-        .collect()
+    metrics.iter().map(|m| crate::metrics::position(m).map_err(anyhow::Error::msg)).collect()
 }
 
 /// What one run gave: its results.csv row and the chosen metrics' values or its error.
@@ -70,7 +67,7 @@ pub fn run_one(fmu: &Arc<Fmu>, run: &Run, pick: &[usize]) -> Done {
         let r = sim::master::run(fmu.clone(), &run.spec(), |_, _| {});
         wall_s = t0.elapsed().as_secs_f64();
         r.map(|r| {
-            let all = compute(&r.samples, run.step, run.fault_time, &run.theta_min, &run.theta_max);
+            let all = Metrics::compute(&r.samples, run.step, run.fault_time, &run.theta_min, &run.theta_max).values();
             pick.iter().map(|&i| all[i]).collect::<Vec<f64>>()
         })
     }));

@@ -14,18 +14,19 @@ fn fmu() -> Arc<sim::fmi2::Fmu> {
     Arc::new(sim::fmi2::Fmu::load(&p).unwrap())
 }
 
-fn metric(values: &[f64], name: &str) -> f64 {
-    values[metrics::METRICS.iter().position(|m| *m == name).unwrap()]
+/// A metric by its results.csv name.
+fn metric(m: &metrics::Metrics, name: &str) -> f64 {
+    m.get(name).unwrap_or_else(|| panic!("no metric {name}"))
 }
 
 /// Runs every run of `text` and checks law 1's per-sample properties on each; returns the runs
 /// with their metrics.
-fn run_checked(text: &str) -> Vec<(plan::Run, Vec<f64>)> {
+fn run_checked(text: &str) -> Vec<(plan::Run, metrics::Metrics)> {
     let fmu = fmu();
     let p = plan::expand(&file::parse(text, "robustness-subset.toml").unwrap());
     let mut out = Vec::new();
     for run in &p.runs {
-        assert_eq!((run.law, run.allocator), (1, 3));
+        assert_eq!((run.law, run.allocator), (1, scenario::Allocator::Box));
         let r = sim::master::run(fmu.clone(), &run.spec(), |_, _| {}).unwrap();
         let name = &run.label;
         for s in &r.samples {
@@ -44,10 +45,10 @@ fn run_checked(text: &str) -> Vec<(plan::Run, Vec<f64>)> {
                 );
             }
         }
-        let m = metrics::compute(&r.samples, run.step, run.fault_time, &run.theta_min, &run.theta_max).to_vec();
+        let m = metrics::Metrics::compute(&r.samples, run.step, run.fault_time, &run.theta_min, &run.theta_max);
         // The same properties through the campaign's metrics (what results.csv records).
-        assert!(metric(&m, "max_abs_force_N") <= run.f_max, "{name}: {m:?}");
-        assert!(metric(&m, "theta_hat_rel_min") >= 0.0 && metric(&m, "theta_hat_rel_max") <= 1.0, "{name}: {m:?}");
+        assert!(m.max_abs_force_n <= run.f_max, "{name}: {m:?}");
+        assert!(m.theta_hat_rel_min >= 0.0 && m.theta_hat_rel_max <= 1.0, "{name}: {m:?}");
         out.push((run.clone(), m));
     }
     out

@@ -53,7 +53,7 @@ pub struct CampaignArgs {
 pub fn run(a: &CampaignArgs) -> Result<ExitCode> {
     if a.run_json {
         run_json::die_with_parent();
-        let all: Vec<String> = campaign::metrics::METRICS.iter().map(|m| m.to_string()).collect();
+        let all: Vec<String> = campaign::metrics::default_names();
         let metrics = a.metrics.as_ref().unwrap_or(&all);
         return Ok(match run_json::serve(&a.fmu, metrics, std::io::stdin().lock(), std::io::stdout().lock())? {
             Served::Answered => ExitCode::SUCCESS,

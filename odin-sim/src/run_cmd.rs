@@ -7,10 +7,10 @@ use anyhow::Result;
 use clap::{Args, ValueEnum};
 use render::draw::{Options, Run};
 use render::{RenderError, Trajectory};
-use scenario::Fault;
+use run_record::Sample;
+use scenario::{Allocator, Fault};
 use sim::experiment::{run_all, table1, write_outputs, ScenarioFile};
 use sim::master::{Coupling, ReferenceMode, RunResult};
-use sim::record::Sample;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -34,9 +34,9 @@ pub struct RunArgs {
     /// Multiply the controller's default adaptation gain L_d = diag(θ̂(0))².
     #[arg(long)]
     l_d_scale: Option<f64>,
-    /// Thrust allocator of the controller: 0 pseudoinverse (paper), 1 saturation-weighted, 2 l-infinity, 3 box-constrained.
+    /// Thrust allocator of the controller, by number or name: 0 pseudoinverse (paper), 1 saturation_weighted, 2 minimax (l-infinity), 3 box (box-constrained).
     #[arg(long)]
-    allocator: Option<i32>,
+    allocator: Option<Allocator>,
     /// The controller's thruster limit F_max (N) used by allocators 1-3 (the plant's is the scenario's f_max).
     #[arg(long)]
     controller_f_max: Option<f64>,
@@ -227,7 +227,7 @@ mod tests {
             })
             .collect();
         let mut csv = Vec::new();
-        sim::record::write_samples(&mut csv, &samples).unwrap();
+        run_record::write_samples(&mut csv, &samples).unwrap();
         let read = Trajectory::from_reader(csv.as_slice()).unwrap();
         let mem = trajectory(&samples).unwrap();
         assert_eq!((&mem.t, &mem.eta, &mem.eta_d, &mem.thrust), (&read.t, &read.eta, &read.eta_d, &read.thrust));

@@ -1,7 +1,7 @@
 //! `odin-sim render` from recorded CSVs: bad input is exit status 2 with the reason, κ_r comes
 //! from summary.json next to the CSV, and a folder of the master's stands for the runs it lists.
 
-use sim::record::{write_samples, Sample};
+use run_record::{write_samples, Sample};
 use std::path::Path;
 use std::process::{Command, Output};
 

@@ -2,12 +2,7 @@
 same operations in the same order as the Rust code so that both give the same doubles."""
 import math
 
-METRICS = ("total_input_Ns", "total_input_horizontal_Ns", "total_input_vertical_Ns", "max_region_f",
-           "max_error_m", "rms_error_m", "final_error_m", "fraction_outside", "max_abs_force_N",
-           "max_region_f_after_fault", "fraction_outside_after_fault", "fraction_inside_after_60s",
-           "first_inside_s", "theta_hat_rel_min", "theta_hat_rel_max", "max_abs_disturbance_hat_N")
-
-SETTLED_AFTER_S = 60.0
+from .schema import DEFAULT_METRICS as METRICS, SETTLED_AFTER_S  # noqa: F401  (re-exported)
 
 
 class Accumulator:

@@ -160,26 +160,10 @@ pub trait Allocator {
     }
 }
 
-/// The FMU's `allocator` parameter.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum AllocatorKind {
-    Pseudoinverse = 0,
-    SaturationWeighted = 1,
-    Minimax = 2,
-    Box = 3,
-}
-
-impl AllocatorKind {
-    pub fn from_i32(v: i32) -> Result<Self, String> {
-        match v {
-            0 => Ok(Self::Pseudoinverse),
-            1 => Ok(Self::SaturationWeighted),
-            2 => Ok(Self::Minimax),
-            3 => Ok(Self::Box),
-            _ => Err(format!("allocator must be 0 (pseudoinverse), 1 (saturation-weighted), 2 (l-infinity minimax) or 3 (box-constrained), got {v}")),
-        }
-    }
-}
+/// The FMU's `allocator` parameter: the one allocator enum of the workspace
+/// (`scenario::Allocator`, which the scenario file, the master, the campaigns and their JSON use),
+/// so that a number means the same allocator everywhere.
+pub use scenario::Allocator as AllocatorKind;
 
 /// Check a thruster limit before building an allocator with it.
 pub fn validate_f_max(f_max: f64) -> Result<(), String> {

@@ -5,13 +5,11 @@
 use crate::Trajectory;
 use std::f64::consts::PI;
 
-const OMEGA: f64 = 2.0 * PI / 100.0;
-const OMEGA_Z: f64 = 2.0 * PI / 150.0;
 const FAULT_TIME: f64 = 120.0;
 
-/// scenario.md's desired pose η_d(t).
+/// scenario.md's desired pose η_d(t): the path of `scenario`, the one definition.
 pub(crate) fn desired_pose(t: f64) -> [f64; 6] {
-    [1.5 * (OMEGA * t).cos(), 1.5 * (OMEGA * t).sin(), -1.2 + 0.25 * (1.0 - (OMEGA_Z * t).cos()), 0.0, 0.0, 0.0]
+    scenario::ScenarioPath::default().at(t).0.into()
 }
 
 impl Trajectory {

@@ -1,5 +1,4 @@
 use crate::RenderError;
-use std::collections::HashMap;
 use std::path::Path;
 
 /// One recorded run, one entry per sample. Angles in rad, positions NED in m, forces in N.
@@ -32,51 +31,25 @@ impl Trajectory {
         })
     }
 
-    /// Same as [`Trajectory::from_csv`] from any reader (no path in the errors).
+    /// Same as [`Trajectory::from_csv`] from any reader (no path in the errors). The columns are
+    /// found by `run_record`'s names (the writer's), so the two cannot disagree on a spelling.
     pub fn from_reader(reader: impl std::io::Read) -> Result<Self, RenderError> {
-        let mut rdr = csv::ReaderBuilder::new().trim(csv::Trim::All).from_reader(reader);
-        let headers = rdr.headers().map_err(|e| RenderError::input(None, format!("cannot read the header: {e}")))?.clone();
-        let index: HashMap<&str, usize> = headers.iter().enumerate().map(|(i, h)| (h, i)).collect();
-        let col = |name: String| -> Result<usize, RenderError> { index.get(name.as_str()).copied().ok_or_else(|| RenderError::input(None, format!("missing column `{name}`"))) };
-        let group = |prefix: &str, n: usize| -> Result<Vec<usize>, RenderError> { (1..=n).map(|i| col(format!("{prefix}_{i}"))).collect() };
-        let c_t = col("t".into())?;
-        let c_eta = group("eta", 6)?;
-        let c_eta_d = group("eta_d", 6)?;
-        let c_f = group("F_th", 8)?;
-        let c_in = col("inside_region".into())?;
-        let c_th = group("theta_hat", 8)?;
-        let c_h = group("health", 8)?;
-
+        use run_record::Field;
+        let arr6 = |v: &[f64]| -> [f64; 6] { v.try_into().expect("six values") };
+        let arr8 = |v: &[f64]| -> [f64; 8] { v.try_into().expect("eight values") };
         let mut traj = Trajectory::default();
-        for (row, rec) in rdr.records().enumerate() {
-            let line = row + 2;
-            let rec = rec.map_err(|e| RenderError::input(None, format!("line {line}: {e}")))?;
-            let get = |c: usize| -> Result<f64, RenderError> {
-                let s = rec.get(c).unwrap_or("");
-                s.parse::<f64>().map_err(|_| RenderError::input(None, format!("line {line}, column `{}`: not a number: {s:?}", &headers[c])))
-            };
-            let arr6 = |cs: &[usize]| -> Result<[f64; 6], RenderError> {
-                let mut a = [0.0; 6];
-                for (k, &c) in cs.iter().enumerate() {
-                    a[k] = get(c)?;
-                }
-                Ok(a)
-            };
-            let arr8 = |cs: &[usize]| -> Result<[f64; 8], RenderError> {
-                let mut a = [0.0; 8];
-                for (k, &c) in cs.iter().enumerate() {
-                    a[k] = get(c)?;
-                }
-                Ok(a)
-            };
-            traj.t.push(get(c_t)?);
-            traj.eta.push(arr6(&c_eta)?);
-            traj.eta_d.push(arr6(&c_eta_d)?);
-            traj.thrust.push(arr8(&c_f)?);
-            traj.inside_region.push(get(c_in)? > 0.5);
-            traj.theta_hat.push(arr8(&c_th)?);
-            traj.healthy.push(arr8(&c_h)?.map(|h| h > 0.5));
-        }
+        let fields = [Field::T, Field::Eta, Field::EtaD, Field::FTh, Field::InsideRegion, Field::ThetaHat, Field::Health];
+        run_record::columns::read_rows(reader, &fields, |r| {
+            traj.t.push(r.get(Field::T)[0]);
+            traj.eta.push(arr6(r.get(Field::Eta)));
+            traj.eta_d.push(arr6(r.get(Field::EtaD)));
+            traj.thrust.push(arr8(r.get(Field::FTh)));
+            traj.inside_region.push(r.get(Field::InsideRegion)[0] > 0.5);
+            traj.theta_hat.push(arr8(r.get(Field::ThetaHat)));
+            traj.healthy.push(arr8(r.get(Field::Health)).map(|h| h > 0.5));
+            Ok(())
+        })
+        .map_err(|e| RenderError::input(None, e.0))?;
         traj.validate()?;
         Ok(traj)
     }

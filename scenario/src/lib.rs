@@ -4,5 +4,5 @@
 pub mod cases;
 pub mod reference;
 
-pub use cases::{Case, ControllerKind, Fault};
+pub use cases::{Allocator, Case, ControllerKind, Fault};
 pub use reference::{Reference, ScenarioPath};

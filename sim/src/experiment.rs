@@ -3,12 +3,12 @@
 
 use crate::fmi2::Fmu;
 use crate::master::{run, Coupling, ReferenceMode, RunResult, RunSpec};
-use crate::metrics::{total_input, tracking, TotalInput, Tracking};
 use crate::record::write_csv;
 use anyhow::{bail, Context, Result};
 use plant_rapier::PlantConfig;
 use rayon::prelude::*;
-use scenario::cases::{self, Case, ControllerKind, Fault};
+use run_record::Metrics;
+use scenario::cases::{self, Allocator, Case, ControllerKind, Fault};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 use std::sync::Arc;
@@ -33,8 +33,9 @@ pub struct ScenarioFile {
     pub current: [f64; 3],
     /// Multiplies the controller's default L_d = diag(θ̂(0))² (the paper gives no L_d).
     pub l_d_scale: f64,
-    /// The controller's thrust allocator (0 pseudoinverse, 1 saturation-weighted, 2 ℓ∞, 3 box).
-    pub allocator: i32,
+    /// The controller's thrust allocator: its number (0 pseudoinverse, 1 saturation-weighted,
+    /// 2 ℓ∞, 3 box) or its name (`"box"`).
+    pub allocator: Allocator,
     /// The controller's thruster limit F_max (N) for allocators 1–3; unset keeps the FMU default.
     pub controller_f_max: Option<f64>,
     /// The control law of every run: 0 the paper's (21)–(22), 1 the robust region law.
@@ -207,7 +208,7 @@ impl Default for ScenarioFile {
             thruster_time_constant: 0.0,
             current: [0.0; 3],
             l_d_scale: 1.0,
-            allocator: 0,
+            allocator: Allocator::Pseudoinverse,
             controller_f_max: None,
             law: 0,
             current_process: None,
@@ -291,8 +292,9 @@ impl ScenarioFile {
         for case in [Case::NoFault, Case::Fault] {
             for kind in [ControllerKind::Region, ControllerKind::Conventional] {
                 runs.push(RunSpec {
-                    case: case.name().into(),
-                    controller: kind.name().into(),
+                    case,
+                    controller: kind,
+                    label: format!("{case}_{kind}"),
                     kappa_r: if kind == ControllerKind::Region { self.kappa_region } else { self.kappa_conventional },
                     faults: if case == Case::Fault { faults.clone() } else { vec![] },
                     duration: self.duration,
@@ -312,29 +314,21 @@ impl ScenarioFile {
     }
 }
 
-/// One run's line of summary.json (field names fixed by the project, units in the name).
+/// One run's line of summary.json (field names fixed by the project, units in the name): what the
+/// run was, then every metric of [`run_record::Metrics`] under its name.
 #[derive(Clone, Debug, Serialize)]
-#[allow(non_snake_case)]
 pub struct RunSummary {
-    pub case: String,
-    pub controller: String,
+    pub case: Case,
+    pub controller: ControllerKind,
     pub kappa_r: f64,
     /// Written only for law 1, so that the paper's summary.json stays as it was.
     #[serde(skip_serializing_if = "is_paper_law")]
     pub law: i32,
     pub faults: Vec<String>,
-    pub total_input_horizontal_Ns: f64,
-    pub total_input_vertical_Ns: f64,
-    pub total_input_Ns: f64,
-    pub total_input_horizontal_sum_N: f64,
-    pub total_input_vertical_sum_N: f64,
-    pub total_input_sum_N: f64,
+    #[serde(flatten)]
+    pub metrics: Metrics,
     pub sample_interval_s: f64,
     pub samples: usize,
-    pub rms_error_after_60s: f64,
-    pub max_error_after_60s: f64,
-    pub fraction_outside_after_60s: f64,
-    pub max_abs_force_N: f64,
     pub wall_time_s: f64,
     pub csv: String,
 }
@@ -344,26 +338,19 @@ fn is_paper_law(law: &i32) -> bool {
 }
 
 fn summarize(r: &RunResult, csv: &str) -> RunSummary {
-    let t: TotalInput = total_input(&r.samples, r.spec.step);
-    let tr: Tracking = tracking(&r.samples, 60.0);
+    // θ̂ measured against law 1's default bounds [0.5 θ, 1.5 θ], as a campaign measures it.
+    let theta: [f64; 8] = vehicle::OdinParams::paper().theta().into();
+    let (theta_min, theta_max) = run_record::metrics::theta_bounds(&theta);
+    let fault_time = r.spec.faults.iter().map(|f| f.time).reduce(f64::min);
     RunSummary {
-        case: r.spec.case.clone(),
-        controller: r.spec.controller.clone(),
+        case: r.spec.case,
+        controller: r.spec.controller,
         kappa_r: r.spec.kappa_r,
         law: r.spec.law,
         faults: r.spec.faults.iter().map(|f| f.to_string()).collect(),
-        total_input_horizontal_Ns: t.horizontal_ns,
-        total_input_vertical_Ns: t.vertical_ns,
-        total_input_Ns: t.total_ns,
-        total_input_horizontal_sum_N: t.horizontal_sum_n,
-        total_input_vertical_sum_N: t.vertical_sum_n,
-        total_input_sum_N: t.total_sum_n,
-        sample_interval_s: t.sample_interval_s,
-        samples: t.samples,
-        rms_error_after_60s: tr.rms_error,
-        max_error_after_60s: tr.max_error,
-        fraction_outside_after_60s: tr.fraction_outside,
-        max_abs_force_N: tr.max_abs_force_n,
+        metrics: Metrics::compute(&r.samples, r.spec.step, fault_time, &theta_min, &theta_max),
+        sample_interval_s: r.spec.step,
+        samples: r.samples.len(),
         wall_time_s: r.wall_time_s,
         csv: csv.to_string(),
     }
@@ -379,7 +366,7 @@ pub fn run_all<P: FnMut(usize, usize)>(fmu_path: &Path, specs: &[RunSpec], progr
         .par_iter()
         .map(|spec| {
             let result = run(fmu.clone(), spec, progress(spec));
-            result.with_context(|| format!("run {}_{}", spec.case, spec.controller))
+            result.with_context(|| format!("run {}", spec.label))
         })
         .collect()
 }
@@ -427,26 +414,33 @@ pub const PAPER_TABLE1: [(f64, f64); 3] = [(487.42, 483.29), (229.53, 218.43), (
 /// Table 1 as the paper lays it out, per case, with the paper's numbers beside.
 pub fn table1(summaries: &[RunSummary]) -> String {
     let mut s = String::new();
-    for case in ["no_fault", "fault"] {
-        let pick = |c: &str| summaries.iter().find(|r| r.case == case && r.controller == c);
-        let (Some(conv), Some(region)) = (pick("conventional"), pick("region")) else { continue };
+    for case in Case::ALL {
+        let pick = |c: ControllerKind| summaries.iter().find(|r| r.case == case && r.controller == c);
+        let (Some(conv), Some(region)) = (pick(ControllerKind::Conventional), pick(ControllerKind::Region)) else { continue };
+        let (conv_m, region_m) = (&conv.metrics, &region.metrics);
         s += &format!("\nTable 1, case {case}: total input = sum over the {} samples of ||F||_2, times dt = {} s\n", conv.samples, conv.sample_interval_s);
         s += &format!("{:<24}{:>26}{:>26}{:>20}\n", "", "Conventional tracking", "Proposed (region)", "paper (conv / reg)");
         s += &format!("{:<24}{:>13}{:>13}{:>13}{:>13}\n", "", "N*s", "sum N", "N*s", "sum N");
         let rows = [
-            ("Horizontal thrusters", conv.total_input_horizontal_Ns, conv.total_input_horizontal_sum_N, region.total_input_horizontal_Ns, region.total_input_horizontal_sum_N),
-            ("Vertical thrusters", conv.total_input_vertical_Ns, conv.total_input_vertical_sum_N, region.total_input_vertical_Ns, region.total_input_vertical_sum_N),
-            ("Total input", conv.total_input_Ns, conv.total_input_sum_N, region.total_input_Ns, region.total_input_sum_N),
+            (
+                "Horizontal thrusters",
+                conv_m.total_input_horizontal_ns,
+                conv_m.total_input_horizontal_sum_n,
+                region_m.total_input_horizontal_ns,
+                region_m.total_input_horizontal_sum_n,
+            ),
+            ("Vertical thrusters", conv_m.total_input_vertical_ns, conv_m.total_input_vertical_sum_n, region_m.total_input_vertical_ns, region_m.total_input_vertical_sum_n),
+            ("Total input", conv_m.total_input_ns, conv_m.total_input_sum_n, region_m.total_input_ns, region_m.total_input_sum_n),
         ];
         for ((label, a, b, c, d), (pc, pr)) in rows.iter().zip(PAPER_TABLE1) {
             s += &format!("{label:<24}{a:>13.2}{b:>13.1}{c:>13.2}{d:>13.1}{:>20}\n", format!("{pc:.2} / {pr:.2}"));
         }
-        let change = 100.0 * (region.total_input_Ns - conv.total_input_Ns) / conv.total_input_Ns;
+        let change = 100.0 * (region_m.total_input_ns - conv_m.total_input_ns) / conv_m.total_input_ns;
         s += &format!(
             "region vs conventional total input: {change:+.1} % (paper: {:+.1} %); rms error after 60 s: {:.4} vs {:.4}\n",
             100.0 * (PAPER_TABLE1[2].1 - PAPER_TABLE1[2].0) / PAPER_TABLE1[2].0,
-            region.rms_error_after_60s,
-            conv.rms_error_after_60s
+            region_m.rms_error_after_60s,
+            conv_m.rms_error_after_60s
         );
     }
     s

@@ -5,7 +5,7 @@ use crate::fmi2::{Fmu, LogRecord, Slave, VariableType};
 use crate::record::Sample;
 use anyhow::{Context, Result};
 use plant_rapier::{PlantConfig, RapierPlant};
-use scenario::{cases::health_at, Fault, ScenarioPath};
+use scenario::{cases::health_at, Allocator, Case, ControllerKind, Fault, ScenarioPath};
 use std::sync::Arc;
 use std::time::Instant;
 use vehicle::Thrust;
@@ -35,8 +35,13 @@ pub enum ReferenceMode {
 
 #[derive(Clone, Debug)]
 pub struct RunSpec {
-    pub case: String,
-    pub controller: String,
+    /// What the run is: the paper's case (by its faults) and the kind of controller (by κ_r),
+    /// which name its CSV (`<case>_<controller>.csv`) and its line of summary.json.
+    pub case: Case,
+    pub controller: ControllerKind,
+    /// What messages and errors call the run: `<case>_<controller>` for the paper's runs, the
+    /// run id for a campaign's.
+    pub label: String,
     pub kappa_r: f64,
     pub faults: Vec<Fault>,
     pub duration: f64,
@@ -49,8 +54,8 @@ pub struct RunSpec {
     /// θ̂(0) as this fraction of the true θ (`None`: the FMU's default, 0.85 θ). L_d is left at
     /// the FMU's value (scaled by `l_d_scale`), so that only the initial estimate changes.
     pub theta_hat_fraction: Option<f64>,
-    /// The controller FMU's `allocator` (0 = the paper's pseudoinverse; docs/allocation.md).
-    pub allocator: i32,
+    /// The controller FMU's `allocator` (the paper's pseudoinverse by default; docs/allocation.md).
+    pub allocator: Allocator,
     /// The controller FMU's `F_max` (the allocators' thruster limit); None keeps its default.
     pub controller_f_max: Option<f64>,
     /// The controller FMU's `law` (0 = the paper's law, 1 = the robust region law).
@@ -221,8 +226,7 @@ pub fn check_fault_times(faults: &[Fault], duration: f64) -> std::result::Result
 pub fn run(fmu: Arc<Fmu>, spec: &RunSpec, mut progress: impl FnMut(usize, usize)) -> Result<RunResult> {
     let started = Instant::now();
     let ports = Ports::new(&fmu)?;
-    let label = format!("{}_{}", spec.case, spec.controller);
-    let slave = Slave::instantiate(fmu, &label)?;
+    let slave = Slave::instantiate(fmu, &spec.label)?;
     let mut ctrl = Controller { slave, ports, path: ScenarioPath::default(), reference: spec.reference };
     let mut plant = RapierPlant::new(spec.plant).context("plant configuration")?;
     // Before anything is allocated: a run that cannot be done is an error, not an abort.
@@ -233,9 +237,10 @@ pub fn run(fmu: Arc<Fmu>, spec: &RunSpec, mut progress: impl FnMut(usize, usize)
     ctrl.slave.setup_experiment(0.0, Some(spec.duration))?;
     ctrl.slave.enter_initialization_mode()?;
     ctrl.slave.set_real(&[ctrl.ports.kappa_r], &[spec.kappa_r])?;
-    if spec.allocator != 0 {
+    if spec.allocator != Allocator::Pseudoinverse {
+        // An Integer at the FMI boundary: the FMU's number of the allocator.
         let vr = ctrl.slave.fmu().description.scalar("allocator", VariableType::Integer)?;
-        ctrl.slave.set_integer(&[vr], &[spec.allocator])?;
+        ctrl.slave.set_integer(&[vr], &[spec.allocator.index()])?;
     }
     if spec.law != 0 {
         let vr = ctrl.slave.fmu().description.scalar("law", VariableType::Integer)?;

@@ -2,6 +2,7 @@
 //! rapier plant: the properties the paper claims for its two cases.
 
 use scenario::cases::health_at;
+use scenario::{Case, ControllerKind};
 use sim::experiment::{quiet, run_all, ScenarioFile};
 use sim::master::RunResult;
 use std::path::PathBuf;
@@ -27,8 +28,8 @@ fn paper_cases_hold_through_the_fmu() {
         let late = r.samples.iter().filter(|s| s.t >= 60.0);
         let name = format!("{}_{}", r.spec.case, r.spec.controller);
         assert_eq!(r.samples.len(), 30_001, "{name}: one sample per 0.01 s over 300 s");
-        match r.spec.controller.as_str() {
-            "region" => {
+        match r.spec.controller {
+            ControllerKind::Region => {
                 for s in late {
                     // Inside the region (f ≤ 0), recomputed from the recorded pose and path.
                     let f: f64 = s.eta.iter().zip(&s.eta_d).map(|(a, b)| (a - b).powi(2)).sum::<f64>() - 0.25f64.powi(2);
@@ -36,7 +37,7 @@ fn paper_cases_hold_through_the_fmu() {
                     assert!(s.inside);
                 }
             }
-            _ => {
+            ControllerKind::Conventional => {
                 for s in late {
                     assert!(s.error() < 0.06, "{name}: ||eta - eta_d|| = {} at t = {}", s.error(), s.t);
                 }
@@ -50,7 +51,7 @@ fn paper_cases_hold_through_the_fmu() {
                 }
             }
         }
-        if r.spec.case == "fault" {
+        if r.spec.case == Case::Fault {
             let after = r.samples.iter().filter(|s| s.t >= 120.0).count();
             assert!(after > 18_000 && r.samples.iter().filter(|s| s.t >= 120.0).all(|s| s.f_th[0] == 0.0 && s.f_th[4] == 0.0));
             assert!(r.samples.iter().any(|s| s.t < 120.0 && s.f_th[0] != 0.0), "thruster 1 works before the fault");

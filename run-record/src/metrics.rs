@@ -1,0 +1,291 @@
+//! The figures of one run, computed from its samples only: one struct, [`Metrics`], whose serde
+//! names are the names everywhere (summary.json's keys, the campaign results' columns, a campaign
+//! file's `metrics`, `python/odin_campaign/schema.json`). `python/odin_campaign/metrics.py`
+//! computes the same figures step by step with the same operations in the same order.
+
+use crate::Sample;
+use serde::{Deserialize, Serialize};
+
+/// The time after which the "settled" figures count (`*_after_60s`): the 60 s of Table 1 and of
+/// the robustness targets (docs/results.md).
+pub const SETTLED_AFTER_S: f64 = 60.0;
+
+/// Defines [`Metrics`] and its name list from one list, so that a field, its serde name and its
+/// place in [`Metrics::NAMES`] / [`Metrics::values`] cannot drift apart.
+macro_rules! metrics {
+    ($( $(#[doc = $doc:literal])+ $field:ident => $name:literal, )+) => {
+        /// Every metric of a run, in CSV column order (the field order). NaN where a figure has
+        /// no sample to come from (`null` in JSON).
+        #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+        #[serde(deny_unknown_fields)]
+        pub struct Metrics {
+            $( $(#[doc = $doc])+ #[serde(rename = $name)] pub $field: f64, )+
+        }
+
+        impl Metrics {
+            /// The names, in field order.
+            pub const NAMES: [&'static str; [$($name),+].len()] = [$($name),+];
+            /// One line per metric, what it is (from the field docs), in field order.
+            pub const DESCRIPTIONS: [&'static str; [$($name),+].len()] = [$(concat!($($doc),+)),+];
+
+            /// The values, in [`Metrics::NAMES`] order.
+            pub fn values(&self) -> [f64; Self::NAMES.len()] {
+                [$(self.$field),+]
+            }
+        }
+    };
+}
+
+metrics! {
+    /// Σₖ (‖F_h(tₖ)‖₂ + ‖F_v(tₖ)‖₂) Δt over all samples (N·s), Table 1's "total input".
+    total_input_ns => "total_input_Ns",
+    /// Σₖ ‖F_h(tₖ)‖₂ Δt, the horizontal thrusters 1-4 (N·s).
+    total_input_horizontal_ns => "total_input_horizontal_Ns",
+    /// Σₖ ‖F_v(tₖ)‖₂ Δt, the vertical thrusters 5-8 (N·s).
+    total_input_vertical_ns => "total_input_vertical_Ns",
+    /// The largest region function f over all samples (≤ 0: never outside).
+    max_region_f => "max_region_f",
+    /// max ‖η − η_d‖ over all samples (m and rad together).
+    max_error_m => "max_error_m",
+    /// rms ‖η − η_d‖ over all samples, the start-up transient included.
+    rms_error_m => "rms_error_m",
+    /// ‖η − η_d‖ at the last sample.
+    final_error_m => "final_error_m",
+    /// The fraction of all samples outside the region.
+    fraction_outside => "fraction_outside",
+    /// max |F_i| over all samples and thrusters (N).
+    max_abs_force_n => "max_abs_force_N",
+    /// The largest f at and after the fault time (NaN without a fault).
+    max_region_f_after_fault => "max_region_f_after_fault",
+    /// The fraction of the samples at and after the fault time outside the region (NaN without a fault).
+    fraction_outside_after_fault => "fraction_outside_after_fault",
+    /// The fraction of the samples at and after 60 s inside the region (NaN for a shorter run).
+    fraction_inside_after_60s => "fraction_inside_after_60s",
+    /// The time of the first sample inside the region (NaN if never inside).
+    first_inside_s => "first_inside_s",
+    /// The smallest (θ̂ᵢ − θ_min,i)/(θ_max,i − θ_min,i) over all samples and parameters.
+    theta_hat_rel_min => "theta_hat_rel_min",
+    /// The largest (θ̂ᵢ − θ_min,i)/(θ_max,i − θ_min,i).
+    theta_hat_rel_max => "theta_hat_rel_max",
+    /// max |disturbance_hat_i| over all samples (N; 0 with law 0).
+    max_abs_disturbance_hat_n => "max_abs_disturbance_hat_N",
+    /// Σₖ ‖F_h(tₖ)‖₂ without Δt (N): Table 1's "sum N" (what the paper's unit suggests).
+    total_input_horizontal_sum_n => "total_input_horizontal_sum_N",
+    /// Σₖ ‖F_v(tₖ)‖₂ without Δt (N).
+    total_input_vertical_sum_n => "total_input_vertical_sum_N",
+    /// Σₖ (‖F_h(tₖ)‖₂ + ‖F_v(tₖ)‖₂) without Δt (N).
+    total_input_sum_n => "total_input_sum_N",
+    /// rms ‖η − η_d‖ over the samples at and after 60 s (Table 1's "rms error after 60 s"; NaN for a shorter run).
+    rms_error_after_60s => "rms_error_after_60s",
+    /// max ‖η − η_d‖ over the samples at and after 60 s (NaN for a shorter run).
+    max_error_after_60s => "max_error_after_60s",
+    /// The fraction of the samples at and after 60 s outside the region (NaN for a shorter run).
+    fraction_outside_after_60s => "fraction_outside_after_60s",
+}
+
+/// How many of [`Metrics::NAMES`] a campaign records when its file names none: the first 16, the
+/// results.csv columns campaigns have always had. The Table 1 sums and the `*_after_60s` figures
+/// after them are recorded when a campaign file names them.
+pub const CAMPAIGN_DEFAULT: usize = 16;
+
+const HORIZONTAL: [usize; 4] = [0, 1, 2, 3];
+const VERTICAL: [usize; 4] = [4, 5, 6, 7];
+
+fn group_norm(f: &[f64; 8], group: &[usize; 4]) -> f64 {
+    group.iter().map(|&i| f[i] * f[i]).sum::<f64>().sqrt()
+}
+
+impl Metrics {
+    /// The value of the metric called `name`, if there is one.
+    pub fn get(&self, name: &str) -> Option<f64> {
+        Self::NAMES.iter().position(|n| *n == name).map(|i| self.values()[i])
+    }
+
+    /// All metrics of a run sampled every `step` s. The `_after_fault` ones cover the samples at
+    /// and after `fault_time` (the start-up transient, which every run has, is left out); they
+    /// are NaN for a fault-free run. `theta_min`, `theta_max` are the bounds θ̂ is measured
+    /// against: `theta_hat_rel_*` is (θ̂ᵢ − θ_min,i)/(θ_max,i − θ_min,i), in [0, 1] while θ̂ is
+    /// inside them.
+    pub fn compute(samples: &[Sample], step: f64, fault_time: Option<f64>, theta_min: &[f64; 8], theta_max: &[f64; 8]) -> Metrics {
+        let h: f64 = samples.iter().map(|s| group_norm(&s.f_th, &HORIZONTAL)).sum();
+        let v: f64 = samples.iter().map(|s| group_norm(&s.f_th, &VERTICAL)).sum();
+        let n = samples.len().max(1) as f64;
+        let (max_f_after, outside_after) = match fault_time {
+            None => (f64::NAN, f64::NAN),
+            Some(tf) => {
+                let after: Vec<&Sample> = samples.iter().filter(|s| s.t >= tf).collect();
+                let max_f = after.iter().map(|s| s.region_f).fold(f64::NEG_INFINITY, f64::max);
+                let outside = after.iter().filter(|s| !s.inside).count() as f64 / after.len().max(1) as f64;
+                (max_f, outside)
+            }
+        };
+        let late: Vec<&Sample> = samples.iter().filter(|s| s.t >= SETTLED_AFTER_S).collect();
+        // With no sample after 60 s (a run shorter than the transient) the settled figures are
+        // NaN, not a misleading 0.
+        let n_late = if late.is_empty() { f64::NAN } else { late.len() as f64 };
+        let width: Vec<f64> = (0..8).map(|i| theta_max[i] - theta_min[i]).collect();
+        let rel = samples.iter().flat_map(|s| (0..8).map(|i| (s.theta_hat[i] - theta_min[i]) / width[i]).collect::<Vec<_>>());
+        let (rel_min, rel_max) = rel.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), r| (lo.min(r), hi.max(r)));
+        Metrics {
+            total_input_ns: (h + v) * step,
+            total_input_horizontal_ns: h * step,
+            total_input_vertical_ns: v * step,
+            max_region_f: samples.iter().map(|s| s.region_f).fold(f64::NEG_INFINITY, f64::max),
+            max_error_m: samples.iter().map(|s| s.error()).fold(0.0, f64::max),
+            rms_error_m: (samples.iter().map(|s| s.error().powi(2)).sum::<f64>() / n).sqrt(),
+            final_error_m: samples.last().map(|s| s.error()).unwrap_or(f64::NAN),
+            fraction_outside: samples.iter().filter(|s| !s.inside).count() as f64 / n,
+            max_abs_force_n: samples.iter().flat_map(|s| s.f_th.iter()).map(|f| f.abs()).fold(0.0, f64::max),
+            max_region_f_after_fault: max_f_after,
+            fraction_outside_after_fault: outside_after,
+            fraction_inside_after_60s: if late.is_empty() { f64::NAN } else { late.iter().filter(|s| s.inside).count() as f64 / late.len() as f64 },
+            first_inside_s: samples.iter().find(|s| s.inside).map_or(f64::NAN, |s| s.t),
+            theta_hat_rel_min: rel_min,
+            theta_hat_rel_max: rel_max,
+            max_abs_disturbance_hat_n: samples.iter().flat_map(|s| s.disturbance_hat.iter()).map(|d| d.abs()).fold(0.0, f64::max),
+            total_input_horizontal_sum_n: h,
+            total_input_vertical_sum_n: v,
+            total_input_sum_n: h + v,
+            rms_error_after_60s: (late.iter().map(|s| s.error().powi(2)).sum::<f64>() / n_late).sqrt(),
+            max_error_after_60s: late.iter().map(|s| s.error()).fold(if late.is_empty() { f64::NAN } else { 0.0 }, f64::max),
+            fraction_outside_after_60s: late.iter().filter(|s| !s.inside).count() as f64 / n_late,
+        }
+    }
+}
+
+/// Law 1's default projection bounds of θ̂, [0.5 θ, 1.5 θ] (the controller FMU's `theta_min`,
+/// `theta_max` defaults), against which `theta_hat_rel_*` measures both laws' θ̂ (campaigns and
+/// summary.json alike).
+pub fn theta_bounds(theta: &[f64; 8]) -> ([f64; 8], [f64; 8]) {
+    (theta.map(|t| t * 0.5), theta.map(|t| t * 1.5))
+}
+
+/// Whether the region was ever left (a sample outside it).
+pub fn left_region(samples: &[Sample]) -> bool {
+    samples.iter().any(|s| !s.inside)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn s(t: f64, ex: f64, f: f64, inside: bool, f1: f64) -> Sample {
+        let mut f_th = [0.0; 8];
+        f_th[0] = f1;
+        f_th[4] = 2.0 * f1;
+        Sample {
+            t,
+            eta: [ex, 0.0, 0.0, 0.0, 0.0, 0.0],
+            nu: [0.0; 6],
+            eta_d: [0.0; 6],
+            f_th,
+            tau: [0.0; 6],
+            region_f: f,
+            inside,
+            theta_hat: [1.0; 8],
+            health: [1.0; 8],
+            disturbance_hat: [0.0; 3],
+        }
+    }
+
+    const LO: [f64; 8] = [0.0; 8];
+    const HI: [f64; 8] = [2.0; 8];
+
+    fn compute(samples: &[Sample], step: f64, fault_time: Option<f64>) -> Metrics {
+        Metrics::compute(samples, step, fault_time, &LO, &HI)
+    }
+
+    #[test]
+    fn table1_sums_on_a_hand_computed_example() {
+        // Sample 1: horizontal (3, 4, 0, 0) → 5, vertical (0, 0, 0, 2) → 2.
+        // Sample 2: horizontal (1, 1, 1, 1) → 2, vertical (6, 0, 8, 0) → 10.
+        let mut a = s(0.0, 0.0, 0.0, true, 0.0);
+        a.f_th = [3.0, 4.0, 0.0, 0.0, 0.0, 0.0, 0.0, 2.0];
+        let mut b = s(0.5, 0.0, 0.0, true, 0.0);
+        b.f_th = [1.0, 1.0, 1.0, 1.0, 6.0, 0.0, 8.0, 0.0];
+        let m = compute(&[a, b], 0.5, None);
+        assert_eq!((m.total_input_horizontal_sum_n, m.total_input_vertical_sum_n, m.total_input_sum_n), (7.0, 12.0, 19.0));
+        assert_eq!((m.total_input_horizontal_ns, m.total_input_vertical_ns, m.total_input_ns), (3.5, 6.0, 9.5));
+    }
+
+    #[test]
+    fn settled_figures_count_only_from_60_s() {
+        let mut v = [s(10.0, 5.0, 0.0, false, 9.0), s(60.0, 3.0, 0.0, false, 1.0), s(61.0, 4.0, 0.0, true, -2.0)];
+        v[0].f_th = [9.0; 8];
+        let m = compute(&v, 1.0, None);
+        assert_eq!(m.max_error_after_60s, 4.0);
+        assert!((m.rms_error_after_60s - 12.5f64.sqrt()).abs() < 1e-12);
+        assert_eq!(m.fraction_outside_after_60s, 0.5);
+        assert_eq!(m.max_abs_force_n, 9.0);
+        let short = compute(&v[..1], 1.0, None);
+        assert!(short.rms_error_after_60s.is_nan() && short.max_error_after_60s.is_nan() && short.fraction_outside_after_60s.is_nan());
+    }
+
+    #[test]
+    fn settling_estimate_and_disturbance_metrics_on_a_hand_example() {
+        // Outside at 0 and 30 s, inside from 59.5 s, out again at 61 s: after 60 s (60, 61, 62)
+        // two of three samples are inside.
+        let mut v: Vec<Sample> = [(0.0, false), (30.0, false), (59.5, true), (60.0, true), (61.0, false), (62.0, true)]
+            .iter()
+            .map(|&(t, inside)| s(t, 0.0, 0.0, inside, 0.0))
+            .collect();
+        v[1].theta_hat[3] = 3.0; // (3 - 0) / 2 = 1.5: above its bound
+        v[4].theta_hat[7] = -1.0; // -0.5: below
+        v[2].disturbance_hat = [0.5, -4.0, 1.0];
+        let m = compute(&v, 0.5, None);
+        assert_eq!(m.fraction_inside_after_60s, 2.0 / 3.0);
+        assert_eq!(m.first_inside_s, 59.5);
+        assert_eq!((m.theta_hat_rel_min, m.theta_hat_rel_max), (-0.5, 1.5));
+        assert_eq!(m.max_abs_disturbance_hat_n, 4.0);
+        // Never inside, never past 60 s: NaN for both; estimates at 1 of 2 give 0.5.
+        let m = compute(&[s(0.0, 1.0, 1.0, false, 0.0)], 0.5, None);
+        assert!(m.fraction_inside_after_60s.is_nan() && m.first_inside_s.is_nan(), "{m:?}");
+        assert_eq!((m.theta_hat_rel_min, m.theta_hat_rel_max, m.max_abs_disturbance_hat_n), (0.5, 0.5, 0.0));
+    }
+
+    #[test]
+    fn metrics_on_a_hand_computed_example() {
+        let samples = [s(0.0, 3.0, -1.0, true, 1.0), s(0.5, -4.0, 0.5, false, -3.0)];
+        let m = compute(&samples, 0.5, None);
+        // Horizontal |F| = 1, 3; vertical 2, 6: (4 + 8) * 0.5.
+        assert_eq!((m.total_input_ns, m.total_input_horizontal_ns, m.total_input_vertical_ns), (6.0, 2.0, 4.0));
+        assert_eq!((m.max_region_f, m.max_error_m), (0.5, 4.0));
+        assert!((m.rms_error_m - 12.5f64.sqrt()).abs() < 1e-15);
+        assert_eq!((m.final_error_m, m.fraction_outside, m.max_abs_force_n), (4.0, 0.5, 6.0));
+        assert!(m.max_region_f_after_fault.is_nan() && m.fraction_outside_after_fault.is_nan(), "no fault: nothing after it");
+        assert!(left_region(&samples));
+        // Fault at 0.5 s: only the second sample counts.
+        let m = compute(&samples, 0.5, Some(0.5));
+        assert_eq!((m.max_region_f_after_fault, m.fraction_outside_after_fault), (0.5, 1.0));
+        let three = [s(0.0, 3.0, -1.0, true, 1.0), s(0.5, -4.0, 0.5, false, -3.0), s(1.0, 0.0, -0.2, true, 0.0)];
+        // Three samples, fault between the first two, then at the last one.
+        let m = compute(&three, 0.5, Some(0.25));
+        assert_eq!((m.max_region_f_after_fault, m.fraction_outside_after_fault), (0.5, 0.5));
+        let m = compute(&three, 0.5, Some(1.0));
+        assert_eq!((m.max_region_f_after_fault, m.fraction_outside_after_fault), (-0.2, 0.0));
+    }
+
+    #[test]
+    fn names_values_and_serde_agree_field_by_field() {
+        // Distinct values per field: a name paired with the wrong field shows.
+        let m = compute(&[s(0.0, 3.0, -1.0, true, 1.0), s(70.0, -4.0, 0.5, false, -3.0)], 0.5, Some(0.0));
+        // The serde names in field order are NAMES (the CSV column order is the field order).
+        assert_eq!(serde_names(&m), Metrics::NAMES);
+        for (name, value) in Metrics::NAMES.iter().zip(m.values()) {
+            assert_eq!(m.get(name).map(f64::to_bits), Some(value.to_bits()), "{name}");
+        }
+        assert_eq!(Metrics::NAMES.len(), 22);
+        assert_eq!(&Metrics::NAMES[..3], &["total_input_Ns", "total_input_horizontal_Ns", "total_input_vertical_Ns"]);
+        assert_eq!(Metrics::NAMES[CAMPAIGN_DEFAULT - 1], "max_abs_disturbance_hat_N");
+        assert!(m.get("rms_error").is_none());
+    }
+
+    /// The serde names, through a serializer that needs no extra crate: csv writes a struct's
+    /// field names as its header.
+    fn serde_names(m: &Metrics) -> Vec<String> {
+        let mut w = csv::Writer::from_writer(Vec::new());
+        w.serialize(m).unwrap();
+        let text = String::from_utf8(w.into_inner().unwrap()).unwrap();
+        text.lines().next().unwrap().split(',').map(String::from).collect()
+    }
+}
