@@ -1,18 +1,28 @@
 //! The hot path allocates nothing: a counting global allocator sees no allocation during
-//! `allocate` and `commit` once an allocator is built and its health set (own test binary, so no
-//! other test allocates concurrently).
+//! `allocate` and `commit` once an allocator is built and its health set. Only the allocations of
+//! the test's own thread are counted: libtest's main thread allocates while the test runs (its
+//! bookkeeping of the running test), which on a loaded machine (CI, 2 cores) landed inside the
+//! measured loop.
 
 use region_control::allocation::{Allocator, AllocatorKind, AnyAllocator};
 use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use vehicle::{Odin, Thrust, Vec6};
 
 struct Counting;
 static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
 
+thread_local! {
+    // A const-initialized Cell: reading it allocates nothing, so the allocator may ask it.
+    static COUNTED: Cell<bool> = const { Cell::new(false) };
+}
+
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        if COUNTED.try_with(Cell::get).unwrap_or(false) {
+            ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        }
         unsafe { System.alloc(layout) }
     }
     unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
@@ -25,7 +35,8 @@ static GLOBAL: Counting = Counting;
 
 #[test]
 fn allocate_and_commit_do_not_touch_the_heap() {
-    // The counter does see allocations.
+    COUNTED.with(|c| c.set(true));
+    // The counter does see allocations (this thread's).
     let seen = ALLOCATIONS.load(Ordering::SeqCst);
     let probe = std::hint::black_box(vec![1u8; 16]);
     assert!(ALLOCATIONS.load(Ordering::SeqCst) > seen && probe.len() == 16);
