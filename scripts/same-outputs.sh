@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Whether the working tree still produces what BASE produced: the paper's four default CSVs and
 # Table 1 (the main job's printed text), every FMU's model description (without its
-# generationDateAndTime stamp) and every generated C header, byte for byte.
+# generationDateAndTime stamp) and every generated C header (without the crate name in its opening
+# comment), byte for byte.
 #
 #   scripts/same-outputs.sh BASE      e.g. scripts/same-outputs.sh HEAD~3, or origin/main
 #
@@ -40,8 +41,14 @@ outputs() {
   for fmu in "$target"/fmu/*.fmu; do
     unzip -p "$fmu" modelDescription.xml | sed 's/ generationDateAndTime="[^"]*"//' >"$dest/fmu/$(basename "$fmu" .fmu).xml"
   done
+  # The headers' opening comment names the crate they were expanded from, which a refactoring may
+  # move (plant-rapier -> plant-fmu); the declarations below it are compared byte for byte.
   for dir in include include3; do
-    [ -d "$target/fmu/$dir" ] && cp -r "$target/fmu/$dir" "$dest/fmu/$dir"
+    [ -d "$target/fmu/$dir" ] || continue
+    mkdir -p "$dest/fmu/$dir"
+    for h in "$target/fmu/$dir"/*.h; do
+      sed 's/expanded crate [A-Za-z0-9_-]*\./expanded crate CRATE./' "$h" >"$dest/fmu/$dir/$(basename "$h")"
+    done
   done
   return 0
 }

@@ -86,7 +86,7 @@ def test_every_dependency_points_down_the_layers():
 def test_parser_sees_a_wrong_row():
     """The comparison can fail: one changed dependency in the table is a difference."""
     text = DOC.read_text(encoding="utf-8").replace(
-        "| `render` | `render/` | `vehicle` |", "| `render` | `render/` | `vehicle`, `sim` |")
+        "| `render` | `render/` | `run-record`, `scenario`, `vehicle` |", "| `render` | `render/` | `vehicle`, `sim` |")
     assert parse_graph(text)["render"]["normal"] == {"vehicle", "sim"}
     assert parse_graph(text) != metadata_graph()
 

@@ -7,7 +7,7 @@
 //!
 //! `BEFORE_CONTROLLER=old.fmu AFTER_CONTROLLER=new.fmu cargo bench -p controller-fmu --bench
 //! fmu_before_after` (also ROUNDS, STEPS). Each path defaults to the build in `target/fmu/` (a
-//! ratio of 1 then, up to noise). The plant's counterpart is `plant-rapier`'s bench of the
+//! ratio of 1 then, up to noise). The plant's counterpart is `plant-fmu`'s bench of the
 //! same name.
 
 use fmi_shell::fmi2::types::*;

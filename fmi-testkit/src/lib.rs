@@ -4,7 +4,7 @@
 //! call sequences with random arguments: no crash, no fmiFatal, every error logged); [`bench`]
 //! is what the FMU benches share.
 //!
-//! A dev-dependency of `controller-fmu` and `plant-rapier` only: the FMUs never link it, and
+//! A dev-dependency of `controller-fmu` and `plant-fmu` only: the FMUs never link it, and
 //! `fmi-shell` (the layer below them) does not load anything built above it. The FMUs are
 //! built by `cargo xtask fmu`; a test that finds none says so.
 

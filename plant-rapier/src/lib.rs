@@ -1,12 +1,12 @@
 //! ODIN's plant for the co-simulation: one `rapier3d-f64` rigid body driven by Fossen's
-//! hydrodynamic, restoring and thruster forces (docs/plant.md), as a library
-//! ([`RapierPlant`]) and as the FMI 2.0 co-simulation FMU `OdinPlant` ([`fmu::PlantModel`]).
+//! hydrodynamic, restoring and thruster forces (docs/plant.md) and the ocean models
+//! (docs/ocean.md), as a library ([`RapierPlant`]) that knows nothing of FMI: the FMUs
+//! `OdinPlant` / `OdinPlant3` are the `plant-fmu` crate on top of it.
 //!
 //! It exists so that the controller is checked against a physics engine it shares no code
 //! with beyond the vehicle's parameters; `vehicle::Rk4Integrator` is the check on the plant.
 
 pub mod config;
-pub mod fmu;
 pub mod frames;
 pub mod ocean;
 pub mod plant;
@@ -15,11 +15,5 @@ pub mod thrusters;
 pub mod waves;
 
 pub use config::{PlantConfig, PlantError, DEFAULT_F_MAX, DEFAULT_MAX_SUBSTEP};
-pub use fmu::PlantModel;
 pub use plant::{RapierPlant, SNAPSHOT_LEN};
 pub use vehicle::{Thrust, Vec3, Vec6};
-
-// The release binaries for other platforms define the C math functions themselves (portable-math):
-// one FMU, the same bits on every platform.
-#[cfg(feature = "portable-math")]
-portable_math::define_c_math!();

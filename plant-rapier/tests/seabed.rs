@@ -1,12 +1,10 @@
 //! The seabed as a rapier collider (docs/ocean.md): ODIN, slightly heavy (W − B ≈ 2 N), dropped
 //! above a flat seabed comes to rest on it at the right height with its net weight balanced by
 //! the contact force; driven into it by its thrusters it does not sink in beyond rapier's
-//! tolerance; rollback through the FMU state repeats a run with contact bit for bit.
+//! tolerance. Rollback through the FMU state with contact: `plant-fmu/tests/fmu_model.rs`.
 
-use fmi_shell::Model;
 use plant_rapier::config::Seabed;
-use plant_rapier::fmu::*;
-use plant_rapier::{PlantConfig, PlantModel, RapierPlant, Thrust, Vec6};
+use plant_rapier::{PlantConfig, RapierPlant, Thrust, Vec6};
 
 const DEPTH: f64 = 10.0;
 
@@ -55,42 +53,4 @@ fn driven_down_into_the_seabed_it_stops_at_it() {
     println!("deepest hull bottom {bottom:.5} m (seabed at {DEPTH} m), contact force {:?}", plant.contact().1);
     assert!(bottom < DEPTH + 5e-3, "the hull went {} m into the seabed", bottom - DEPTH);
     assert!(plant.contact().1[2] < -50.0, "the seabed carries the thrust: {:?}", plant.contact().1);
-}
-
-#[test]
-fn with_a_seabed_the_fmu_rolls_back_bit_for_bit_and_reports_the_contact() {
-    let mut m = PlantModel::new();
-    m.set_integer(VR_SEABED_MODEL, 1).unwrap();
-    m.set_real(VR_SEABED_DEPTH, 2.0).unwrap();
-    m.set_real(VR_ETA_START + 2, 1.2).unwrap();
-    m.exit_initialization(0.0).unwrap();
-    // Start at 1.2 m: the hull's bottom at 1.51 m; push it down onto the seabed at 2 m.
-    for vr in VR_F_TH + 4..VR_F_TH + 8 {
-        m.set_real(vr, -10.0).unwrap();
-    }
-    for k in 0..300 {
-        m.do_step(k as f64 * 0.01, 0.01).unwrap();
-    }
-    assert!(m.get_boolean(VR_CONTACT).unwrap(), "on the seabed after 3 s");
-    assert!(m.get_real(VR_CONTACT_FORCE + 2).unwrap() < 0.0);
-    let mut copy = PlantModel::deserialize(&m.serialize().unwrap()).unwrap();
-    assert_eq!(copy.get_real(VR_CONTACT_FORCE + 2).unwrap(), m.get_real(VR_CONTACT_FORCE + 2).unwrap());
-    // Then drive sideways along the seabed: friction, contact, all repeated exactly.
-    for mm in [&mut m, &mut copy] {
-        mm.set_real(VR_F_TH, 15.0).unwrap();
-    }
-    for k in 300..600 {
-        m.do_step(k as f64 * 0.01, 0.01).unwrap();
-        copy.do_step(k as f64 * 0.01, 0.01).unwrap();
-    }
-    for vr in (VR_ETA..VR_ETA + 6).chain(VR_NU..VR_NU + 6).chain(VR_CONTACT_FORCE..VR_CONTACT_FORCE + 3) {
-        assert_eq!(m.get_real(vr).unwrap(), copy.get_real(vr).unwrap(), "vr {vr}");
-    }
-    // A hull that starts in the seabed is refused, naming why; bad materials when set.
-    let mut bad = PlantModel::new();
-    bad.set_integer(VR_SEABED_MODEL, 1).unwrap();
-    bad.set_real(VR_SEABED_DEPTH, -1.0).unwrap();
-    assert!(bad.exit_initialization(0.0).unwrap_err().message.contains("seabed depth"));
-    assert!(bad.check_real(VR_SEABED_RESTITUTION, 1.5).unwrap_err().message.contains("seabed_restitution"));
-    assert!(bad.check_real(VR_SEABED_FRICTION, -0.1).unwrap_err().message.contains("seabed_friction"));
 }

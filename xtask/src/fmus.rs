@@ -52,7 +52,7 @@ pub const FMUS: &[Fmu] = &[
         about: CONTROLLER_ABOUT,
     },
     Fmu {
-        package: "plant-rapier",
+        package: "plant-fmu",
         model_identifier: "OdinPlant",
         file_stem: "OdinPlant",
         top_level_description: false,
@@ -69,7 +69,7 @@ pub const FMUS: &[Fmu] = &[
     },
     // The plant's library again, through its FMI 3.0 symbols.
     Fmu {
-        package: "plant-rapier",
+        package: "plant-fmu",
         model_identifier: "OdinPlant3",
         file_stem: "OdinPlant3",
         top_level_description: false,

@@ -1,11 +1,14 @@
-//! The plant as the FMI 2.0 co-simulation FMU `OdinPlant`: a [`PlantModel`] over
-//! [`RapierPlant`], with its variable table built in [`variables`] and nowhere else.
+//! The plant's FMU face: `OdinPlant.fmu` (FMI 2.0) and `OdinPlant3.fmu` (FMI 3.0), a
+//! [`PlantModel`] over `plant_rapier`'s [`RapierPlant`], with its variable table built in
+//! [`variables`] and nowhere else. The physics (rapier, Fossen's forces, the ocean models) is
+//! `plant-rapier`, which knows nothing of FMI; this crate maps FMI variables onto its
+//! [`PlantConfig`] and exports the C ABI (`fmi_shell::export_fmi2!`, `export_fmi3!`).
 
-use crate::config::{PlantConfig, DEFAULT_F_MAX};
-use crate::ocean::{CurrentProcessConfig, GaussMarkov};
-use crate::plant::{RapierPlant, MAX_SUBSTEPS_PER_CALL};
-use crate::thrusters::{ThrusterDynamics, Yoerger};
 use fmi_shell::{Causality, DisplayUnit, Element, Model, ModelError, ModelInfo, ModelResult, Table, Unit, Variability, Variable, DEGREES};
+use plant_rapier::config::{PlantConfig, DEFAULT_F_MAX};
+use plant_rapier::ocean::{CurrentProcessConfig, GaussMarkov};
+use plant_rapier::plant::{RapierPlant, MAX_SUBSTEPS_PER_CALL};
+use plant_rapier::thrusters::{ThrusterDynamics, Yoerger};
 use std::sync::OnceLock;
 use vehicle::{Thrust, Vec3, Vec6, N_THRUSTERS};
 
@@ -272,7 +275,7 @@ fn variables() -> Vec<Variable> {
         (VR_SENSOR_BIAS_WALK, "sensor_bias_walk", sp.bias_walk, [None; 5], "bias random walk (>= 0; the reading's unit per sqrt(s)) of the"),
         (VR_SENSOR_RATE, "sensor_rate", sp.rate, [Some("Hz"); 5], "readings per second (> 0) of the"),
     ] {
-        let vr = t.reals(name, Parameter, Fixed, (0..5).map(|i| el(Some(values[i]), units[i], format!("{words} {} sensor", crate::sensors::GROUPS[i].0))));
+        let vr = t.reals(name, Parameter, Fixed, (0..5).map(|i| el(Some(values[i]), units[i], format!("{words} {} sensor", plant_rapier::sensors::GROUPS[i].0))));
         debug_assert_eq!(vr, first);
         t.bound(first, 5, Some(0.0), None);
     }
@@ -488,8 +491,8 @@ impl SeabedParams {
         Self { model: n[0] as i32, depth: n[1], friction: n[2], restitution: n[3] }
     }
 
-    fn seabed(&self) -> Option<crate::config::Seabed> {
-        (self.model == 1).then_some(crate::config::Seabed { depth: self.depth, friction: self.friction, restitution: self.restitution })
+    fn seabed(&self) -> Option<plant_rapier::config::Seabed> {
+        (self.model == 1).then_some(plant_rapier::config::Seabed { depth: self.depth, friction: self.friction, restitution: self.restitution })
     }
 
     fn value_mut(&mut self, vr: u32) -> Option<&mut f64> {
@@ -514,7 +517,7 @@ pub struct SensorParams {
 
 impl Default for SensorParams {
     fn default() -> Self {
-        let d = crate::sensors::SensorsConfig::default();
+        let d = plant_rapier::sensors::SensorsConfig::default();
         Self {
             model: 0,
             seed: 0,
@@ -541,9 +544,9 @@ impl SensorParams {
         Self { model: n[0] as i32, seed: n[1] as i32, sigma: a(2), bias_walk: a(7), rate: a(12) }
     }
 
-    fn sensors(&self) -> Option<crate::sensors::SensorsConfig> {
-        (self.model == 1).then(|| crate::sensors::SensorsConfig {
-            groups: std::array::from_fn(|g| crate::sensors::Sensor { sigma: self.sigma[g], bias_walk: self.bias_walk[g], rate: self.rate[g] }),
+    fn sensors(&self) -> Option<plant_rapier::sensors::SensorsConfig> {
+        (self.model == 1).then(|| plant_rapier::sensors::SensorsConfig {
+            groups: std::array::from_fn(|g| plant_rapier::sensors::Sensor { sigma: self.sigma[g], bias_walk: self.bias_walk[g], rate: self.rate[g] }),
             seed: u64::from(self.seed as u32),
         })
     }
@@ -589,8 +592,8 @@ impl WaveParams {
         Self { model: n[0] as i32, seed: n[1] as i32, components: n[2] as i32, reals: std::array::from_fn(|i| n[3 + i]) }
     }
 
-    fn waves(&self) -> Option<crate::waves::WaveConfig> {
-        (self.model == 1).then(|| crate::waves::WaveConfig {
+    fn waves(&self) -> Option<plant_rapier::waves::WaveConfig> {
+        (self.model == 1).then(|| plant_rapier::waves::WaveConfig {
             significant_height: self.reals[0],
             peak_period: self.reals[1],
             gamma: self.reals[2],
@@ -722,7 +725,7 @@ impl PlantModel {
     }
 }
 
-fn plant_error(e: crate::PlantError) -> ModelError {
+fn plant_error(e: plant_rapier::PlantError) -> ModelError {
     ModelError::error(format!("OdinPlant: {e}"))
 }
 
@@ -1122,7 +1125,7 @@ impl Model for PlantModel {
             waves: if n[k] == 1.0 { wave_params.waves() } else { None },
             ..config
         };
-        let snapshot_len = crate::plant::snapshot_len(&built);
+        let snapshot_len = plant_rapier::plant::snapshot_len(&built);
         let plant = if n[k] == 0.0 && n.len() == head {
             None
         } else if n[k] == 1.0 && n.len() == head + snapshot_len {
@@ -1191,8 +1194,11 @@ fn config_from_numbers(n: &[f64]) -> PlantConfig {
     }
 }
 
-#[cfg(feature = "fmi-export")]
 fmi_shell::export_fmi2!(PlantModel);
 // The same library as OdinPlant3.so in the FMI 3.0 FMU (arrays of the same table).
-#[cfg(feature = "fmi-export")]
 fmi_shell::export_fmi3!(PlantModel);
+
+// The release binaries for other platforms define the C math functions themselves (portable-math):
+// one FMU, the same bits on every platform.
+#[cfg(feature = "portable-math")]
+portable_math::define_c_math!();

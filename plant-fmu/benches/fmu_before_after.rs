@@ -5,7 +5,7 @@
 //! ([`fmi_testkit::bench::compare`]); the medians and the median of the per-round ratios are
 //! printed (docs/performance.md, "Before and after").
 //!
-//! `BEFORE_PLANT=old.fmu AFTER_PLANT=new.fmu cargo bench -p plant-rapier --bench
+//! `BEFORE_PLANT=old.fmu AFTER_PLANT=new.fmu cargo bench -p plant-fmu --bench
 //! fmu_before_after` (also ROUNDS, STEPS). Each path defaults to the build in `target/fmu/` (a
 //! ratio of 1 then, up to noise). The controller's counterpart is `controller-fmu`'s bench of
 //! the same name.

@@ -2,10 +2,10 @@
 //! argument `3`, the FMI 3.0 description of OdinPlant3.fmu.
 fn main() {
     match std::env::args().nth(1).as_deref() {
-        None => print!("{}", fmi_shell::model_description::<plant_rapier::PlantModel>()),
-        Some("3") => print!("{}", fmi_shell::model_description3::<plant_rapier::PlantModel>()),
+        None => print!("{}", fmi_shell::model_description::<plant_fmu::PlantModel>()),
+        Some("3") => print!("{}", fmi_shell::model_description3::<plant_fmu::PlantModel>()),
         Some(other) => {
-            eprintln!("usage: plant-rapier-model-description [3]   (got {other})");
+            eprintln!("usage: plant-fmu-model-description [3]   (got {other})");
             std::process::exit(2);
         }
     }
