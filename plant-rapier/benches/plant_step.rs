@@ -1,8 +1,44 @@
 //! One 0.01 s communication step of the plant (rapier + hydrodynamics) at the default
-//! sub-stepping, and at a few others for the trade-off in docs/plant.md.
+//! sub-stepping, and at a few others for the trade-off in docs/plant.md; and the same step with
+//! every ocean model on (`every_model`: the harbour's varying current, waves, seabed collider and
+//! noisy sensors, with Yoerger's rotors), for docs/performance.md.
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
+use plant_rapier::config::Seabed;
+use plant_rapier::ocean::{CurrentProcessConfig, GaussMarkov};
+use plant_rapier::sensors::SensorsConfig;
+use plant_rapier::thrusters::{ThrusterDynamics, Yoerger};
+use plant_rapier::waves::WaveConfig;
 use plant_rapier::{PlantConfig, RapierPlant, Thrust};
+
+/// scenarios/harbour.toml's ocean (with the scenario file's defaults for what it leaves out) and
+/// Yoerger's rotors: every model the plant has, on at once.
+fn every_model() -> PlantConfig {
+    let process = |mean: f64, sigma: f64, time_constant: f64, min: f64, max: f64| GaussMarkov { mean, sigma, time_constant, min, max };
+    PlantConfig {
+        current_process: Some(CurrentProcessConfig {
+            speed: process(0.1, 0.03, 60.0, 0.0, 0.25),
+            direction: process(0.8, 0.3, 120.0, f64::NEG_INFINITY, f64::INFINITY),
+            vertical_direction: GaussMarkov::constant(0.0),
+            depth_gradient: 0.0,
+            seed: 2,
+        }),
+        thruster_dynamics: ThrusterDynamics::Yoerger(Yoerger { alpha: 0.05, k_forward: 1e-3, k_reverse: 5e-4, dead_zone: 0.0 }),
+        seabed: Some(Seabed { depth: -0.2, friction: 0.5, restitution: 0.0 }),
+        sensors: Some(SensorsConfig { seed: 1, ..SensorsConfig::default() }),
+        waves: Some(WaveConfig {
+            significant_height: 0.3,
+            peak_period: 4.0,
+            gamma: 3.3,
+            direction: 0.5,
+            spreading: 0.2,
+            components: 100,
+            surface_z: -2.4,
+            seed: 3,
+        }),
+        ..PlantConfig::default()
+    }
+}
 
 fn bench(c: &mut Criterion) {
     let mut group = c.benchmark_group("plant_step_0.01s");
@@ -16,6 +52,17 @@ fn bench(c: &mut Criterion) {
             })
         });
     }
+    group.finish();
+
+    let mut group = c.benchmark_group("plant_step_0.01s_every_model");
+    let mut plant = RapierPlant::new(every_model()).expect("the harbour's ocean is valid");
+    plant.set_thrust_command(&Thrust::from([3.0, -2.0, 1.0, 0.5, 2.0, 1.5, 2.5, 1.0]));
+    group.bench_function("default max_substep", |b| {
+        b.iter(|| {
+            plant.step(black_box(0.01));
+            black_box(plant.eta())
+        })
+    });
     group.finish();
 }
 
