@@ -2,7 +2,7 @@
 //! message names the line and the key); values are checked here with their spans, so that every
 //! error names the line and the key before any run starts.
 
-use crate::metrics::{default_names, Metrics};
+use crate::metrics::default_names;
 use scenario::Allocator;
 use serde::Deserialize;
 use std::path::Path;
@@ -384,8 +384,8 @@ impl Checker<'_> {
             Some(list) => {
                 let mut names = Vec::new();
                 for m in list {
-                    if !Metrics::NAMES.contains(&m.get_ref().as_str()) {
-                        return self.err("metrics", m.span(), crate::metrics::position(m.get_ref()).unwrap_err());
+                    if let Err(unknown) = crate::metrics::position(m.get_ref()) {
+                        return self.err("metrics", m.span(), unknown);
                     }
                     if !names.contains(m.get_ref()) {
                         names.push(m.get_ref().clone());

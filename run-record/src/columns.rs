@@ -82,8 +82,9 @@ pub fn header() -> Vec<String> {
 /// shortest text that reads back to the same double), `inside_region` is 0 or 1.
 pub fn write_samples(out: impl std::io::Write, samples: &[Sample]) -> Result<(), csv::Error> {
     let mut w = csv::Writer::from_writer(out);
-    w.write_record(header())?;
-    let mut row: Vec<String> = Vec::with_capacity(header().len());
+    let header = header();
+    w.write_record(&header)?;
+    let mut row: Vec<String> = Vec::with_capacity(header.len());
     for s in samples {
         row.clear();
         for (field, _, _) in COLUMN_GROUPS {
