@@ -150,11 +150,15 @@ def test_two_instances_in_two_threads_match_sequential_runs(controller_path):
                   for i in range(2)]
     results = [None, None]
     start = threading.Barrier(2)
+    # Instantiated here, not in the threads: fmpy's FMU2Slave() does getcwd, chdir into the
+    # binaries folder, load, chdir back, and the process has one working directory. Two threads
+    # doing that at once can leave it inside `unzipped`, which is removed below, and every later
+    # test's getcwd() then fails (seen once in CI). What runs concurrently is the FMI calls.
+    slaves = [Logged(controller_path, f"thr{i}", unzipped).initialize({"reference": i}) for i in range(2)]
 
     def run(i):
-        s = Logged(controller_path, f"thr{i}", unzipped).initialize({"reference": i})
         start.wait()
-        results[i] = drive(s, 0, 250)  # ctypes releases the GIL in each FMI call
+        results[i] = drive(slaves[i], 0, 250)  # ctypes releases the GIL in each FMI call
 
     threads = [threading.Thread(target=run, args=(i,)) for i in range(2)]
     for t in threads:
