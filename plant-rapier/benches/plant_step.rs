@@ -2,8 +2,8 @@
 //! sub-stepping, and at a few others for the trade-off in docs/plant.md; and the same step with
 //! every ocean model on (`every_model`: the harbour's varying current, waves, seabed collider and
 //! noisy sensors, with Yoerger's rotors), with every model but the waves and the waves alone beside
-//! it, and the wave field by itself (summed at each sub-step, or expanded once per step), for
-//! docs/performance.md.
+//! it, every model on resting on the seabed (in contact at every sub-step), and the wave field by
+//! itself (summed at each sub-step, or expanded once per step), for docs/performance.md.
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use plant_rapier::config::Seabed;
@@ -76,6 +76,25 @@ fn bench(c: &mut Criterion) {
             })
         });
     }
+    // The seabed's cost where it is in reach: every model on, started 1 cm above the seabed with the
+    // vertical thrusters pressing the hull down onto it against the waves' lift, so that it is in
+    // contact at every sub-step (the plant runs rapier's collision pipeline only within 5 cm of a
+    // fixed collider; the runs above fly up away from the seabed, where it does not).
+    let resting = {
+        let c = every_model();
+        let depth = c.eta0[2] + c.params.radius + 0.01;
+        PlantConfig { seabed: Some(Seabed { depth, friction: 0.5, restitution: 0.0, heights: None }), ..c }
+    };
+    let mut plant = RapierPlant::new(resting).expect("valid");
+    plant.set_thrust_command(&Thrust::from([0.0, 0.0, 0.0, 0.0, -25.0, -25.0, -25.0, -25.0]));
+    plant.step(10.0);
+    assert!(plant.contact().0, "resting on the seabed");
+    group.bench_function("resting on the seabed", |b| {
+        b.iter(|| {
+            plant.step(black_box(0.01));
+            black_box(plant.eta())
+        })
+    });
     group.finish();
 
     // The harbour's wave field alone, at the point and times of one 0.01 s step's four sub-steps:

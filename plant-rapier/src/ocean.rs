@@ -53,10 +53,15 @@ impl GaussMarkov {
         Ok(())
     }
 
-    /// x after a step of h from x with the standard normal draw n.
-    fn advance(&self, x: f64, h: f64, n: f64) -> f64 {
+    /// The step's coefficients for a step of h: φ = e^{−h/T} and σ √(1 − φ²).
+    fn coefficients(&self, h: f64) -> [f64; 2] {
         let phi = (-h / self.time_constant).exp();
-        (self.mean + phi * (x - self.mean) + self.sigma * (1.0 - phi * phi).sqrt() * n).clamp(self.min, self.max)
+        [phi, self.sigma * (1.0 - phi * phi).sqrt()]
+    }
+
+    /// x after a step from x with the standard normal draw n, with the step's [`Self::coefficients`].
+    fn advance(&self, x: f64, [phi, spread]: [f64; 2], n: f64) -> f64 {
+        (self.mean + phi * (x - self.mean) + spread * n).clamp(self.min, self.max)
     }
 }
 
@@ -96,6 +101,9 @@ pub struct CurrentProcess {
     /// [V, β, α].
     x: [f64; 3],
     rng: ChaCha8Rng,
+    /// The last step length and the three processes' coefficients for it: the plant steps with
+    /// one h for a whole run, so the exponentials and roots are computed once, not every sub-step.
+    coefficients: (f64, [[f64; 2]; 3]),
 }
 
 /// Numbers in a snapshot: V, β, α and the noise stream's word position.
@@ -109,6 +117,7 @@ impl CurrentProcess {
             config,
             x: [config.speed.mean, config.direction.mean, config.vertical_direction.mean],
             rng: ChaCha8Rng::seed_from_u64(config.seed),
+            coefficients: (f64::NAN, [[0.0; 2]; 3]),
         })
     }
 
@@ -124,8 +133,13 @@ impl CurrentProcess {
     /// Advances by h (s).
     pub fn step(&mut self, h: f64) {
         let c = &self.config;
+        // NaN, the first cache, equals no h.
+        if self.coefficients.0 != h {
+            self.coefficients = (h, [c.speed.coefficients(h), c.direction.coefficients(h), c.vertical_direction.coefficients(h)]);
+        }
+        let k = self.coefficients.1;
         let n: [f64; 3] = std::array::from_fn(|_| StandardNormal.sample(&mut self.rng));
-        self.x = [c.speed.advance(self.x[0], h, n[0]), c.direction.advance(self.x[1], h, n[1]), c.vertical_direction.advance(self.x[2], h, n[2])];
+        self.x = [c.speed.advance(self.x[0], k[0], n[0]), c.direction.advance(self.x[1], k[1], n[1]), c.vertical_direction.advance(self.x[2], k[2], n[2])];
     }
 
     /// The current's velocity in the earth frame (NED) at depth z (m).

@@ -15,7 +15,7 @@ use crate::thrusters::ThrusterBank;
 use crate::waves::Waves;
 use nalgebra::UnitQuaternion;
 use rapier3d_f64::math::{Pose, Vector};
-use rapier3d_f64::prelude::{CoefficientCombineRule, ColliderBuilder, MassProperties, PhysicsWorld, RigidBodyBuilder, RigidBodyHandle, SharedShape};
+use rapier3d_f64::prelude::{CoefficientCombineRule, ColliderBuilder, ColliderHandle, MassProperties, PhysicsWorld, RigidBodyBuilder, RigidBodyHandle, SharedShape};
 use vehicle::dynamics::relative_velocity;
 use vehicle::{Mat3, Odin, Thrust, Vec3, Vec6};
 
@@ -41,6 +41,13 @@ pub struct RapierPlant {
     odin: Odin,
     world: PhysicsWorld,
     body: RigidBodyHandle,
+    /// The hull's collider, with a seabed or obstacles.
+    hull: Option<ColliderHandle>,
+    /// Where the fixed colliders are, with a seabed or obstacles: the hull's collider is switched
+    /// off for a sub-step that starts farther than [`terrain::CONTACT_REACH`] from all of them.
+    clearance: Option<terrain::Clearance>,
+    /// Whether that switch is used (always but in the test that shows it changes nothing).
+    cull_contacts: bool,
     /// Centre of mass of the rapier body in the body frame.
     r_c: Vec3,
     thrusters: ThrusterBank,
@@ -73,7 +80,7 @@ fn mass_properties(config: &PlantConfig) -> (f64, Vec3, Vec3) {
     (m_total, Vec3::new(0.0, 0.0, z_c), Vec3::new(i_xy, i_xy, i_o))
 }
 
-fn build_world(config: &PlantConfig, pose: Pose, linvel: Vector, angvel: Vector) -> (PhysicsWorld, RigidBodyHandle) {
+fn build_world(config: &PlantConfig, pose: Pose, linvel: Vector, angvel: Vector) -> (PhysicsWorld, RigidBodyHandle, Option<ColliderHandle>) {
     let (m_total, r_c, inertia) = mass_properties(config);
     let mut world = PhysicsWorld::new();
     world.gravity = Vector::ZERO;
@@ -89,13 +96,14 @@ fn build_world(config: &PlantConfig, pose: Pose, linvel: Vector, angvel: Vector)
         .additional_mass_properties(MassProperties::new(r_c.into(), m_total, inertia.into()))
         .build();
     let handle = world.insert_body(body);
+    let mut hull_handle = None;
     if config.has_colliders() {
         // The hull: a ball of ODIN's radius about the body origin, massless (the body's mass
         // properties are set above). Its friction and restitution are 0 and every fixed collider
         // combines by Max, so each contact takes the seabed's or that obstacle's own material
         // (for the seabed alone the same numbers as averaging the seabed's with itself).
         let hull = ColliderBuilder::new(SharedShape::new(terrain::hull_ball(config.params.radius))).density(0.0).friction(0.0).restitution(0.0);
-        world.insert_collider(hull, Some(handle));
+        hull_handle = Some(world.insert_collider(hull, Some(handle)));
         let fixed = |shape: SharedShape, pose: Pose, friction: f64, restitution: f64| {
             ColliderBuilder::new(shape)
                 .position(pose)
@@ -127,7 +135,7 @@ fn build_world(config: &PlantConfig, pose: Pose, linvel: Vector, angvel: Vector)
         world.integration_parameters.warmstart_coefficient = 0.0;
         world.integration_parameters.contact_recycling = false;
     }
-    (world, handle)
+    (world, handle, hull_handle)
 }
 
 impl RapierPlant {
@@ -140,11 +148,14 @@ impl RapierPlant {
         let (v_com, omega) = rapier_from_nu(&r, &r_c, &config.nu0);
         let translation = Vec3::new(config.eta0[0], config.eta0[1], config.eta0[2]);
         let pose = Pose::from_parts(translation.into(), q.into());
-        let (world, body) = build_world(&config, pose, v_com.into(), omega.into());
+        let (world, body, hull) = build_world(&config, pose, v_com.into(), omega.into());
         Ok(Self {
             odin: Odin::new(config.params),
             world,
             body,
+            hull,
+            clearance: config.has_colliders().then(|| terrain::Clearance::new(&config)),
+            cull_contacts: true,
             r_c,
             thrusters: ThrusterBank::with_dynamics(config.f_max, config.time_constant, config.thruster_dynamics),
             current: config.current_ned,
@@ -309,11 +320,44 @@ impl RapierPlant {
         rb.reset_torques(false);
         rb.add_force(force.into(), true);
         rb.add_torque(torque.into(), true);
+        let touching = self.switch_hull_collider();
         self.world.step();
         if self.config.has_colliders() {
-            self.contact_force = self.hull_contact_force(h);
+            self.contact_force = if touching { self.hull_contact_force(h) } else { Vec3::zeros() };
         }
         self.read_state();
+    }
+
+    /// Switches the hull's collider on for a sub-step that starts within [`terrain::CONTACT_REACH`]
+    /// of a fixed collider and off otherwise, and says whether it is on. Rapier's narrow phase
+    /// runs at the start of its step, on the pose the sub-step starts from, and makes contact
+    /// points only within its prediction distance (2 mm, well inside the reach): so off, the
+    /// hull has no contact to lose, and the sub-step computes the same numbers as with it on
+    /// (the test `switching_the_hull_collider_off_far_from_everything_changes_no_bit` runs both),
+    /// without rapier's collision pipeline on a pair that cannot touch.
+    fn switch_hull_collider(&mut self) -> bool {
+        let (Some(hull), Some(clearance)) = (self.hull, &self.clearance) else { return false };
+        let near = !self.cull_contacts || !clearance.is_clear(&Vec3::new(self.eta[0], self.eta[1], self.eta[2]), self.config.params.radius, terrain::CONTACT_REACH);
+        // get_mut marks the collider modified (rapier then revisits it), so only on a change.
+        if self.world.colliders.get(hull).is_some_and(|c| c.is_enabled() != near) {
+            if let Some(c) = self.world.colliders.get_mut(hull) {
+                c.set_enabled(near);
+            }
+        }
+        near
+    }
+
+    /// Keeps the hull's collider on at every sub-step (the plant otherwise switches it off far
+    /// from every fixed collider): for the test that shows the switch changes nothing.
+    #[doc(hidden)]
+    pub fn keep_hull_collider_on(&mut self) {
+        self.cull_contacts = false;
+    }
+
+    /// Whether the hull's collider is on now (None without a seabed or obstacles).
+    #[doc(hidden)]
+    pub fn hull_collider_on(&self) -> Option<bool> {
+        self.hull.and_then(|h| self.world.colliders.get(h)).map(|c| c.is_enabled())
     }
 
     /// The normal force the colliders in contact with the hull put on it over the last
@@ -466,9 +510,10 @@ impl RapierPlant {
             return Err(PlantError::OutOfRange { what: "snapshot quaternion norm", value: q.length(), expected: "1" });
         }
         let pose = Pose::from_parts(v3(0), q);
-        let (world, body) = build_world(&config, pose, v3(7), v3(10));
+        let (world, body, hull) = build_world(&config, pose, v3(7), v3(10));
         plant.world = world;
         plant.body = body;
+        plant.hull = hull;
         plant.thrusters.restore(th(13), th(21), th(29));
         plant.current = Vec3::new(s[37], s[38], s[39]);
         plant.time = s[40];
@@ -495,13 +540,16 @@ impl RapierPlant {
 impl Clone for RapierPlant {
     fn clone(&self) -> Self {
         let rb = &self.world.bodies[self.body];
-        let (mut world, body) = build_world(&self.config, *rb.position(), rb.linvel(), rb.angvel());
+        let (mut world, body, hull) = build_world(&self.config, *rb.position(), rb.linvel(), rb.angvel());
         world.integration_parameters = self.world.integration_parameters;
         Self {
             config: self.config.clone(),
             odin: self.odin.clone(),
             world,
             body,
+            hull,
+            clearance: self.clearance.clone(),
+            cull_contacts: self.cull_contacts,
             r_c: self.r_c,
             thrusters: self.thrusters.clone(),
             current: self.current,

@@ -71,6 +71,56 @@ pub(crate) fn hull_ball(radius: f64) -> Ball {
     Ball::new(radius)
 }
 
+/// How close the hull must come to a fixed collider before rapier's collision pipeline runs for
+/// it (m): 25 times rapier's default prediction distance (2 mm, within which its narrow phase
+/// makes contact points). Farther away the narrow phase can make no contact, so switching the
+/// hull's collider off changes nothing but the time a sub-step takes.
+pub const CONTACT_REACH: f64 = 0.05;
+
+/// Where the fixed colliders are, for a quick test of whether the hull is near any: the seabed's
+/// plane (NED z), and each solid's shape, pose and earth-frame bounding box (the height field's
+/// and each obstacle's). A broad phase of our own for the case rapier's cannot cull: the seabed's
+/// half-space has an infinite bounding box, so rapier pairs it with the hull and runs its narrow
+/// phase, contact graph and island solver on the pair at every sub-step, even 100 m above it.
+#[derive(Clone)]
+pub(crate) struct Clearance {
+    floor: Option<f64>,
+    solids: Vec<(SharedShape, Pose, [f64; 3], [f64; 3])>,
+}
+
+impl Clearance {
+    pub(crate) fn new(config: &PlantConfig) -> Self {
+        let mut solids = Vec::new();
+        let mut add = |(shape, pose): (SharedShape, Pose)| {
+            let b = shape.compute_aabb(&pose);
+            solids.push((shape, pose, b.mins.to_array(), b.maxs.to_array()));
+        };
+        if let Some((h, depth)) = config.seabed.as_ref().and_then(|b| b.heights.as_ref().map(|h| (h, b.depth))) {
+            add(heightfield_shape(h, depth));
+        }
+        config.obstacles.iter().filter_map(obstacle_shape).for_each(add);
+        Self { floor: config.seabed.as_ref().map(|b| b.depth), solids }
+    }
+
+    /// Whether a ball of `radius` about `centre` (NED, m) is more than `reach` from the seabed's
+    /// plane and from every solid: outside its bounding box grown by `reach`, or found farther by
+    /// parry's exact contact query (a shape that query does not handle counts as near).
+    pub(crate) fn is_clear(&self, centre: &vehicle::Vec3, radius: f64, reach: f64) -> bool {
+        let r = radius + reach;
+        // +z is down: the ball's lowest point is centre.z + radius.
+        if self.floor.is_some_and(|depth| centre.z + r >= depth) {
+            return false;
+        }
+        let c = [centre.x, centre.y, centre.z];
+        let at = Pose::from_translation(vector(centre));
+        let ball = hull_ball(radius);
+        self.solids.iter().all(|(shape, pose, lo, hi)| {
+            let in_box = (0..3).all(|i| c[i] + r >= lo[i] && c[i] - r <= hi[i]);
+            !in_box || matches!(rapier3d_f64::parry::query::contact(&at, &ball, pose, &**shape, reach), Ok(None))
+        })
+    }
+}
+
 fn to_mesh(kind: TerrainKind, pose: &Pose, (vertices, triangles): (Vec<Vector>, Vec<[u32; 3]>)) -> TerrainMesh {
     let vertices = vertices.into_iter().map(|p| pose.transform_point(p).to_array()).collect();
     TerrainMesh { kind, vertices, triangles }

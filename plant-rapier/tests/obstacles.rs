@@ -216,6 +216,69 @@ fn a_run_against_an_obstacle_repeats_bit_for_bit_from_a_snapshot() {
     assert!(a.contact().0);
 }
 
+/// The plant switches the hull's collider off for sub-steps that start more than 5 cm from every
+/// fixed collider (rapier's narrow phase could make no contact there). A run near a yawed wall,
+/// a piling and a height field, which drives into the wall, down onto the height field, along it
+/// and back up into open water, gives the same bits at every step as the run that keeps the
+/// collider on throughout.
+#[test]
+fn switching_the_hull_collider_off_far_from_everything_changes_no_bit() {
+    let wall = obstacle(ObstacleShape::Cuboid { half_extents: Vec3::new(0.5, 5.0, 5.0), yaw: 0.4 }, Vec3::new(1.2, 0.0, 0.0));
+    let piling = obstacle(ObstacleShape::Cylinder { radius: 0.2, half_height: 3.0 }, Vec3::new(0.3, 1.6, 0.0));
+    let heights = SeabedHeights {
+        rows: 3,
+        cols: 3,
+        heights: vec![0.0, -0.1, 0.0, -0.2, -0.3, -0.1, 0.0, -0.1, 0.0],
+        size_x: 3.0,
+        size_y: 3.0,
+        center_xy: [0.5, 0.0],
+    };
+    let seabed = Seabed { depth: 1.2, friction: 0.5, restitution: 0.0, heights: Some(heights) };
+    let config = PlantConfig { eta0: at_origin(), obstacles: vec![wall, piling], seabed: Some(seabed), ..Default::default() };
+    let mut culled = RapierPlant::new(config.clone()).unwrap();
+    let mut kept = RapierPlant::new(config).unwrap();
+    kept.keep_hull_collider_on();
+    let phases = [Vec3::new(20.0, 0.0, 0.0), Vec3::new(-5.0, 0.0, 25.0), Vec3::new(0.0, 20.0, 5.0), Vec3::new(-10.0, -20.0, -30.0)];
+    let (mut touching, mut off) = (0, 0);
+    for f in phases {
+        culled.set_thrust_command(&thrust_for(f));
+        kept.set_thrust_command(&thrust_for(f));
+        for _ in 0..600 {
+            culled.step(0.01);
+            kept.step(0.01);
+            assert_eq!(culled.snapshot(), kept.snapshot(), "at t = {}", culled.time());
+            assert_eq!(culled.contact(), kept.contact());
+            touching += usize::from(culled.contact().0);
+            off += usize::from(culled.hull_collider_on() == Some(false));
+        }
+    }
+    assert_eq!(kept.hull_collider_on(), Some(true));
+    // The run both touches and leaves everything: each case of the switch is exercised.
+    assert!(touching > 100 && off > 100, "{touching} steps in contact, {off} with the hull's collider off");
+
+    // Fast and bouncy: at 30 m/s the hull moves 7.5 cm in a 2.5 ms sub-step, more than the 5 cm
+    // reach, so its collider comes on in the sub-step of the impact itself; the wall has
+    // restitution (the one place rapier looks at whether a contact is new). Started 14 cm from it.
+    let wall = Obstacle {
+        restitution: 0.6,
+        ..obstacle(ObstacleShape::Cuboid { half_extents: Vec3::new(0.5, 5.0, 5.0), yaw: 0.0 }, Vec3::new(1.5, 0.0, 0.0))
+    };
+    let start = Vec6::new(1.0 - params().radius - 0.14, 0.0, 0.0, 0.0, 0.0, 0.0);
+    let config = PlantConfig { eta0: start, nu0: Vec6::new(30.0, 0.0, 0.0, 0.0, 0.0, 0.0), obstacles: vec![wall], ..Default::default() };
+    let mut culled = RapierPlant::new(config.clone()).unwrap();
+    let mut kept = RapierPlant::new(config).unwrap();
+    kept.keep_hull_collider_on();
+    let (mut touched, mut back) = (false, f64::INFINITY);
+    for _ in 0..400 {
+        culled.step(0.0025);
+        kept.step(0.0025);
+        assert_eq!(culled.snapshot(), kept.snapshot(), "at t = {}", culled.time());
+        touched |= culled.contact().0;
+        back = back.min(culled.nu()[0]);
+    }
+    assert!(touched && back < -1.0, "it hit the wall and bounced back: contact {touched}, least u {back} m/s");
+}
+
 #[test]
 fn bad_obstacles_and_height_fields_are_refused_naming_the_key() {
     let ok_box = || obstacle(ObstacleShape::Cuboid { half_extents: Vec3::new(0.5, 0.5, 0.5), yaw: 0.0 }, Vec3::new(5.0, 0.0, 0.0));
