@@ -116,7 +116,7 @@ pub fn read(path: &Path) -> Result<ScenarioFile, String> {
     let (have, base) = (as_map(&s), as_map(&ScenarioFile::default()));
     if let Some(k) = NOT_OCEAN.iter().find(|k| have.get(**k) != base.get(**k)) {
         return Err(format!(
-            "{} sets `{k}`, which is not part of the ocean: the campaign's own axes and defaults set it (an ocean file holds only [current_process], [waves], [seabed], obstacles, sensors, sensor_seed and [yoerger_thrusters])",
+            "{} sets `{k}`, which is not part of the ocean: the campaign's own axes and defaults set it (an ocean file holds only the plant's models: [current_process], [waves], [seabed], obstacles, sensors, sensor_seed, [yoerger_thrusters] or [bessa_thrusters], and max_substep)",
             path.display()
         ));
     }

@@ -259,3 +259,24 @@ fn a_campaign_without_ocean_axes_keeps_its_plan_keys_columns_and_fingerprint() {
     assert_eq!(head.len(), results::RUN_COLUMNS.len() + p.metrics.len() + results::END_COLUMNS.len());
     assert_eq!(results::row(&p.runs[0], Ok(&vec![0.0; p.metrics.len()]), p.metrics.len(), 0.0).len(), head.len());
 }
+
+/// An ocean file may set the plant's `max_substep` (a campaign's way to trade the plant's
+/// accuracy for speed, docs/campaigns.md "Monte Carlo"): its runs' plant has it, their ids differ
+/// from the default sub-step's, and --run-json reads such a run back as the plan gives it.
+#[test]
+fn an_ocean_files_max_substep_reaches_the_campaigns_plant() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("coarse.toml"), "max_substep = 0.01\n").unwrap();
+    std::fs::write(dir.path().join("too_coarse.toml"), "max_substep = 0.02\n").unwrap();
+    let p = plan_in(&format!("{HEAD}ocean = [\"calm\", \"coarse.toml\"]\n"), dir.path());
+    assert_eq!(p.runs.len(), 2);
+    let (calm, coarse) = (&p.runs[0], &p.runs[1]);
+    assert_eq!(calm.spec().plant.max_substep, plant_rapier::DEFAULT_MAX_SUBSTEP);
+    assert_eq!(coarse.spec().plant.max_substep, 0.01);
+    assert_eq!(coarse.ocean.as_ref().unwrap().tables["max_substep"], serde_json::json!(0.01));
+    assert_ne!(calm.id, coarse.id);
+    let line = serde_json::to_string(coarse).unwrap();
+    assert_eq!(run_json::parse_run(&line, 1).unwrap().spec().plant.max_substep, 0.01);
+    let e = refused(&format!("{HEAD}ocean = [\"too_coarse.toml\"]\n"), dir.path());
+    assert!(e.to_string().contains("max_substep"), "{e}");
+}

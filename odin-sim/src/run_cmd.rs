@@ -9,14 +9,14 @@ use render::draw::{Options, Run};
 use render::{RenderError, Trajectory};
 use run_record::Sample;
 use scenario::{Allocator, Fault};
-use sim::experiment::{run_all, table1, write_outputs_every, ScenarioFile};
+use sim::experiment::{run_all, table1, write_outputs_as, RecordFormat, ScenarioFile};
 use sim::master::{Coupling, ReferenceMode, RunResult};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
 #[derive(Args, Clone)]
 pub struct RunArgs {
-    /// Scenario file (TOML; keys: duration, step, kappa_region, kappa_conventional, faults, eta0, f_max, thruster_time_constant, current, l_d_scale, allocator, controller_f_max, law, sensors ("ideal" | "noisy"), sensor_seed, record_every, and the tables [current_process], [yoerger_thrusters], [seabed], [[obstacles]] and [waves]: docs/ocean.md).
+    /// Scenario file (TOML; keys: duration, step, kappa_region, kappa_conventional, faults, eta0, f_max, thruster_time_constant, current, l_d_scale, allocator, controller_f_max, law, sensors ("ideal" | "noisy"), sensor_seed, record_every, max_substep (the plant's longest rapier step, s: 0.0025 by default, at most 0.01), and the tables [current_process], [yoerger_thrusters], [seabed], [[obstacles]] and [waves]: docs/ocean.md).
     #[arg(long)]
     scenario: Option<PathBuf>,
     /// Duration of each run (s).
@@ -46,6 +46,9 @@ pub struct RunArgs {
     /// Write every N-th sample of each run to its CSV (t = 0, N·h, 2N·h, … and the last sample), N ≥ 1; the default 1 writes every sample. summary.json's metrics and the images use every sample regardless. Also the scenario key `record_every`.
     #[arg(long, value_name = "N", value_parser = parse_record_every, allow_hyphen_values = true)]
     record_every: Option<usize>,
+    /// How each run's samples are written: csv (the default, `<case>_<controller>.csv`) or parquet (`<case>_<controller>.parquet`: the same columns as binary doubles, for pandas, polars, Arrow or DuckDB; `odin-sim render` reads only CSVs, the images of this command are drawn either way).
+    #[arg(long, value_enum, default_value_t = FormatArg::Csv)]
+    format: FormatArg,
     /// Output folder.
     #[arg(long, default_value = "out")]
     out: PathBuf,
@@ -83,6 +86,22 @@ impl From<CouplingArg> for Coupling {
         match c {
             CouplingArg::Sequential => Coupling::Sequential,
             CouplingArg::Jacobi => Coupling::Jacobi,
+        }
+    }
+}
+
+/// `sim::experiment::RecordFormat` on the command line.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+enum FormatArg {
+    Csv,
+    Parquet,
+}
+
+impl From<FormatArg> for RecordFormat {
+    fn from(f: FormatArg) -> Self {
+        match f {
+            FormatArg::Csv => RecordFormat::Csv,
+            FormatArg::Parquet => RecordFormat::Parquet,
         }
     }
 }
@@ -156,14 +175,16 @@ pub fn run(args: &RunArgs) -> Result<ExitCode> {
     let specs = scenario.runs_with(args.coupling.into(), args.reference.into())?;
     let bars = RunBars::new(!args.quiet);
     let results = run_all(&args.fmu, &specs, |spec| bars.start(spec))?;
-    let summaries = write_outputs_every(&args.out, &results, scenario.record_every)?;
+    let format = RecordFormat::from(args.format);
+    let summaries = write_outputs_as(&args.out, &results, scenario.record_every, format)?;
     for r in &results {
         for m in r.log.iter().filter(|m| m.status >= 1) {
             eprintln!("{}_{}: FMU {}: {}", r.spec.case, r.spec.controller, m.category, m.message);
         }
     }
     println!("{}", table1(&summaries));
-    println!("wrote {} (CSV per run, summary.json)", args.out.display());
+    let kind = if format == RecordFormat::Parquet { "Parquet" } else { "CSV" };
+    println!("wrote {} ({kind} per run, summary.json)", args.out.display());
     if args.no_images {
         return Ok(ExitCode::SUCCESS);
     }

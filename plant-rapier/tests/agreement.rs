@@ -1,5 +1,6 @@
 //! The rapier plant against `vehicle::Rk4Integrator` on open-loop thrust profiles: within 1 cm
-//! in position and 0.5° in attitude over 60 s (the required bound), at the default sub-step.
+//! in position and 0.5° in attitude over 60 s (the required bound), at the default sub-step and
+//! at the coarsest one a scenario may ask for (0.01 s).
 
 mod common;
 use common::*;
@@ -65,6 +66,29 @@ fn current_agrees_with_rk4() {
     let drift = (plant.eta() - still.eta()).fixed_rows::<3>(0).norm();
     assert!(drift > 1.0, "current moved the vehicle only {drift} m");
     let _ = rk;
+}
+
+/// The coarsest sub-step a scenario may ask for (`max_substep = 0.01`, one rapier step per
+/// 0.01 s communication step: sim's `MAX_SUBSTEP_LIMIT`) still meets the bound on every profile,
+/// with errors about four times the default's (the plant is first order in the sub-step).
+#[test]
+fn the_coarsest_sub_step_a_scenario_may_ask_for_agrees_with_rk4() {
+    let coarse = config_with_substep(0.01);
+    let profiles: [(&str, PlantConfig, Profile); 6] = [
+        ("constant", coarse.clone(), constant),
+        ("steps", coarse.clone(), steps),
+        ("controller-like + fault", coarse.clone(), controller_like),
+        ("moving start", PlantConfig { nu0: moving_start(), ..coarse.clone() }, steps),
+        ("spin", coarse.clone(), spin),
+        ("current", PlantConfig { current_ned: current(), ..coarse.clone() }, constant),
+    ];
+    for (name, config, profile) in profiles {
+        check(&format!("{name} at 0.01 s"), config.clone(), profile);
+        // Coarser than the default, so further from RK4: the sub-step is what is checked.
+        let (fine, _, _) = compare(PlantConfig { max_substep: plant_rapier::DEFAULT_MAX_SUBSTEP, ..config.clone() }, profile, 60.0);
+        let (a, _, _) = compare(config, profile, 60.0);
+        assert!(a.max_position > 2.0 * fine.max_position, "{name}: {} m at 0.01 s, {} m at the default", a.max_position, fine.max_position);
+    }
 }
 
 /// A Gauss–Markov current of 0.15 ± 0.05 m/s turning around 60° ± 30°, weaker with depth.

@@ -143,6 +143,13 @@ pub fn recorded_runs(dir: &Path) -> Result<Vec<PathBuf>, RenderError> {
     let mut csvs: Vec<PathBuf> = entries.filter_map(|e| e.ok().map(|e| e.path())).filter(|p| p.is_file() && p.extension().is_some_and(|x| x == "csv")).collect();
     csvs.sort();
     if csvs.is_empty() {
+        let parquet = std::fs::read_dir(dir).into_iter().flatten().flatten().any(|e| e.path().extension().is_some_and(|x| x == "parquet"));
+        if parquet {
+            return Err(RenderError::input(
+                Some(dir),
+                "no run CSV in this folder, only Parquet files (odin-sim run --format parquet): render reads CSVs; `odin-sim run --format parquet` draws its images itself, or write the runs as CSV",
+            ));
+        }
         return Err(RenderError::input(Some(dir), "no run CSV in this folder"));
     }
     Ok(csvs)

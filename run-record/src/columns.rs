@@ -102,7 +102,7 @@ pub fn write_samples(out: impl std::io::Write, samples: &[Sample]) -> Result<(),
 }
 
 /// The values of a vector group of a sample.
-fn values_of(s: &Sample, field: Field) -> &[f64] {
+pub(crate) fn values_of(s: &Sample, field: Field) -> &[f64] {
     match field {
         Field::Eta => &s.eta,
         Field::Nu => &s.nu,

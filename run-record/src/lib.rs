@@ -4,6 +4,7 @@
 //! - [`columns`]: the per-run CSV's columns (`t,eta_1,...`), a table of groups in their order,
 //!   the writer (`sim` writes `out/<case>_<controller>.csv` with it) and a reader by header name
 //!   (`render` draws from it);
+//! - [`parquet_file`]: the same columns as an Apache Parquet file (`odin-sim run --format parquet`);
 //! - [`metrics`]: the figures computed from a run's samples, one struct with the names that
 //!   summary.json, Table 1 and the campaign results use.
 //!
@@ -13,9 +14,11 @@
 
 pub mod columns;
 pub mod metrics;
+pub mod parquet_file;
 
 pub use columns::{read_samples, write_samples, Field, ReadError, Row, COLUMN_GROUPS};
 pub use metrics::{Metrics, SETTLED_AFTER_S};
+pub use parquet_file::write_samples_parquet;
 
 /// Everything known at one communication point.
 #[derive(Clone, Debug, PartialEq)]

@@ -3,7 +3,7 @@
 
 use crate::fmi2::Fmu;
 use crate::master::{run, Coupling, ReferenceMode, RunResult, RunSpec};
-use crate::record::write_csv_every;
+use crate::record::{write_csv_every, write_parquet_every};
 use anyhow::{bail, Context, Result};
 use plant_rapier::PlantConfig;
 use rayon::prelude::*;
@@ -73,10 +73,28 @@ pub struct ScenarioFile {
     /// 1, the default, writes them all. The metrics and the images use every sample regardless.
     #[serde(skip_serializing_if = "is_one")]
     pub record_every: usize,
+    /// The longest rapier step of the plant (s): each communication step is cut into
+    /// ⌈step / max_substep⌉ equal sub-steps. The default 0.0025 s is the paper's plant; up to
+    /// [`MAX_SUBSTEP_LIMIT`], a coarser one buys speed (one 0.01 s sub-step costs about a
+    /// quarter of four) for an error against the RK4 reference that docs/plant.md measures
+    /// (within 1 cm / 0.5° over 60 s at 0.01 s; `plant-rapier/tests/agreement.rs`). With noisy
+    /// sensors, at most the fastest sensor's period (the IMU's rates at 200 Hz: 0.005 s), since
+    /// the sensors sample at the sub-steps.
+    #[serde(skip_serializing_if = "is_default_substep")]
+    pub max_substep: f64,
 }
+
+/// The coarsest `max_substep` a scenario may ask for (s): the largest sub-step whose agreement
+/// with the RK4 reference is measured and tested. Beyond it the explicit integration of the fast
+/// roll and pitch modes (I / |d_r2| ≈ 0.02 s) is not checked, and at a few times it goes unstable.
+pub const MAX_SUBSTEP_LIMIT: f64 = 0.01;
 
 fn is_one(n: &usize) -> bool {
     *n == 1
+}
+
+fn is_default_substep(h: &f64) -> bool {
+    *h == plant_rapier::DEFAULT_MAX_SUBSTEP
 }
 
 /// `[waves]` of a scenario file; every key but `height` and `period` optional.
@@ -342,6 +360,7 @@ impl Default for ScenarioFile {
             sensor_seed: 0,
             waves: None,
             record_every: 1,
+            max_substep: plant_rapier::DEFAULT_MAX_SUBSTEP,
         }
     }
 }
@@ -372,6 +391,30 @@ impl ScenarioFile {
         };
         if self.record_every == 0 {
             bail!("key `record_every`: 0 is not a sample interval (1 writes every sample, N every N-th)");
+        }
+        if !(self.max_substep > 0.0 && self.max_substep <= MAX_SUBSTEP_LIMIT) {
+            bail!(
+                "key `max_substep`: {} s is not a sub-step in (0, {MAX_SUBSTEP_LIMIT}] s (the default {} s; coarser sub-steps are not checked against the RK4 reference, docs/plant.md)",
+                self.max_substep,
+                plant_rapier::DEFAULT_MAX_SUBSTEP
+            );
+        }
+        if let Some(c) = &sensors {
+            // The sensors sample at the plant's sub-steps: a sub-step longer than a sensor's
+            // period would sample it more slowly than its rate (and step its bias walk fewer times).
+            let (name, rate) = plant_rapier::sensors::GROUPS
+                .iter()
+                .zip(&c.groups)
+                .map(|((name, _), g)| (*name, g.rate))
+                .fold(("", 0.0), |a, b| if b.1 > a.1 { b } else { a });
+            if self.max_substep > 1.0 / rate + 1e-12 {
+                bail!(
+                    "key `max_substep`: {} s is longer than the period of the noisy sensors' {name} sensor ({} s at {rate} Hz), which sample at the plant's sub-steps: at most {} s with sensors = \"noisy\"",
+                    self.max_substep,
+                    1.0 / rate,
+                    1.0 / rate
+                );
+            }
         }
         if !(0..=1).contains(&self.law) {
             bail!("law must be 0 (the paper's law) or 1 (the robust region law), got {}", self.law);
@@ -420,6 +463,7 @@ impl ScenarioFile {
                 surface_z: w.surface_z,
                 seed: w.seed,
             }),
+            max_substep: self.max_substep,
             ..PlantConfig::default()
         };
         plant.validate().context("plant parameters of the scenario")?;
@@ -473,14 +517,39 @@ pub struct RunSummary {
     #[serde(skip_serializing_if = "is_one")]
     pub record_every: usize,
     pub wall_time_s: f64,
-    pub csv: String,
+    /// The run's file: `csv` for the CSV (the default), `parquet` for [`RecordFormat::Parquet`];
+    /// one of them, so that the paper's summary.json stays as it was.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub csv: Option<String>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub parquet: Option<String>,
+}
+
+/// How each run's samples are written.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum RecordFormat {
+    /// `<case>_<controller>.csv`: [`run_record::write_samples`], shortest round-trip decimal text.
+    #[default]
+    Csv,
+    /// `<case>_<controller>.parquet`: [`run_record::write_samples_parquet`], the same columns as
+    /// binary doubles (a third of the CSV's size and no float formatting).
+    Parquet,
+}
+
+impl RecordFormat {
+    pub fn extension(self) -> &'static str {
+        match self {
+            RecordFormat::Csv => "csv",
+            RecordFormat::Parquet => "parquet",
+        }
+    }
 }
 
 fn is_paper_law(law: &i32) -> bool {
     *law == 0
 }
 
-fn summarize(r: &RunResult, csv: &str, record_every: usize) -> RunSummary {
+fn summarize(r: &RunResult, file: &str, format: RecordFormat, record_every: usize) -> RunSummary {
     // θ̂ measured against law 1's default bounds [0.5 θ, 1.5 θ], as a campaign measures it.
     let theta: [f64; 8] = vehicle::OdinParams::paper().theta().into();
     let (theta_min, theta_max) = run_record::metrics::theta_bounds(&theta);
@@ -497,7 +566,8 @@ fn summarize(r: &RunResult, csv: &str, record_every: usize) -> RunSummary {
         samples: r.samples.len(),
         record_every,
         wall_time_s: r.wall_time_s,
-        csv: csv.to_string(),
+        csv: (format == RecordFormat::Csv).then(|| file.to_string()),
+        parquet: (format == RecordFormat::Parquet).then(|| file.to_string()),
     }
 }
 
@@ -532,6 +602,12 @@ pub fn write_outputs(out: &Path, results: &[RunResult]) -> Result<Vec<RunSummary
 /// [`write_outputs`] with each CSV holding every `record_every`-th sample and the last
 /// ([`crate::record::every_nth`]); summary.json's metrics are still computed from every sample.
 pub fn write_outputs_every(out: &Path, results: &[RunResult], record_every: usize) -> Result<Vec<RunSummary>> {
+    write_outputs_as(out, results, record_every, RecordFormat::Csv)
+}
+
+/// [`write_outputs_every`] with each run's file written in `format` (`<case>_<controller>.csv` or
+/// `.parquet`), under the same atomic-folder rules.
+pub fn write_outputs_as(out: &Path, results: &[RunResult], record_every: usize, format: RecordFormat) -> Result<Vec<RunSummary>> {
     if record_every == 0 {
         bail!("record_every: 0 is not a sample interval (1 writes every sample, N every N-th)");
     }
@@ -549,14 +625,17 @@ pub fn write_outputs_every(out: &Path, results: &[RunResult], record_every: usiz
     let summaries = results
         .par_iter()
         .map(|r| {
-            let name = format!("{}_{}.csv", r.spec.case, r.spec.controller);
-            write_csv_every(&out.join(&name), &r.samples, record_every)?;
-            Ok(summarize(r, &name, record_every))
+            let name = format!("{}_{}.{}", r.spec.case, r.spec.controller, format.extension());
+            match format {
+                RecordFormat::Csv => write_csv_every(&out.join(&name), &r.samples, record_every)?,
+                RecordFormat::Parquet => write_parquet_every(&out.join(&name), &r.samples, record_every)?,
+            }
+            Ok(summarize(r, &name, format, record_every))
         })
         .collect::<Result<Vec<_>>>()?;
     let json = serde_json::to_string_pretty(&summaries)?;
     atomic::write(&summary_path, (json + "\n").as_bytes())?;
-    let mut names: Vec<String> = summaries.iter().map(|s| s.csv.clone()).collect();
+    let mut names: Vec<String> = summaries.iter().filter_map(|s| s.csv.clone().or_else(|| s.parquet.clone())).collect();
     names.push("summary.json".into());
     Manifest::finish(out, "odin-sim", &names)?;
     Ok(summaries)

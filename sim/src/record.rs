@@ -1,6 +1,7 @@
-//! A run's CSV written as an output file. The columns, the [`Sample`] type and the CSV text are
-//! `run_record`'s (defined once for the writer here, the renderer and the Python side); this
-//! module only writes that text under a temporary name renamed into place ([`crate::atomic`]).
+//! A run's CSV (or Parquet file) written as an output file. The columns, the [`Sample`] type,
+//! the CSV text and the Parquet encoding are `run_record`'s (defined once for the writer here,
+//! the renderer and the Python side); this module only writes them under a temporary name renamed
+//! into place ([`crate::atomic`]).
 
 pub use run_record::Sample;
 use std::path::Path;
@@ -27,6 +28,20 @@ pub fn write_csv_every(path: &Path, samples: &[Sample], every: usize) -> anyhow:
         return write_csv(path, samples);
     }
     write_csv(path, &every_nth(samples, every))
+}
+
+/// The samples as a Parquet file (`run_record::write_samples_parquet`: the CSV's columns as
+/// binary doubles), every `every`-th of them ([`every_nth`]), under a temporary name renamed into
+/// place; an error names `path`.
+pub fn write_parquet_every(path: &Path, samples: &[Sample], every: usize) -> anyhow::Result<()> {
+    let thinned;
+    let samples = if every == 1 {
+        samples
+    } else {
+        thinned = every_nth(samples, every);
+        &thinned
+    };
+    crate::atomic::write_with(path, |out| Ok(run_record::write_samples_parquet(out, samples)?))
 }
 
 #[cfg(test)]

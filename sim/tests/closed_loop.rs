@@ -107,3 +107,34 @@ fn the_harbour_scenario_runs_end_to_end_with_every_ocean_model_on() {
         }
     }
 }
+
+/// `max_substep` (a scenario key) reaches the plant: the closed loop at one 0.01 s rapier step per
+/// communication step stays within the plant's RK4 bound (1 cm, 0.5°) of the default four, yet
+/// is not the same run; a sub-step outside (0, 0.01] s, or longer than a noisy sensor's sample
+/// period, is refused naming the key.
+#[test]
+fn a_coarser_max_substep_runs_the_closed_loop_within_the_plants_bound() {
+    let with = |h: f64| ScenarioFile { duration: 60.0, faults: vec!["1@30".into(), "5@30".into()], max_substep: h, ..ScenarioFile::default() };
+    let specs = with(0.01).runs().unwrap();
+    assert_eq!(specs[0].plant.max_substep, 0.01);
+    let (fine, coarse) = (run_all(&fmu(), &with(plant_rapier::DEFAULT_MAX_SUBSTEP).runs().unwrap(), quiet).unwrap(), run_all(&fmu(), &specs, quiet).unwrap());
+    for (f, c) in fine.iter().zip(&coarse) {
+        let (mut position, mut attitude) = (0.0f64, 0.0f64);
+        for (a, b) in f.samples.iter().zip(&c.samples) {
+            position = position.max((0..3).map(|i| (a.eta[i] - b.eta[i]).powi(2)).sum::<f64>().sqrt());
+            attitude = attitude.max((3..6).map(|i| (a.eta[i] - b.eta[i]).abs()).fold(0.0, f64::max));
+        }
+        let name = &f.spec.label;
+        assert!(position < 0.01 && attitude < 0.5f64.to_radians(), "{name}: {position} m, {attitude} rad apart");
+        assert!(position > 1e-6, "{name}: the sub-step made no difference ({position} m)");
+    }
+    for bad in [0.0, -0.001, 0.02, f64::NAN, f64::INFINITY] {
+        let e = with(bad).runs().unwrap_err().to_string();
+        assert!(e.starts_with("key `max_substep`"), "{bad}: {e}");
+    }
+    // Noisy sensors sample at the sub-steps: no sub-step longer than the 200 Hz rate sensor's.
+    let noisy = |h: f64| ScenarioFile { sensors: "noisy".into(), ..with(h) };
+    let e = noisy(0.01).runs().unwrap_err().to_string();
+    assert!(e.starts_with("key `max_substep`") && e.contains("angular_rate") && e.contains("0.005"), "{e}");
+    assert_eq!(noisy(0.005).runs().unwrap()[0].plant.max_substep, 0.005);
+}
