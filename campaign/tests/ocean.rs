@@ -279,4 +279,8 @@ fn an_ocean_files_max_substep_reaches_the_campaigns_plant() {
     assert_eq!(run_json::parse_run(&line, 1).unwrap().spec().plant.max_substep, 0.01);
     let e = refused(&format!("{HEAD}ocean = [\"too_coarse.toml\"]\n"), dir.path());
     assert!(e.to_string().contains("max_substep"), "{e}");
+    // The shipped coarse plant, with the noisy sensors montecarlo.toml draws.
+    let p = plan_in(&format!("{HEAD}ocean = [\"scenarios/coarse_plant.toml\"]\nsensors = [\"noisy\"]\nsensor_seed = [1, 2]\n"), &root());
+    assert_eq!(p.runs.len(), 2);
+    assert!(p.runs.iter().all(|r| r.spec().plant.max_substep == 0.005 && r.spec().plant.sensors.is_some()));
 }
