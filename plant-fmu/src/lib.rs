@@ -996,10 +996,9 @@ impl PlantModel {
             return p.measured();
         }
         let (eta, nu) = (self.config.eta0, self.config.nu0);
-        let truth: [f64; 12] = std::array::from_fn(|i| if i < 6 { eta[i] } else { nu[i - 6] });
         // Parameters that the plant would refuse leave the true state here; leaving
         // initialization mode reports them.
-        match self.sensor_params.sensors().map(|c| plant_rapier::sensors::Sensors::new(c, &truth)) {
+        match self.sensor_params.sensors().map(|c| plant_rapier::sensors::Sensors::new(c, &plant_rapier::sensors::truth(&eta, &nu))) {
             Some(Ok(sensors)) => sensors.measured(),
             _ => (eta, nu),
         }

@@ -9,7 +9,7 @@
 use crate::config::{PlantConfig, PlantError};
 use crate::frames::{euler_continuous, nu_from_rapier, quaternion_from_euler, rapier_from_nu};
 use crate::ocean::{CurrentProcess, CURRENT_SNAPSHOT_LEN};
-use crate::sensors::{Sensors, SENSORS_SNAPSHOT_LEN};
+use crate::sensors::{truth, Sensors, SENSORS_SNAPSHOT_LEN};
 use crate::terrain;
 use crate::thrusters::ThrusterBank;
 use crate::waves::Waves;
@@ -443,11 +443,6 @@ impl RapierPlant {
 
 /// Length of [`RapierPlant::snapshot`].
 pub const SNAPSHOT_LEN: usize = 3 + 4 + 3 + 3 + 8 * 3 + 3 + 1 + 6 + 6;
-
-/// [η, ν] as the sensors' truth.
-fn truth(eta: &Vec6, nu: &Vec6) -> [f64; 12] {
-    std::array::from_fn(|i| if i < 6 { eta[i] } else { nu[i - 6] })
-}
 
 /// The length of a snapshot of a plant built from `config`: SNAPSHOT_LEN, plus the varying
 /// current's state, plus the contact force with a seabed or obstacles.

@@ -54,6 +54,11 @@ impl Default for SensorsConfig {
     }
 }
 
+/// [η, ν] as the sensors' truth: the 12 values in the order of [`GROUPS`]' entries.
+pub fn truth(eta: &Vec6, nu: &Vec6) -> [f64; 12] {
+    std::array::from_fn(|i| if i < 6 { eta[i] } else { nu[i - 6] })
+}
+
 impl SensorsConfig {
     pub fn validate(&self) -> Result<(), PlantError> {
         for (s, (name, _)) in self.groups.iter().zip(GROUPS) {
