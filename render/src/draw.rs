@@ -140,11 +140,12 @@ pub fn recorded_runs(dir: &Path) -> Result<Vec<PathBuf>, RenderError> {
         return Ok(names);
     }
     let entries = std::fs::read_dir(dir).map_err(|e| RenderError::input(Some(dir), format!("cannot list: {e}")))?;
-    let mut csvs: Vec<PathBuf> = entries.filter_map(|e| e.ok().map(|e| e.path())).filter(|p| p.is_file() && p.extension().is_some_and(|x| x == "csv")).collect();
+    let files: Vec<PathBuf> = entries.filter_map(|e| e.ok().map(|e| e.path())).filter(|p| p.is_file()).collect();
+    let has = |p: &PathBuf, ext: &str| p.extension().is_some_and(|x| x == ext);
+    let mut csvs: Vec<PathBuf> = files.iter().filter(|p| has(p, "csv")).cloned().collect();
     csvs.sort();
     if csvs.is_empty() {
-        let parquet = std::fs::read_dir(dir).into_iter().flatten().flatten().any(|e| e.path().extension().is_some_and(|x| x == "parquet"));
-        if parquet {
+        if files.iter().any(|p| has(p, "parquet")) {
             return Err(RenderError::input(
                 Some(dir),
                 "no run CSV in this folder, only Parquet files (odin-sim run --format parquet): render reads CSVs; `odin-sim run --format parquet` draws its images itself, or write the runs as CSV",

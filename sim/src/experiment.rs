@@ -3,7 +3,8 @@
 
 use crate::fmi2::Fmu;
 use crate::master::{run, Coupling, ReferenceMode, RunResult, RunSpec};
-use crate::record::{write_csv_every, write_parquet_every};
+use crate::record::write_every;
+pub use crate::record::RecordFormat;
 use anyhow::{bail, Context, Result};
 use plant_rapier::PlantConfig;
 use rayon::prelude::*;
@@ -525,26 +526,6 @@ pub struct RunSummary {
     pub parquet: Option<String>,
 }
 
-/// How each run's samples are written.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub enum RecordFormat {
-    /// `<case>_<controller>.csv`: [`run_record::write_samples`], shortest round-trip decimal text.
-    #[default]
-    Csv,
-    /// `<case>_<controller>.parquet`: [`run_record::write_samples_parquet`], the same columns as
-    /// binary doubles (a third of the CSV's size and no float formatting).
-    Parquet,
-}
-
-impl RecordFormat {
-    pub fn extension(self) -> &'static str {
-        match self {
-            RecordFormat::Csv => "csv",
-            RecordFormat::Parquet => "parquet",
-        }
-    }
-}
-
 fn is_paper_law(law: &i32) -> bool {
     *law == 0
 }
@@ -626,10 +607,7 @@ pub fn write_outputs_as(out: &Path, results: &[RunResult], record_every: usize, 
         .par_iter()
         .map(|r| {
             let name = format!("{}_{}.{}", r.spec.case, r.spec.controller, format.extension());
-            match format {
-                RecordFormat::Csv => write_csv_every(&out.join(&name), &r.samples, record_every)?,
-                RecordFormat::Parquet => write_parquet_every(&out.join(&name), &r.samples, record_every)?,
-            }
+            write_every(&out.join(&name), &r.samples, record_every, format)?;
             Ok(summarize(r, &name, format, record_every))
         })
         .collect::<Result<Vec<_>>>()?;

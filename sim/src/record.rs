@@ -20,20 +20,32 @@ pub fn every_nth(samples: &[Sample], every: usize) -> Vec<Sample> {
     samples.iter().enumerate().filter(|(k, _)| k % every == 0 || *k == last).map(|(_, s)| s.clone()).collect()
 }
 
-/// [`write_csv`] of every `every`-th sample ([`every_nth`]). With `every` = 1 it is
-/// [`write_csv`] itself, so the default CSV is the same bytes as ever. Only the file is thinned:
-/// the metrics are computed from every sample in memory.
-pub fn write_csv_every(path: &Path, samples: &[Sample], every: usize) -> anyhow::Result<()> {
-    if every == 1 {
-        return write_csv(path, samples);
-    }
-    write_csv(path, &every_nth(samples, every))
+/// How each run's samples are written.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum RecordFormat {
+    /// `<case>_<controller>.csv`: [`run_record::write_samples`], shortest round-trip decimal text.
+    #[default]
+    Csv,
+    /// `<case>_<controller>.parquet`: [`run_record::write_samples_parquet`], the same columns as
+    /// binary doubles (less than half the CSV's size, 41 MB against 91 for the main job, and no
+    /// float formatting).
+    Parquet,
 }
 
-/// The samples as a Parquet file (`run_record::write_samples_parquet`: the CSV's columns as
-/// binary doubles), every `every`-th of them ([`every_nth`]), under a temporary name renamed into
-/// place; an error names `path`.
-pub fn write_parquet_every(path: &Path, samples: &[Sample], every: usize) -> anyhow::Result<()> {
+impl RecordFormat {
+    pub fn extension(self) -> &'static str {
+        match self {
+            RecordFormat::Csv => "csv",
+            RecordFormat::Parquet => "parquet",
+        }
+    }
+}
+
+/// Every `every`-th sample ([`every_nth`]) written to `path` in `format`, under a temporary name
+/// renamed into place; an error names `path`. With `every` = 1 the samples are written as they
+/// are (no copy), so the default CSV is [`write_csv`]'s bytes as ever. Only the file is thinned:
+/// the metrics are computed from every sample in memory.
+pub fn write_every(path: &Path, samples: &[Sample], every: usize, format: RecordFormat) -> anyhow::Result<()> {
     let thinned;
     let samples = if every == 1 {
         samples
@@ -41,7 +53,10 @@ pub fn write_parquet_every(path: &Path, samples: &[Sample], every: usize) -> any
         thinned = every_nth(samples, every);
         &thinned
     };
-    crate::atomic::write_with(path, |out| Ok(run_record::write_samples_parquet(out, samples)?))
+    match format {
+        RecordFormat::Csv => write_csv(path, samples),
+        RecordFormat::Parquet => crate::atomic::write_with(path, |out| Ok(run_record::write_samples_parquet(out, samples)?)),
+    }
 }
 
 #[cfg(test)]
