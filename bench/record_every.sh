@@ -8,15 +8,8 @@
 #
 # Usage: bench/record_every.sh [ROUNDS=3]   (after `cargo build --release -p odin-sim` and
 # `cargo xtask fmu`; set ODIN_SIM / ODIN_CONTROLLER_FMU to time other builds)
-set -euo pipefail
-root="$(cd "$(dirname "$0")/.." && pwd)"
-sim="${ODIN_SIM:-$root/target/release/odin-sim}"
-fmu="${ODIN_CONTROLLER_FMU:-$root/target/fmu/OdinRegionController.fmu}"
-rounds="${1:-3}"
-for f in "$sim" "$fmu"; do [[ -e "$f" ]] || { echo "$f is missing: cargo build --release -p odin-sim; cargo xtask fmu" >&2; exit 1; }; done
-work="$(mktemp -d)"
-trap 'rm -rf "$work"' EXIT
-steps=$((4 * 30001))
+# shellcheck source=bench/whole_process.sh
+source "$(dirname "$0")/whole_process.sh"
 variants="csv:1 csv:10 csv:100 parquet:1 parquet:10"
 echo "load average before: $(cut -d' ' -f1-3 /proc/loadavg)"
 echo "round format N wall_s cpu_s max_rss_MB files_MB"
