@@ -90,15 +90,15 @@ def fmi_c_code() -> pathlib.Path:
 @pytest.fixture(scope="session")
 def debug_bins(fmu_dir) -> SimpleNamespace:
     """The workspace's debug binaries, built (or found fresh) once per session: `odin_sim` (the one
-    binary), `campaign` (the command `odin-sim campaign`, a list to start with more arguments) and
-    the plant's `open_loop` example."""
+    binary), `campaign` (the command `odin-sim campaign`, a list to start with more arguments), the
+    plant's `open_loop` example and the observer's `replay` example."""
     for name in ("OdinPlant.fmu", "OdinRegionController.fmu"):
         _require(fmu_dir / name)
     r = subprocess.run(CARGO_BUILD, cwd=ROOT, capture_output=True, text=True)
     if r.returncode != 0:
         pytest.fail(f"{' '.join(CARGO_BUILD)} failed:\n{r.stderr}", pytrace=False)
     bins = SimpleNamespace(odin_sim=DEBUG / "odin-sim", campaign=[str(DEBUG / "odin-sim"), "campaign"],
-                           open_loop=DEBUG / "examples" / "open_loop")
-    for path in (bins.odin_sim, bins.open_loop):
+                           open_loop=DEBUG / "examples" / "open_loop", replay=DEBUG / "examples" / "replay")
+    for path in (bins.odin_sim, bins.open_loop, bins.replay):
         _require(path)
     return bins

@@ -165,9 +165,19 @@ def test_native_and_fmpy_dask_rows_are_the_local_runners_rows_as_text(built, tmp
     assert all(",NaN," in line for line in local.values())
 
 
+def _every_metric():
+    """The campaign-file line naming every metric of the schema (the Table 1 sums, the true and
+    the `_measured` region figures too), so that the runners are compared on all of them."""
+    import json
+    from odin_campaign.schema import ALL_METRICS
+    return f"metrics = {json.dumps(list(ALL_METRICS))}"
+
+
 # Both laws x three start offsets x (no fault, 1+5 at 40 s), 65 s (the after-60 s metrics are
-# numbers), a 0.1 m/s current and 40 N thrusters with the box-constrained allocator: 12 runs.
-LAW_OFFSET = """duration = 65.0
+# numbers), a 0.1 m/s current and 40 N thrusters with the box-constrained allocator: 12 runs,
+# every metric recorded.
+LAW_OFFSET = f"""duration = 65.0
+{_every_metric()}
 [faults]
 sets = ["none", "1+5"]
 times = [40.0]
@@ -190,6 +200,13 @@ def test_rust_and_dask_agree_bit_for_bit_on_both_laws_and_start_offsets(built, t
         # The same text in every column: the same doubles (both print the shortest round trip).
         assert [a[k] for k in metrics] == [dask[rid][k] for k in metrics], rid
         assert not math.isnan(float(a["fraction_inside_after_60s"]))
+        # Ideal sensors: the region the controller saw is the true one (its f in its own
+        # arithmetic; law 1 subtracts kappa_r^2 in two steps, so its f may differ in the last bits).
+        for m in ("fraction_outside", "fraction_inside_after_60s", "fraction_outside_after_60s", "first_inside_s",
+                  "rms_error_m", "max_error_after_60s"):
+            assert a[m] == a[m + "_measured"], (rid, m, a[m], a[m + "_measured"])
+        if a["law"] == "0":
+            assert a["max_region_f"] == a["max_region_f_measured"], rid
         law_1 = a["law"] == "1"
         # Law 1's estimate of the current is read from the FMU in both runners; law 0 has none.
         assert (float(a["max_abs_disturbance_hat_N"]) > 0) == law_1, (rid, a["max_abs_disturbance_hat_N"])

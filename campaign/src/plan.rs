@@ -311,6 +311,9 @@ impl Run {
             // The allocators are told the plant's true limit.
             controller_f_max: Some(self.f_max),
             law: self.law,
+            // Campaigns have no observer axis yet: the readings as they are.
+            observer: Default::default(),
+            controller_parameters: Vec::new(),
         })
     }
 }

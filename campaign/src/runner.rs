@@ -67,7 +67,7 @@ pub fn run_one(fmu: &Arc<Fmu>, run: &Run, pick: &[usize]) -> Done {
         let r = run.try_spec().and_then(|spec| sim::master::run(fmu.clone(), &spec, |_, _| {}));
         wall_s = t0.elapsed().as_secs_f64();
         r.map(|r| {
-            let all = Metrics::compute(&r.samples, run.step, run.fault_time, &run.theta_min, &run.theta_max).values();
+            let all = Metrics::compute(&r.samples, run.step, run.fault_time, r.spec.kappa_r, &run.theta_min, &run.theta_max).values();
             pick.iter().map(|&i| all[i]).collect::<Vec<f64>>()
         })
     }));

@@ -13,8 +13,8 @@ use serde_json::{json, Value};
 pub fn schema() -> Value {
     json!({
         "columns": run_record::columns::header(),
-        "metrics": Metrics::NAMES,
-        "metric_descriptions": Metrics::DESCRIPTIONS,
+        "metrics": &Metrics::NAMES[..],
+        "metric_descriptions": &Metrics::DESCRIPTIONS[..],
         "campaign_default_metrics": CAMPAIGN_DEFAULT,
         "settled_after_s": SETTLED_AFTER_S,
         "cases": Case::ALL.map(|c| c.name()),

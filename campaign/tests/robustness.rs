@@ -45,7 +45,7 @@ fn run_checked(text: &str) -> Vec<(plan::Run, metrics::Metrics)> {
                 );
             }
         }
-        let m = metrics::Metrics::compute(&r.samples, run.step, run.fault_time, &run.theta_min, &run.theta_max);
+        let m = metrics::Metrics::compute(&r.samples, run.step, run.fault_time, r.spec.kappa_r, &run.theta_min, &run.theta_max);
         // The same properties through the campaign's metrics (what results.csv records).
         assert!(m.max_abs_force_n <= run.f_max, "{name}: {m:?}");
         assert!(m.theta_hat_rel_min >= 0.0 && m.theta_hat_rel_max <= 1.0, "{name}: {m:?}");

@@ -16,7 +16,7 @@ use std::process::ExitCode;
 
 #[derive(Args, Clone)]
 pub struct RunArgs {
-    /// Scenario file (TOML; keys: duration, step, kappa_region, kappa_conventional, faults, eta0, f_max, thruster_time_constant, current, l_d_scale, allocator, controller_f_max, law, sensors ("ideal" | "noisy"), sensor_seed, record_every, max_substep (the plant's longest rapier step, s: 0.0025 by default, at most 0.01), and the tables [current_process], [yoerger_thrusters], [seabed], [[obstacles]] and [waves]: docs/ocean.md).
+    /// Scenario file (TOML; keys: duration, step, kappa_region, kappa_conventional, faults, eta0, f_max, thruster_time_constant, current, l_d_scale, allocator, controller_f_max, law, sensors ("ideal" | "noisy"), sensor_seed, record_every, max_substep (the plant's longest rapier step, s: 0.0025 by default, at most 0.01), observer ("none" | "kf" | "wave_filter": docs/navigation.md), and the tables [current_process], [yoerger_thrusters], [seabed], [[obstacles]] and [waves]: docs/ocean.md).
     #[arg(long)]
     scenario: Option<PathBuf>,
     /// Duration of each run (s).
@@ -43,6 +43,9 @@ pub struct RunArgs {
     /// Control law of every run: 0 the paper's (21)-(22), 1 the robust region law (docs/controller.md).
     #[arg(long)]
     law: Option<i32>,
+    /// What stands between the sensors and the controller (docs/navigation.md): none (the readings as they are, the default), kf (an EKF that filters noise), wave_filter (the DP observer: the controller acts on the low-frequency motion only). Also the scenario key `observer`.
+    #[arg(long)]
+    observer: Option<navigation::ObserverKind>,
     /// Write every N-th sample of each run to its CSV (t = 0, N·h, 2N·h, … and the last sample), N ≥ 1; the default 1 writes every sample. summary.json's metrics and the images use every sample regardless. Also the scenario key `record_every`.
     #[arg(long, value_name = "N", value_parser = parse_record_every, allow_hyphen_values = true)]
     record_every: Option<usize>,
@@ -160,6 +163,9 @@ pub fn run(args: &RunArgs) -> Result<ExitCode> {
     if let Some(l) = args.law {
         scenario.law = l;
     }
+    if let Some(o) = args.observer {
+        scenario.observer = o;
+    }
     if let Some(k) = args.kappa_r {
         scenario.kappa_region = k;
     }
@@ -249,10 +255,13 @@ mod tests {
         let samples: Vec<Sample> = (0..50)
             .map(|k| {
                 let x = k as f64 * 0.1 + 1.0 / 3.0;
+                let eta = [x, -x, 0.1 * x, 1e-3, -2e-3, 0.7];
                 Sample {
                     t: k as f64 * 0.01,
-                    eta: [x, -x, 0.1 * x, 1e-3, -2e-3, 0.7],
+                    eta,
                     nu: [0.0; 6],
+                    eta_measured: eta,
+                    nu_measured: [0.0; 6],
                     eta_d: [x + 0.05, -x, 0.1 * x, 0.0, 0.0, 0.7],
                     f_th: std::array::from_fn(|i| i as f64 * x - 3.0),
                     tau: [0.0; 6],

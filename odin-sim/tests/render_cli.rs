@@ -10,10 +10,13 @@ fn write_run(path: &Path, rows: usize) {
     let samples: Vec<Sample> = (0..rows)
         .map(|k| {
             let t = k as f64 * 0.1;
+            let eta = [4.0 + 0.1 * t, 0.2 * t, 0.5, 0.0, 0.0, 0.05 * t];
             Sample {
                 t,
-                eta: [4.0 + 0.1 * t, 0.2 * t, 0.5, 0.0, 0.0, 0.05 * t],
+                eta,
                 nu: [0.0; 6],
+                eta_measured: eta,
+                nu_measured: [0.0; 6],
                 eta_d: [4.0 + 0.1 * t, 0.2 * t + 0.1, 0.5, 0.0, 0.0, 0.05 * t],
                 f_th: std::array::from_fn(|i| i as f64 - 3.5),
                 tau: [0.0; 6],

@@ -93,6 +93,10 @@ pub const VR_OBSTACLE_SIZE: u32 = 153;
 pub const VR_OBSTACLE_YAW: u32 = 165;
 pub const VR_OBSTACLE_FRICTION: u32 = 169;
 pub const VR_OBSTACLE_RESTITUTION: u32 = 170;
+/// Integer outputs `sensor_count[1..5]`: how many readings each sensor group (position, depth,
+/// attitude, velocity, angular rate) has delivered, so that a master can tell a new reading of
+/// `eta_measured`, `nu_measured` from a held one.
+pub const VR_SENSOR_COUNT: u32 = 171;
 /// How many obstacles the FMU can hold (convex hulls and more obstacles: scenario files and
 /// the library).
 pub const N_OBSTACLE_SLOTS: usize = 4;
@@ -299,7 +303,7 @@ fn variables() -> Vec<Variable> {
     for (first, name, values, units, words) in [
         (VR_SENSOR_SIGMA, "sensor_sigma", sp.sigma, GROUP_UNITS, "white noise sigma (>= 0) of the"),
         (VR_SENSOR_BIAS_WALK, "sensor_bias_walk", sp.bias_walk, [None; 5], "bias random walk (>= 0; the reading's unit per sqrt(s)) of the"),
-        (VR_SENSOR_RATE, "sensor_rate", sp.rate, [Some("Hz"); 5], "readings per second (> 0) of the"),
+        (VR_SENSOR_RATE, "sensor_rate", sp.rate, [Some("Hz"); 5], "readings per second (in [0.001, 10000]) of the"),
     ] {
         let vr = t.reals(name, Parameter, Fixed, (0..5).map(|i| el(Some(values[i]), units[i], format!("{words} {} sensor", plant_rapier::sensors::GROUPS[i].0))));
         debug_assert_eq!(vr, first);
@@ -426,6 +430,23 @@ fn variables() -> Vec<Variable> {
     let vr = t.reals("obstacle_restitution", Parameter, Fixed, [el(Some(ob.restitution), None, "restitution of the hull on every obstacle, in [0, 1]".into())]);
     debug_assert_eq!(vr, VR_OBSTACLE_RESTITUTION);
     t.bound(VR_OBSTACLE_RESTITUTION, 1, Some(0.0), Some(1.0));
+    for g in 0..plant_rapier::sensors::GROUPS.len() {
+        let vr = t.push(Variable {
+            name: format!("sensor_count[{}]", g + 1),
+            value_reference: 0,
+            causality: Output,
+            variability: Discrete,
+            initial: Some(fmi_shell::Initial::Calculated),
+            start: fmi_shell::Start::Integer(None),
+            unit: None,
+            min: None,
+            max: None,
+            // One description for all five: FMI 3.0 gives the array one.
+            description: "readings each sensor group has delivered (1 position, 2 depth, 3 attitude, 4 velocity, 5 angular_rate), the one at t = 0 included, modulo 2^31: a new value means a new reading in eta_measured, nu_measured; with sensors_model = 0, 1 + the rapier sub-steps taken".into(),
+            feedthrough: false,
+        });
+        debug_assert_eq!(vr, VR_SENSOR_COUNT + g as u32);
+    }
     t.into_vec()
 }
 
@@ -851,11 +872,28 @@ impl SensorParams {
         Self { model: n[0] as i32, seed: n[1] as i32, sigma: a(2), bias_walk: a(7), rate: a(12) }
     }
 
+    fn sensor(&self, g: usize) -> plant_rapier::sensors::Sensor {
+        plant_rapier::sensors::Sensor { sigma: self.sigma[g], bias_walk: self.bias_walk[g], rate: self.rate[g] }
+    }
+
     fn sensors(&self) -> Option<plant_rapier::sensors::SensorsConfig> {
-        (self.model == 1).then(|| plant_rapier::sensors::SensorsConfig {
-            groups: std::array::from_fn(|g| plant_rapier::sensors::Sensor { sigma: self.sigma[g], bias_walk: self.bias_walk[g], rate: self.rate[g] }),
-            seed: u64::from(self.seed as u32),
-        })
+        (self.model == 1).then(|| plant_rapier::sensors::SensorsConfig { groups: std::array::from_fn(|g| self.sensor(g)), seed: u64::from(self.seed as u32), ..Default::default() })
+    }
+
+    /// Whether `value` may be set at `vr` (a sensor Real or not): the group with it in its place
+    /// goes through the plant's own check ([`plant_rapier::sensors::Sensor::validate`]), which
+    /// names the group, the value and the range, behind the FMU variable's name.
+    fn check(&self, vr: u32, value: f64) -> ModelResult<()> {
+        let mut p = *self;
+        let Some(x) = p.value_mut(vr) else { return Ok(()) };
+        *x = value;
+        for (first, name) in [(VR_SENSOR_SIGMA, "sensor_sigma"), (VR_SENSOR_BIAS_WALK, "sensor_bias_walk"), (VR_SENSOR_RATE, "sensor_rate")] {
+            if let Some(g) = index(vr, first, 5) {
+                let group = plant_rapier::sensors::GROUPS[g].0;
+                return p.sensor(g).validate(group).map_err(|e| ModelError::error(format!("{name}[{}] = {value} refused: {e}", g + 1)));
+            }
+        }
+        Ok(())
     }
 
     fn value_mut(&mut self, vr: u32) -> Option<&mut f64> {
@@ -1002,6 +1040,14 @@ impl PlantModel {
             Some(Ok(sensors)) => sensors.measured(),
             _ => (eta, nu),
         }
+    }
+
+    /// `sensor_count[g + 1]`: the built plant's count of group g, modulo 2^31 (an FMI Integer
+    /// has 32 bits; 2^31 readings are 2.5 days at the fastest rate, 10 kHz), and 1 before the
+    /// plant is built (the readings at t = 0 are the only ones then).
+    fn sensor_count(&self, g: usize) -> i32 {
+        let c = self.plant.as_ref().map_or(1, |p| p.sensor_counts()[g]);
+        (c % (1 << 31)) as i32
     }
 
     pub fn plant(&self) -> Option<&RapierPlant> {
@@ -1251,21 +1297,7 @@ impl Model for PlantModel {
                 return Err(ModelError::error(format!("{name} must be > 0, got {value}")));
             }
         }
-        if let Some(i) = index(vr, VR_SENSOR_SIGMA, 5) {
-            if value < 0.0 {
-                return Err(ModelError::error(format!("sensor_sigma[{}] must be >= 0, got {value}", i + 1)));
-            }
-        }
-        if let Some(i) = index(vr, VR_SENSOR_BIAS_WALK, 5) {
-            if value < 0.0 {
-                return Err(ModelError::error(format!("sensor_bias_walk[{}] must be >= 0, got {value}", i + 1)));
-            }
-        }
-        if let Some(i) = index(vr, VR_SENSOR_RATE, 5) {
-            if value <= 0.0 {
-                return Err(ModelError::error(format!("sensor_rate[{}] must be > 0, got {value}", i + 1)));
-            }
-        }
+        self.sensor_params.check(vr, value)?;
         let wave_positive = [(VR_WAVE_HEIGHT, "wave_height"), (VR_WAVE_HEIGHT + 1, "wave_period")];
         if let Some((_, name)) = wave_positive.iter().find(|(v, _)| *v == vr) {
             if value <= 0.0 {
@@ -1316,9 +1348,10 @@ impl Model for PlantModel {
             VR_WAVE_SEED => Ok(self.wave_params.seed),
             VR_WAVE_COMPONENTS => Ok(self.wave_params.components),
             VR_CURRENT_SEED => Ok(self.current_params.seed),
-            _ => match index(vr, VR_OBSTACLE_SHAPE, N_OBSTACLE_SLOTS) {
-                Some(i) => Ok(self.obstacle_params.shape[i]),
-                None => Err(ModelError::error(format!("no Integer variable with value reference {vr}"))),
+            _ => match (index(vr, VR_OBSTACLE_SHAPE, N_OBSTACLE_SLOTS), index(vr, VR_SENSOR_COUNT, 5)) {
+                (Some(i), _) => Ok(self.obstacle_params.shape[i]),
+                (_, Some(g)) => Ok(self.sensor_count(g)),
+                _ => Err(ModelError::error(format!("no Integer variable with value reference {vr}"))),
             },
         }
     }

@@ -16,8 +16,9 @@ fn variable_table_is_the_specified_one() {
     assert!(vars.windows(2).all(|w| w[0].value_reference < w[1].value_reference));
     let count = |c: Causality| vars.iter().filter(|v| v.causality == c).count();
     assert_eq!(count(Causality::Input), 8 + 8 + 3);
-    // η, ν, the seabed's contact flag and force, the measured η and ν, the reported health.
-    assert_eq!(count(Causality::Output), 12 + 1 + 3 + 12 + 8);
+    // η, ν, the seabed's contact flag and force, the measured η and ν, the reported health, the
+    // sensors' reading counts.
+    assert_eq!(count(Causality::Output), 12 + 1 + 3 + 12 + 8 + 5);
     // 14 of the plant, 16 Reals and 2 Integers of the varying current, 4 Reals and an Integer of
     // the thrusters' dynamics, 3 Reals and an Integer of the seabed.
     // ... and 15 Reals and 2 Integers of the sensors.
@@ -27,16 +28,22 @@ fn variable_table_is_the_specified_one() {
     assert_eq!(count(Causality::Parameter), 14 + 16 + 2 + 4 + 1 + 3 + 1 + 15 + 2 + 6 + 3 + 1 + 8 + 5 + 4 * 8 + 2);
     // The variables added after reported_health come after it, in one run to the end.
     assert_eq!(VR_THRUSTER_INERTIA, VR_REPORTED_HEALTH + 8);
-    assert_eq!(vars.last().unwrap().value_reference, VR_OBSTACLE_RESTITUTION);
+    assert_eq!(VR_SENSOR_COUNT, VR_OBSTACLE_RESTITUTION + 1);
+    assert_eq!(vars.last().unwrap().value_reference, VR_SENSOR_COUNT + 4);
     for v in vars {
         let not_real =
             ["current_model", "current_seed", "thruster_model", "seabed_model", "contact", "sensors_model", "sensors_seed", "wave_model", "wave_seed", "wave_components"]
                 .contains(&v.name.as_str())
-                || v.name.starts_with("obstacle_shape[");
+                || v.name.starts_with("obstacle_shape[")
+                || v.name.starts_with("sensor_count[");
         assert!(matches!(v.start, Start::Real(_)) != not_real, "{}", v.name);
         match v.causality {
             Causality::Output if v.name == "contact" => {
                 assert!(!v.feedthrough && v.initial == Some(Initial::Calculated) && v.start == Start::Boolean(None));
+                assert_eq!(v.variability, Variability::Discrete);
+            }
+            Causality::Output if v.name.starts_with("sensor_count[") => {
+                assert!(!v.feedthrough && v.initial == Some(Initial::Calculated) && v.start == Start::Integer(None), "{}", v.name);
                 assert_eq!(v.variability, Variability::Discrete);
             }
             Causality::Output => {
@@ -283,6 +290,78 @@ fn the_fmu_reports_what_its_sensors_measure_and_replays_them() {
     }
     assert_eq!(measured(&mut a), measured(&mut copy));
     assert!(PlantModel::new().check_real(VR_SENSOR_RATE + 3, 0.0).unwrap_err().message.contains("sensor_rate[4]"));
+}
+
+/// The readings' counts of a model: sensor_count[1..5].
+fn counts(m: &mut PlantModel) -> Vec<i32> {
+    (VR_SENSOR_COUNT..VR_SENSOR_COUNT + 5).map(|vr| m.get_integer(vr).unwrap()).collect()
+}
+
+#[test]
+fn sensor_count_steps_on_each_new_reading_and_continues_from_a_serialized_state() {
+    // Rates that share no grid with the 0.01 s steps or the 2.5 ms sub-steps, two above them.
+    let rates = [3.0, 7.0, 200.0, 13.0, 531.0];
+    let mut m = PlantModel::new();
+    m.set_integer(VR_SENSORS_MODEL, 1).unwrap();
+    for (g, r) in rates.iter().enumerate() {
+        m.check_real(VR_SENSOR_RATE + g as u32, *r).unwrap();
+        m.set_real(VR_SENSOR_RATE + g as u32, *r).unwrap();
+    }
+    assert_eq!(counts(&mut m), [1; 5], "the readings at t = 0, before the plant is built");
+    m.exit_initialization(0.0).unwrap();
+    let measured = |m: &mut PlantModel| (VR_ETA_MEASURED..VR_ETA_MEASURED + 12).map(|vr| m.get_real(vr).unwrap()).collect::<Vec<_>>();
+    // Reading n of a group is at n / rate: by t, floor(t rate) + 1 of them.
+    let expected = |t: f64| rates.map(|r| (t * r + 1e-9).floor() as i32 + 1);
+    let mut before = (counts(&mut m), measured(&mut m));
+    for k in 0..300 {
+        m.do_step(k as f64 * 0.01, 0.01).unwrap();
+        let now = (counts(&mut m), measured(&mut m));
+        assert_eq!(now.0, expected((k + 1) as f64 * 0.01), "t = {}", (k + 1) as f64 * 0.01);
+        // The position fix (x, y) is new exactly when its count moved.
+        assert_eq!(now.0[0] != before.0[0], now.1[0] != before.1[0] && now.1[1] != before.1[1], "step {k}");
+        before = now;
+    }
+    let mut copy = PlantModel::deserialize(&m.serialize().unwrap()).unwrap();
+    for k in 300..500 {
+        m.do_step(k as f64 * 0.01, 0.01).unwrap();
+        copy.do_step(k as f64 * 0.01, 0.01).unwrap();
+        assert_eq!(counts(&mut copy), expected((k + 1) as f64 * 0.01));
+        assert_eq!((counts(&mut m), measured(&mut m)), (counts(&mut copy), measured(&mut copy)));
+    }
+    assert!(m.set_integer(VR_SENSOR_COUNT, 3).is_err(), "an output");
+    // Ideal sensors: the true state is new after every sub-step (four of 2.5 ms in each 0.01 s).
+    let mut ideal = PlantModel::new();
+    ideal.exit_initialization(0.0).unwrap();
+    for k in 0..10 {
+        ideal.do_step(k as f64 * 0.01, 0.01).unwrap();
+    }
+    assert_eq!(counts(&mut ideal), [41; 5]);
+}
+
+#[test]
+fn a_sensor_rate_outside_its_range_is_refused_naming_the_variable_group_and_range() {
+    for (vr, value, name, group) in [
+        (VR_SENSOR_RATE + 4, 5e-324, "sensor_rate[5]", "angular_rate"),
+        (VR_SENSOR_RATE, 1e300, "sensor_rate[1]", "position"),
+        (VR_SENSOR_RATE + 2, 0.0, "sensor_rate[3]", "attitude"),
+        (VR_SENSOR_SIGMA + 1, -0.5, "sensor_sigma[2]", "depth"),
+    ] {
+        let e = PlantModel::new().check_real(vr, value).unwrap_err().message;
+        assert!(e.contains(name) && e.contains(group) && e.contains(&value.to_string()), "{e}");
+        if name.starts_with("sensor_rate") {
+            assert!(e.contains("[0.001, 10000] Hz"), "{e}");
+        }
+        // A master that sets it anyway (set_real checks nothing itself) is stopped where the
+        // plant is built, by the same check.
+        let mut m = PlantModel::new();
+        m.set_integer(VR_SENSORS_MODEL, 1).unwrap();
+        m.set_real(vr, value).unwrap();
+        let e = m.exit_initialization(0.0).unwrap_err().message;
+        assert!(e.contains(group) && e.contains(&value.to_string()), "{e}");
+    }
+    for rate in [1e-3, 1e4] {
+        PlantModel::new().check_real(VR_SENSOR_RATE, rate).unwrap();
+    }
 }
 
 /// In initialization mode (before the plant is built) eta_measured / nu_measured are the readings

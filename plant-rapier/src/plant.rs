@@ -62,6 +62,8 @@ pub struct RapierPlant {
     /// The wave field, if the configuration has one (its components, drawn once from the seed).
     waves: Option<Waves>,
     time: f64,
+    /// Sub-steps taken since the start: with ideal sensors, every one is a new reading.
+    substeps: u64,
     /// η and ν at `time`; the Euler angles continued without jumps (θ may leave ±90°), see [`crate::frames::euler_continuous`].
     eta: Vec6,
     nu: Vec6,
@@ -167,6 +169,7 @@ impl RapierPlant {
             },
             waves: config.waves.map(Waves::new).transpose()?,
             time: 0.0,
+            substeps: 0,
             eta: config.eta0,
             nu: config.nu0,
             config,
@@ -246,10 +249,14 @@ impl RapierPlant {
             w.start_step();
         }
         for k in 0..n {
+            let start = self.sensors.is_some().then(|| (self.time, truth(&self.eta, &self.nu)));
             self.substep(h);
             self.time = t0 + (k + 1) as f64 * h;
-            if let Some(s) = &mut self.sensors {
-                s.update(self.time, &truth(&self.eta, &self.nu));
+            self.substeps += 1;
+            if let (Some(s), Some((t_start, start))) = (&mut self.sensors, start) {
+                // Readings at their own instants inside the sub-step, from the state interpolated
+                // between its start and end.
+                s.update(t_start, &start, self.time, &truth(&self.eta, &self.nu));
             }
             self.check_state()?;
         }
@@ -381,6 +388,14 @@ impl RapierPlant {
         self.sensors.as_ref().map_or((self.eta, self.nu), Sensors::measured)
     }
 
+    /// How many readings each sensor group (in the order of [`crate::sensors::GROUPS`]) has
+    /// delivered, the one at t = 0 included: a count that has not moved since the last look means
+    /// the held reading is the same one. Without sensors the measured state is the true one,
+    /// new after every rapier sub-step: every group then counts 1 + the sub-steps taken.
+    pub fn sensor_counts(&self) -> [u64; 5] {
+        self.sensors.as_ref().map_or([self.substeps + 1; 5], Sensors::counts)
+    }
+
     /// The normal force of everything the hull touches (the seabed, its height field, the
     /// obstacles) over the last sub-step (N, earth frame, NED, the sum over every contact; no
     /// friction), and whether it touches anything.
@@ -442,7 +457,7 @@ impl RapierPlant {
 }
 
 /// Length of [`RapierPlant::snapshot`].
-pub const SNAPSHOT_LEN: usize = 3 + 4 + 3 + 3 + 8 * 3 + 3 + 1 + 6 + 6;
+pub const SNAPSHOT_LEN: usize = 3 + 4 + 3 + 3 + 8 * 3 + 3 + 1 + 6 + 6 + 1;
 
 /// The length of a snapshot of a plant built from `config`: SNAPSHOT_LEN, plus the varying
 /// current's state, plus the contact force with a seabed or obstacles.
@@ -455,8 +470,9 @@ pub fn snapshot_len(config: &PlantConfig) -> usize {
 
 impl RapierPlant {
     /// The whole dynamic state as numbers: rapier's pose (translation, quaternion x y z w) and
-    /// velocities, the thrusters' command, health and lag state, the current, the time, and the
-    /// cached η, ν (whose unwrapped angles the pose alone does not give back).
+    /// velocities, the thrusters' command, health and lag state, the current, the time, the
+    /// cached η, ν (whose unwrapped angles the pose alone does not give back) and the sub-steps
+    /// taken.
     pub fn snapshot(&self) -> Vec<f64> {
         let rb = &self.world.bodies[self.body];
         let pose = rb.position();
@@ -472,6 +488,8 @@ impl RapierPlant {
         out.push(self.time);
         out.extend(self.eta.iter());
         out.extend(self.nu.iter());
+        // Far below 2^53: an f64 holds the count exactly.
+        out.push(self.substeps as f64);
         if let Some(p) = &self.current_process {
             out.extend(p.snapshot());
         }
@@ -514,6 +532,10 @@ impl RapierPlant {
         plant.time = s[40];
         plant.eta = Vec6::from_column_slice(&s[41..47]);
         plant.nu = Vec6::from_column_slice(&s[47..53]);
+        if !(s[53] >= 0.0 && s[53] <= 9_007_199_254_740_992.0 && s[53].fract() == 0.0) {
+            return Err(PlantError::OutOfRange { what: "snapshot sub-step count", value: s[53], expected: "an integer in [0, 2^53]" });
+        }
+        plant.substeps = s[53] as u64;
         let mut at = SNAPSHOT_LEN;
         if let Some(c) = config.current_process {
             plant.current_process = Some(CurrentProcess::from_snapshot(c, &s[at..at + CURRENT_SNAPSHOT_LEN])?);
@@ -553,6 +575,7 @@ impl Clone for RapierPlant {
             sensors: self.sensors.clone(),
             waves: self.waves.clone(),
             time: self.time,
+            substeps: self.substeps,
             eta: self.eta,
             nu: self.nu,
         }

@@ -1,16 +1,23 @@
 //! What the vehicle's sensors report, beside the true state (docs/ocean.md): a USBL-like
-//! position fix (x, y), a depth sensor (z), an IMU (attitude φ, θ, ψ and rates p, q, r) and a DVL
-//! (body velocity u, v, w). Each group has white noise σ, a bias that walks (σ_b per √s) and its
+//! position fix (x, y), a depth sensor (z), an IMU (attitude φ, θ, ψ and rates p, q, r) and a
+//! DVL (body velocity u, v, w). Each group has white noise σ, a bias that walks (σ_b per √s) and its
 //! own sample rate; between samples the last reading is held (sample and hold). The noise comes
 //! from one ChaCha8 stream seeded by `seed`, whose position is part of the state, so a snapshot
 //! continues the same readings.
+//!
+//! Reading n of a group (n = 0, 1, …) is taken at its own instant n / rate, whatever the plant's
+//! sub-step: [`Sensors::update`] takes every reading due in a sub-step (t₀, t₁], several when the
+//! rate is above the sub-step rate, from the truth interpolated linearly between the sub-step's
+//! start and end states (the plant knows the state only there; over a sub-step of 2.5 ms the
+//! interpolation is off by about h²/8 times the state's second derivative). Each group counts
+//! its readings ([`Sensors::counts`]), so an observer can tell a new reading from a held one.
 //!
 //! The measured pose and velocity are η_m = [x, y, z, φ, θ, ψ] and ν_m = [u, v, w, p, q, r],
 //! in the units and frames of η and ν.
 
 use rand_chacha::rand_core::SeedableRng;
 use rand_chacha::ChaCha8Rng;
-use rand_distr::{Distribution, StandardNormal};
+use rand_distr::{Distribution, StandardNormal, StandardUniform};
 use vehicle::Vec6;
 
 use crate::PlantError;
@@ -22,18 +29,51 @@ pub struct Sensor {
     pub sigma: f64,
     /// The bias walks by σ_b √Δt per sample (unit per √s).
     pub bias_walk: f64,
-    /// Readings per second (Hz, > 0).
+    /// Readings per second (Hz, in [[`MIN_SENSOR_RATE`], [`MAX_SENSOR_RATE`]]).
     pub rate: f64,
 }
 
+/// The slowest sample rate a group may have (Hz): one reading every 1000 s, already longer
+/// than any run of the project (the paper's 300 s); slower, a group would hold its first
+/// reading for the whole run (and its bias would walk by σ_b √(1/rate) in one jump), which is
+/// a unit mistake (a period passed as a rate) rather than a sensor. It also keeps 1 / rate
+/// finite (a rate of 5e-324 gives an infinite period and a NaN reading).
+pub const MIN_SENSOR_RATE: f64 = 1e-3;
+/// The fastest sample rate a group may have (Hz): every reading draws two normal numbers per
+/// entry, so the cost grows with the rate; at 10 kHz a group already takes 25 readings per
+/// default sub-step (2.5 ms), while the fastest real sensor modelled (the IMU's rates) reads at
+/// 200 Hz.
+pub const MAX_SENSOR_RATE: f64 = 1e4;
+
 /// The five groups: which entries of [η, ν] (0..12) each measures.
 pub const GROUPS: [(&str, &[usize]); 5] = [("position", &[0, 1]), ("depth", &[2]), ("attitude", &[3, 4, 5]), ("velocity", &[6, 7, 8]), ("angular_rate", &[9, 10, 11])];
+
+/// Index of the position group in [`GROUPS`] (the USBL fix, whose outliers and latency
+/// [`SensorsConfig`] can set).
+const POSITION: usize = 0;
+/// Index of the velocity group in [`GROUPS`] (the DVL, whose noise can grow with speed).
+const VELOCITY: usize = 3;
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SensorsConfig {
     /// In the order of [`GROUPS`]: position, depth, attitude, velocity (DVL), angular rate.
     pub groups: [Sensor; 5],
     pub seed: u64,
+    /// The DVL's noise grows with speed: each velocity reading has σ = groups[3].sigma +
+    /// this × |(u, v, w)| (dimensionless; Stonefish's DVL: 0.003, 0.3 % of the speed). 0, the
+    /// default: a constant σ.
+    pub velocity_noise_per_speed: f64,
+    /// Probability (in [0, 1]) that a position fix is an outlier: x and y then carry an extra
+    /// error of `position_outlier_sigma` × n (n standard normal, one per entry), the wrong
+    /// acoustic path of a USBL. 0, the default: no outliers (and no draw for them).
+    pub position_outlier_probability: f64,
+    /// Standard deviation of an outlier's extra error (m, >= 0).
+    pub position_outlier_sigma: f64,
+    /// A position fix arrives this long (s) after the instant it measures (the USBL's acoustic
+    /// travel and processing): fix n reports the position at n / rate and is held from
+    /// n / rate + latency on; in [0, 1 / rate) so that a fix arrives before the next is taken.
+    /// The first fix (t = 0) is there from the start. 0, the default: no delay.
+    pub position_latency: f64,
 }
 
 impl Default for SensorsConfig {
@@ -50,6 +90,10 @@ impl Default for SensorsConfig {
                 Sensor { sigma: 0.0012, bias_walk: 1e-4, rate: 200.0 },
             ],
             seed: 0,
+            velocity_noise_per_speed: 0.0,
+            position_outlier_probability: 0.0,
+            position_outlier_sigma: 0.0,
+            position_latency: 0.0,
         }
     }
 }
@@ -59,64 +103,157 @@ pub fn truth(eta: &Vec6, nu: &Vec6) -> [f64; 12] {
     std::array::from_fn(|i| if i < 6 { eta[i] } else { nu[i - 6] })
 }
 
-impl SensorsConfig {
-    pub fn validate(&self) -> Result<(), PlantError> {
-        for (s, (name, _)) in self.groups.iter().zip(GROUPS) {
-            let bad = |value: f64, expected: &'static str| Err(PlantError::OutOfRange { what: name, value, expected });
-            if !(s.sigma.is_finite() && s.sigma >= 0.0) {
-                return bad(s.sigma, "sensor sigma finite and >= 0");
-            }
-            if !(s.bias_walk.is_finite() && s.bias_walk >= 0.0) {
-                return bad(s.bias_walk, "sensor bias walk finite and >= 0");
-            }
-            if !(s.rate.is_finite() && s.rate > 0.0) {
-                return bad(s.rate, "sensor rate finite and > 0");
-            }
+impl Sensor {
+    /// Checks one group's numbers; `group` (a name of [`GROUPS`]) is named in the error. The one
+    /// check of a sensor's numbers: the plant's configuration, the scenario files and the plant
+    /// FMU's parameters all end here.
+    pub fn validate(&self, group: &str) -> Result<(), PlantError> {
+        let bad = |what: &str, value: f64, expected: &'static str| Err(PlantError::Invalid { what: format!("{group} sensor {what}"), value, expected });
+        if !(self.sigma.is_finite() && self.sigma >= 0.0) {
+            return bad("sigma", self.sigma, "finite and >= 0");
+        }
+        if !(self.bias_walk.is_finite() && self.bias_walk >= 0.0) {
+            return bad("bias walk", self.bias_walk, "finite and >= 0");
+        }
+        if !(MIN_SENSOR_RATE..=MAX_SENSOR_RATE).contains(&self.rate) {
+            return bad("rate", self.rate, "in [0.001, 10000] Hz (slower reads nothing after t = 0 in a run; faster costs two random draws per entry and reading)");
         }
         Ok(())
     }
 }
 
-/// The sensors' state: the held readings, the biases, when each group reads next, the stream.
+impl SensorsConfig {
+    pub fn validate(&self) -> Result<(), PlantError> {
+        for (s, (name, _)) in self.groups.iter().zip(GROUPS) {
+            s.validate(name)?;
+        }
+        let bad = |what: &'static str, value: f64, expected: &'static str| Err(PlantError::OutOfRange { what, value, expected });
+        let k = self.velocity_noise_per_speed;
+        if !(k.is_finite() && k >= 0.0) {
+            return bad("velocity_noise_per_speed", k, "finite and >= 0");
+        }
+        if !(0.0..=1.0).contains(&self.position_outlier_probability) {
+            return bad("position_outlier_probability", self.position_outlier_probability, "in [0, 1]");
+        }
+        let s = self.position_outlier_sigma;
+        if !(s.is_finite() && s >= 0.0) {
+            return bad("position_outlier_sigma", s, "finite and >= 0");
+        }
+        let l = self.position_latency;
+        if !(l >= 0.0 && l * self.groups[POSITION].rate < 1.0) {
+            return bad("position_latency", l, "in [0, 1 / the position sensor's rate) s");
+        }
+        Ok(())
+    }
+}
+
+/// The sensors' state: the held readings, the biases, how many readings each group has taken,
+/// the position fix on its way (with a latency), the stream.
 #[derive(Clone, Debug)]
 pub struct Sensors {
     config: SensorsConfig,
     reading: [f64; 12],
     bias: [f64; 12],
-    next: [f64; 5],
+    /// Readings each group has delivered, the first (t = 0) included: reading n is taken at
+    /// n / rate, so `count[g]` is also the number of the next one.
+    count: [u64; 5],
+    /// With a position latency: the fix taken at count[0] / rate, held from then + latency on.
+    pending: Option<[f64; 2]>,
     rng: ChaCha8Rng,
 }
 
-/// Numbers in a snapshot: readings, biases, next sample times, the stream's word position.
-pub const SENSORS_SNAPSHOT_LEN: usize = 12 + 12 + 5 + 1;
+/// Numbers in a snapshot: readings, biases, the readings' counts, whether a position fix is on
+/// its way and its x, y, the stream's word position.
+pub const SENSORS_SNAPSHOT_LEN: usize = 12 + 12 + 5 + 3 + 1;
+
+/// The largest integer an f64 holds exactly with all below it (counts and word positions).
+const EXACT_INTEGERS: f64 = 9_007_199_254_740_992.0;
 
 impl Sensors {
     /// The first readings are taken at t = 0 from `truth`.
     pub fn new(config: SensorsConfig, truth: &[f64; 12]) -> Result<Self, PlantError> {
         config.validate()?;
-        let mut s = Self { config, reading: *truth, bias: [0.0; 12], next: [0.0; 5], rng: ChaCha8Rng::seed_from_u64(config.seed) };
-        s.update(0.0, truth);
+        let mut s = Self { config, reading: *truth, bias: [0.0; 12], count: [0; 5], pending: None, rng: ChaCha8Rng::seed_from_u64(config.seed) };
+        for g in 0..GROUPS.len() {
+            let x = s.read(g, truth);
+            s.deliver(g, &x);
+        }
         Ok(s)
     }
 
-    /// Takes the readings that are due at time t (s) from the true [η, ν].
-    pub fn update(&mut self, t: f64, truth: &[f64; 12]) {
-        for (g, (_, entries)) in GROUPS.iter().enumerate() {
-            let sensor = self.config.groups[g];
-            // A hair of slack so that rounding of t does not skip a sample.
-            if t + 1e-12 < self.next[g] {
-                continue;
+    /// Takes every reading due in (t0, t1], each at its own instant n / rate, from the truth
+    /// interpolated linearly between `truth0` at t0 and `truth1` at t1 (a sub-step's start and
+    /// end states); the held reading is the latest.
+    pub fn update(&mut self, t0: f64, truth0: &[f64; 12], t1: f64, truth1: &[f64; 12]) {
+        // A reading a rounding error after t1 (t1 summed from steps, n / rate divided) is taken
+        // now rather than a sub-step late: relative slack of 1e-9, as the plant's sub-step count.
+        let end = t1 + 1e-9 * t1.abs().max(1.0);
+        let at = |t: f64| -> [f64; 12] {
+            let s = if t1 > t0 { ((t - t0) / (t1 - t0)).clamp(0.0, 1.0) } else { 1.0 };
+            std::array::from_fn(|i| truth0[i] + s * (truth1[i] - truth0[i]))
+        };
+        for g in 0..GROUPS.len() {
+            let period = 1.0 / self.config.groups[g].rate;
+            loop {
+                let next = self.count[g] as f64 * period;
+                if g == POSITION && self.config.position_latency > 0.0 {
+                    // The fix on its way arrives before the next is taken (latency < period).
+                    match self.pending {
+                        Some(x) if next + self.config.position_latency <= end => {
+                            self.pending = None;
+                            self.deliver(g, &x);
+                            continue;
+                        }
+                        Some(_) => break,
+                        None => {}
+                    }
+                }
+                if next > end {
+                    break;
+                }
+                let x = self.read(g, &at(next));
+                match g == POSITION && self.config.position_latency > 0.0 {
+                    true => self.pending = Some([x[0], x[1]]),
+                    false => self.deliver(g, &x),
+                }
             }
-            let period = 1.0 / sensor.rate;
-            for &i in entries.iter() {
-                let walk: f64 = StandardNormal.sample(&mut self.rng);
-                let noise: f64 = StandardNormal.sample(&mut self.rng);
-                self.bias[i] += sensor.bias_walk * period.sqrt() * walk;
-                self.reading[i] = truth[i] + self.bias[i] + sensor.sigma * noise;
-            }
-            // On the sample grid k / rate, whatever the step.
-            self.next[g] = ((t * sensor.rate + 1e-9).floor() + 1.0) * period;
         }
+    }
+
+    /// One reading of group g from `truth`: its entries' truth + bias + noise (the bias walks
+    /// first), in the order of the group's entries; unused entries are 0.
+    fn read(&mut self, g: usize, truth: &[f64; 12]) -> [f64; 3] {
+        let sensor = self.config.groups[g];
+        let entries = GROUPS[g].1;
+        let sigma =
+            if g == VELOCITY { sensor.sigma + self.config.velocity_noise_per_speed * entries.iter().map(|&i| truth[i] * truth[i]).sum::<f64>().sqrt() } else { sensor.sigma };
+        let step = sensor.bias_walk * (1.0 / sensor.rate).sqrt();
+        let mut x = [0.0; 3];
+        for (k, &i) in entries.iter().enumerate() {
+            let walk: f64 = StandardNormal.sample(&mut self.rng);
+            let noise: f64 = StandardNormal.sample(&mut self.rng);
+            self.bias[i] += step * walk;
+            x[k] = truth[i] + self.bias[i] + sigma * noise;
+        }
+        // Drawn only where outliers are on, so that without them the stream is the same.
+        if g == POSITION && self.config.position_outlier_probability > 0.0 {
+            let u: f64 = StandardUniform.sample(&mut self.rng);
+            if u < self.config.position_outlier_probability {
+                for xk in x.iter_mut().take(entries.len()) {
+                    let n: f64 = StandardNormal.sample(&mut self.rng);
+                    *xk += self.config.position_outlier_sigma * n;
+                }
+            }
+        }
+        x
+    }
+
+    /// Holds `x` (a reading of group g, from [`Self::read`]) and counts it.
+    fn deliver(&mut self, g: usize, x: &[f64]) {
+        for (k, &i) in GROUPS[g].1.iter().enumerate() {
+            self.reading[i] = x[k];
+        }
+        self.count[g] += 1;
     }
 
     /// The held readings as (η_m, ν_m).
@@ -124,12 +261,20 @@ impl Sensors {
         (Vec6::from_column_slice(&self.reading[..6]), Vec6::from_column_slice(&self.reading[6..]))
     }
 
+    /// How many readings each group (in the order of [`GROUPS`]) has delivered, the first at
+    /// t = 0 included: a count that has not moved means the reading is the one held before.
+    pub fn counts(&self) -> [u64; 5] {
+        self.count
+    }
+
     pub fn snapshot(&self) -> Vec<f64> {
         let mut v = Vec::with_capacity(SENSORS_SNAPSHOT_LEN);
         v.extend(self.reading);
         v.extend(self.bias);
-        v.extend(self.next);
-        // Word positions stay far below 2^53: an f64 holds them exactly.
+        // Counts and word positions stay far below 2^53: an f64 holds them exactly.
+        v.extend(self.count.map(|c| c as f64));
+        let [px, py] = self.pending.unwrap_or([0.0; 2]);
+        v.extend([f64::from(u8::from(self.pending.is_some())), px, py]);
         v.push(self.rng.get_word_pos() as f64);
         v
     }
@@ -139,47 +284,177 @@ impl Sensors {
         if s.len() != SENSORS_SNAPSHOT_LEN || s.iter().any(|x| !x.is_finite()) {
             return Err(PlantError::OutOfRange { what: "sensors snapshot", value: s.len() as f64, expected: "SENSORS_SNAPSHOT_LEN finite numbers" });
         }
-        let pos = s[29];
-        if !((0.0..=9_007_199_254_740_992.0).contains(&pos) && pos.fract() == 0.0) {
-            return Err(PlantError::OutOfRange { what: "sensors snapshot word position", value: pos, expected: "an integer in [0, 2^53]" });
+        let integer = |what: &'static str, x: f64| {
+            if (0.0..=EXACT_INTEGERS).contains(&x) && x.fract() == 0.0 {
+                Ok(x)
+            } else {
+                Err(PlantError::OutOfRange { what, value: x, expected: "an integer in [0, 2^53]" })
+            }
+        };
+        let mut count = [0; 5];
+        for (c, &x) in count.iter_mut().zip(&s[24..29]) {
+            *c = integer("sensors snapshot reading count", x)? as u64;
         }
+        let pending = match s[29] {
+            0.0 => None,
+            1.0 if config.position_latency > 0.0 => Some([s[30], s[31]]),
+            flag => return Err(PlantError::OutOfRange { what: "sensors snapshot fix on its way", value: flag, expected: "0, or 1 with a position latency" }),
+        };
         let mut rng = ChaCha8Rng::seed_from_u64(config.seed);
-        rng.set_word_pos(pos as u128);
+        rng.set_word_pos(integer("sensors snapshot word position", s[32])? as u128);
         let arr = |a: usize| -> [f64; 12] { std::array::from_fn(|i| s[a + i]) };
-        Ok(Self { config, reading: arr(0), bias: arr(12), next: std::array::from_fn(|i| s[24 + i]), rng })
+        Ok(Self { config, reading: arr(0), bias: arr(12), count, pending, rng })
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::f64::consts::PI;
 
+    /// A fast truth: entry i is a sine of 1.3 + 0.37 i Hz (a few Hz: over a 9.3 ms sub-step
+    /// it moves by up to 0.4 of its amplitude), amplitude 1 + 0.1 i, phase i.
     fn truth(t: f64) -> [f64; 12] {
-        std::array::from_fn(|i| (0.1 * t + i as f64).sin())
+        std::array::from_fn(|i| (1.0 + 0.1 * i as f64) * (2.0 * PI * (1.3 + 0.37 * i as f64) * t + i as f64).sin())
+    }
+
+    /// What the sensors should see at t: `truth` linearly interpolated between the ends of the
+    /// sub-step of `h` that holds t (found here from t, not from the sensors).
+    fn interpolated(t: f64, h: f64) -> [f64; 12] {
+        let k = (t / h).floor();
+        let (a, b, s) = (truth(k * h), truth((k + 1.0) * h), t / h - k);
+        std::array::from_fn(|i| a[i] + s * (b[i] - a[i]))
+    }
+
+    /// Rates that share no grid with each other or with the sub-step of 9.3 ms (107.5 Hz): two
+    /// above the sub-step rate, so read several times in a sub-step.
+    const RATES: [f64; 5] = [3.0, 7.0, 200.0, 13.0, 331.0];
+    const H: f64 = 0.0093;
+
+    fn config(sigma: [f64; 5], seed: u64) -> SensorsConfig {
+        SensorsConfig {
+            groups: std::array::from_fn(|g| Sensor { sigma: sigma[g], bias_walk: 0.0, rate: RATES[g] }),
+            seed,
+            ..SensorsConfig::default()
+        }
+    }
+
+    /// Runs `s` over `steps` sub-steps of `h` from t = 0, as the plant does, calling `seen(t1, s)`
+    /// after each.
+    fn drive(s: &mut Sensors, h: f64, steps: usize, mut seen: impl FnMut(f64, &Sensors)) {
+        for k in 0..steps {
+            let (t0, t1) = (k as f64 * h, (k + 1) as f64 * h);
+            s.update(t0, &truth(t0), t1, &truth(t1));
+            seen(t1, s);
+        }
+    }
+
+    fn reading(s: &Sensors, i: usize) -> f64 {
+        let (eta, nu) = s.measured();
+        if i < 6 {
+            eta[i]
+        } else {
+            nu[i - 6]
+        }
     }
 
     #[test]
-    fn readings_are_held_between_samples_and_noisy_with_the_configured_sigma() {
-        let config = SensorsConfig { groups: [Sensor { sigma: 0.2, bias_walk: 0.0, rate: 5.0 }; 5], seed: 3 };
-        let mut s = Sensors::new(config, &truth(0.0)).unwrap();
-        let (mut changes, mut residuals) = (0, Vec::new());
-        let mut last = s.measured().0[0];
-        for k in 1..=100_000 {
-            let t = k as f64 * 0.01;
-            s.update(t, &truth(t));
-            let now = s.measured().0[0];
-            if now != last {
-                changes += 1;
-                residuals.push(now - truth(t)[0]);
+    fn every_reading_is_taken_at_its_own_instant_from_the_interpolated_truth() {
+        // No noise: the held reading is the truth at the latest instant n / rate, exactly.
+        let mut s = Sensors::new(config([0.0; 5], 1), &truth(0.0)).unwrap();
+        let mut most_in_a_substep = [0; 5];
+        let mut before = s.counts();
+        drive(&mut s, H, 2150, |t1, s| {
+            for (g, (name, entries)) in GROUPS.iter().enumerate() {
+                let (c, rate) = (s.counts()[g], RATES[g]);
+                // The latest reading n = c - 1 is the last instant of the grid up to t1.
+                let n = c - 1;
+                assert!(n as f64 / rate <= t1 * (1.0 + 1e-9) && (n + 1) as f64 / rate > t1 * (1.0 - 1e-9), "{name}: {c} readings at t = {t1}");
+                let want = interpolated(n as f64 / rate, H);
+                for &i in entries.iter() {
+                    assert!((reading(s, i) - want[i]).abs() < 1e-9, "{name} entry {i} at t = {t1}: {} vs {}", reading(s, i), want[i]);
+                }
+                most_in_a_substep[g] = most_in_a_substep[g].max(c - before[g]);
             }
-            last = now;
+            before = s.counts();
+        });
+        // 2150 sub-steps of 9.3 ms end at 19.995 s: floor(19.995 rate) + 1 readings.
+        assert_eq!(s.counts(), RATES.map(|r| (19.995 * r).floor() as u64 + 1));
+        // 200 Hz and 331 Hz are read twice and four times in some sub-steps, the others once.
+        assert_eq!(most_in_a_substep, [1, 1, 2, 1, 4]);
+    }
+
+    /// Pearson's correlation of two equally long series.
+    fn correlation(a: &[f64], b: &[f64]) -> f64 {
+        let mean = |x: &[f64]| x.iter().sum::<f64>() / x.len() as f64;
+        let (ma, mb) = (mean(a), mean(b));
+        let cov: f64 = a.iter().zip(b).map(|(x, y)| (x - ma) * (y - mb)).sum();
+        let var = |x: &[f64], m: f64| x.iter().map(|v| (v - m).powi(2)).sum::<f64>();
+        cov / (var(a, ma) * var(b, mb)).sqrt()
+    }
+
+    #[test]
+    fn the_noise_has_each_groups_sigma_and_is_white_and_independent_across_entries() {
+        let sigma = [0.1, 0.01, 0.005, 0.026, 0.0012];
+        let mut s = Sensors::new(config(sigma, 7), &truth(0.0)).unwrap();
+        // Per entry: the residual of every reading seen (the held one after each sub-step).
+        let mut residuals: Vec<Vec<f64>> = vec![Vec::new(); 12];
+        // Per entry, after each sub-step: the residual of the reading held then.
+        let mut held: Vec<Vec<f64>> = vec![Vec::new(); 12];
+        let mut before = s.counts();
+        // 2000 s: 6000 readings of the slowest group.
+        drive(&mut s, H, 215_054, |_, s| {
+            for (g, (_, entries)) in GROUPS.iter().enumerate() {
+                let c = s.counts()[g];
+                let want = interpolated((c - 1) as f64 / RATES[g], H);
+                for &i in entries.iter() {
+                    let r = reading(s, i) - want[i];
+                    if c != before[g] {
+                        residuals[i].push(r);
+                    }
+                    held[i].push(r);
+                }
+            }
+            before = s.counts();
+        });
+        for (g, (name, entries)) in GROUPS.iter().enumerate() {
+            for &i in entries.iter() {
+                let r = &residuals[i];
+                let n = r.len() as f64;
+                let mean = r.iter().sum::<f64>() / n;
+                let sd = (r.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / n).sqrt();
+                assert!(n >= 5900.0, "{name} entry {i}: {n} readings");
+                assert!(mean.abs() < 4.0 * sigma[g] / n.sqrt() && (sd / sigma[g] - 1.0).abs() < 0.05, "{name} entry {i}: mean {mean}, sd {sd} vs {}", sigma[g]);
+                // White: one reading's noise says nothing of the next (|r| ~ 1/sqrt(n) <= 0.013).
+                let lag1 = correlation(&r[1..], &r[..r.len() - 1]);
+                assert!(lag1.abs() < 0.06, "{name} entry {i}: lag-1 correlation {lag1}");
+            }
         }
+        // Independent: no entry's noise follows another's, within a group or across groups.
+        for i in 0..12 {
+            for j in i + 1..12 {
+                let r = correlation(&held[i], &held[j]);
+                assert!(r.abs() < 0.06, "entries {i} and {j}: correlation {r}");
+            }
+        }
+    }
+
+    #[test]
+    fn readings_are_held_between_samples() {
+        let config = SensorsConfig { groups: [Sensor { sigma: 0.2, bias_walk: 0.0, rate: 5.0 }; 5], seed: 3, ..SensorsConfig::default() };
+        let mut s = Sensors::new(config, &truth(0.0)).unwrap();
+        let (mut changes, mut last) = (0, s.measured());
+        let mut last_count = s.counts();
+        drive(&mut s, 0.01, 100_000, |_, s| {
+            // The counts move exactly when the readings change.
+            let moved = s.counts() != last_count;
+            assert_eq!(s.measured() != last, moved);
+            changes += usize::from(moved);
+            (last, last_count) = (s.measured(), s.counts());
+        });
         // 5 Hz for 1000 s: a new reading every 0.2 s, held in between.
         assert_eq!(changes, 5000);
-        let n = residuals.len() as f64;
-        let mean = residuals.iter().sum::<f64>() / n;
-        let sd = (residuals.iter().map(|r| (r - mean).powi(2)).sum::<f64>() / n).sqrt();
-        assert!(mean.abs() < 0.02 && (sd / 0.2 - 1.0).abs() < 0.05, "mean {mean}, sd {sd}");
+        assert_eq!(s.counts(), [5001; 5]);
     }
 
     #[test]
@@ -188,10 +463,10 @@ mod tests {
         // σ_b² · 400 = 0.04; across the 12 entries of 50 seeds its spread is that.
         let mut finals = Vec::new();
         for seed in 0..50 {
-            let config = SensorsConfig { groups: [Sensor { sigma: 0.0, bias_walk: 0.01, rate: 1.0 }; 5], seed };
+            let config = SensorsConfig { groups: [Sensor { sigma: 0.0, bias_walk: 0.01, rate: 1.0 }; 5], seed, ..SensorsConfig::default() };
             let mut s = Sensors::new(config, &[0.0; 12]).unwrap();
-            for k in 1..=400 {
-                s.update(k as f64, &[0.0; 12]);
+            for k in 0..400 {
+                s.update(k as f64, &[0.0; 12], (k + 1) as f64, &[0.0; 12]);
             }
             let (eta, nu) = s.measured();
             finals.extend(eta.iter().chain(nu.iter()).copied());
@@ -201,21 +476,124 @@ mod tests {
     }
 
     #[test]
-    fn a_snapshot_continues_the_same_readings_and_bad_numbers_are_refused() {
-        let config = SensorsConfig::default();
-        let mut a = Sensors::new(config, &truth(0.0)).unwrap();
-        for k in 1..500 {
-            a.update(k as f64 * 0.0025, &truth(k as f64 * 0.0025));
+    fn a_snapshot_continues_the_same_readings_and_counts() {
+        let latency = SensorsConfig {
+            position_latency: 0.6,
+            position_outlier_probability: 0.3,
+            position_outlier_sigma: 1.0,
+            velocity_noise_per_speed: 0.01,
+            ..SensorsConfig::default()
+        };
+        for config in [SensorsConfig::default(), latency] {
+            let mut a = Sensors::new(config, &truth(0.0)).unwrap();
+            let step = |s: &mut Sensors, k: usize| {
+                let (t0, t1) = (k as f64 * 0.0025, (k + 1) as f64 * 0.0025);
+                s.update(t0, &truth(t0), t1, &truth(t1));
+            };
+            // 1.25 s: a position fix on its way with the latency.
+            for k in 0..500 {
+                step(&mut a, k);
+            }
+            let mut b = Sensors::from_snapshot(config, &a.snapshot()).unwrap();
+            assert_eq!(b.pending.is_some(), config.position_latency > 0.0);
+            for k in 500..3000 {
+                step(&mut a, k);
+                step(&mut b, k);
+                assert_eq!((a.measured(), a.counts()), (b.measured(), b.counts()));
+            }
+            let mut bad = a.snapshot();
+            bad[26] = 2.5;
+            assert!(Sensors::from_snapshot(config, &bad).unwrap_err().to_string().contains("count"));
+            assert!(Sensors::from_snapshot(config, &bad[1..]).is_err());
         }
-        let mut b = Sensors::from_snapshot(config, &a.snapshot()).unwrap();
-        for k in 500..3000 {
-            let t = k as f64 * 0.0025;
-            a.update(t, &truth(t));
-            b.update(t, &truth(t));
-            assert_eq!(a.measured(), b.measured());
+    }
+
+    #[test]
+    fn rates_outside_the_range_are_refused_naming_the_group_value_and_range() {
+        for (g, rate) in [(3, 0.0), (4, 5e-324), (0, 1e300), (1, f64::NAN), (2, 9.99e-4), (2, 10_000.5), (0, f64::INFINITY)] {
+            let mut bad = SensorsConfig::default();
+            bad.groups[g].rate = rate;
+            let e = Sensors::new(bad, &[0.0; 12]).unwrap_err().to_string();
+            assert!(e.contains(&format!("{} sensor rate", GROUPS[g].0)) && e.contains(&rate.to_string()) && e.contains("[0.001, 10000] Hz"), "{e}");
         }
-        let mut bad = config;
-        bad.groups[3].rate = 0.0;
-        assert!(Sensors::new(bad, &[0.0; 12]).unwrap_err().to_string().contains("velocity"));
+        for rate in [MIN_SENSOR_RATE, MAX_SENSOR_RATE] {
+            let mut ok = SensorsConfig::default();
+            ok.groups[2].rate = rate;
+            assert!(ok.validate().is_ok(), "{rate}");
+        }
+        let mut bad = SensorsConfig::default();
+        bad.groups[1].sigma = -1.0;
+        assert!(bad.validate().unwrap_err().to_string().contains("depth sensor sigma"));
+        for (config, key) in [
+            (SensorsConfig { position_latency: 1.0, ..SensorsConfig::default() }, "position_latency"),
+            (SensorsConfig { position_outlier_probability: 1.5, ..SensorsConfig::default() }, "position_outlier_probability"),
+            (SensorsConfig { position_outlier_sigma: f64::NAN, ..SensorsConfig::default() }, "position_outlier_sigma"),
+            (SensorsConfig { velocity_noise_per_speed: -0.1, ..SensorsConfig::default() }, "velocity_noise_per_speed"),
+        ] {
+            assert!(config.validate().unwrap_err().to_string().contains(key), "{key}");
+        }
+    }
+
+    /// Sensors that read a constant truth (u, v, w) = (3, 0, 4) m/s, speed 5, every 0.05 s for
+    /// 500 s: the velocity residuals of every reading.
+    fn dvl_residuals(per_speed: f64) -> Vec<f64> {
+        let config = SensorsConfig { velocity_noise_per_speed: per_speed, ..SensorsConfig::default() };
+        let mut v = [0.0; 12];
+        (v[6], v[8]) = (3.0, 4.0);
+        let mut s = Sensors::new(config, &v).unwrap();
+        let mut out = Vec::new();
+        for k in 0..10_000 {
+            s.update(k as f64 * 0.05, &v, (k + 1) as f64 * 0.05, &v);
+            let nu = s.measured().1;
+            out.extend([nu[0] - 3.0, nu[1], nu[2] - 4.0]);
+        }
+        out
+    }
+
+    #[test]
+    fn the_dvl_noise_grows_with_speed_when_asked() {
+        let sd = |r: &[f64]| (r.iter().map(|x| x * x).sum::<f64>() / r.len() as f64).sqrt();
+        // σ = 0.026 + 0.003 · 5 = 0.041 m/s at 5 m/s (Stonefish's 0.3 %), 0.026 without.
+        for (per_speed, want) in [(0.003, 0.041), (0.0, 0.026)] {
+            let got = sd(&dvl_residuals(per_speed));
+            assert!((got / want - 1.0).abs() < 0.03, "{per_speed}: sd {got} vs {want}");
+        }
+    }
+
+    #[test]
+    fn position_outliers_come_with_their_probability_and_off_they_draw_nothing() {
+        let run = |p: f64, sigma: f64| {
+            let config = SensorsConfig { position_outlier_probability: p, position_outlier_sigma: sigma, ..SensorsConfig::default() };
+            let mut s = Sensors::new(config, &[0.0; 12]).unwrap();
+            let mut fixes = Vec::new();
+            for k in 0..20_000 {
+                s.update(k as f64, &[0.0; 12], (k + 1) as f64, &[0.0; 12]);
+                fixes.push(s.measured());
+            }
+            fixes
+        };
+        // An error beyond 1 m (10 σ of a regular fix) is an outlier's: p P(|N(0, 5² + 0.1²)| > 1)
+        // = 0.1 · 0.8415 of the entries.
+        let far = run(0.1, 5.0).iter().flat_map(|(eta, _)| [eta[0], eta[1]]).filter(|x| x.abs() > 1.0).count() as f64 / 40_000.0;
+        assert!((far / 0.08415 - 1.0).abs() < 0.1, "{far}");
+        // Probability 0: the same readings as without the option, whatever its sigma.
+        assert_eq!(run(0.0, 5.0), run(0.0, 0.0));
+    }
+
+    #[test]
+    fn a_position_fix_arrives_its_latency_after_the_instant_it_measures() {
+        // 1 Hz, latency 0.4 s, no noise: fix n measures x at t = n and is held from n + 0.4 on.
+        let groups = std::array::from_fn(|g| Sensor { sigma: 0.0, bias_walk: 0.0, rate: if g == 0 { 1.0 } else { 10.0 } });
+        let config = SensorsConfig { groups, position_latency: 0.4, ..SensorsConfig::default() };
+        let mut s = Sensors::new(config, &truth(0.0)).unwrap();
+        drive(&mut s, H, 1000, |t1, s| {
+            // The latest fix to have arrived by t1.
+            let n = if t1 < 0.4 { 0.0 } else { (t1 - 0.4).floor() };
+            assert_eq!(s.counts()[0], n as u64 + 1, "t = {t1}");
+            let want = interpolated(n, H);
+            assert!((reading(s, 0) - want[0]).abs() < 1e-9 && (reading(s, 1) - want[1]).abs() < 1e-9, "t = {t1}");
+            // The other groups have no latency.
+            assert!((reading(s, 2) - interpolated((t1 * 10.0 + 1e-9).floor() / 10.0, H)[2]).abs() < 1e-9, "t = {t1}");
+        });
     }
 }

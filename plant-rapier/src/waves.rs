@@ -6,14 +6,18 @@
 //! random place in its bin, so the sea does not repeat), amplitude aᵢ = √(2 S(ωᵢ) Δω) scaled so
 //! that Σ aᵢ²/2 = Hs²/16, seeded phase φᵢ and direction β + sᵢ (sᵢ ~ N(0, spreading²)). Deep
 //! water: kᵢ = ωᵢ²/g. With d the depth below the mean surface and θᵢ = kᵢ (x cos βᵢ + y sin βᵢ) −
-//! ωᵢ t + φᵢ, the elevation is ζ = Σ aᵢ cos θᵢ and the water's velocity (NED)
+//! ωᵢ t + φᵢ, the elevation is ζ = Σ aᵢ cos θᵢ (up) and the water's velocity (NED)
 //!
-//!   u_h = Σ aᵢ ωᵢ e^{−kᵢ d} cos θᵢ [cos βᵢ, sin βᵢ],   w = Σ aᵢ ωᵢ e^{−kᵢ d} sin θᵢ (down),
+//!   u_h = Σ aᵢ ωᵢ e^{−kᵢ d} cos θᵢ [cos βᵢ, sin βᵢ],   w = −Σ aᵢ ωᵢ e^{−kᵢ d} sin θᵢ (down),
 //!
-//! its acceleration the time derivative at the fixed point. The components are drawn once from
-//! the seed: the wave field has no state of its own beyond time. The plant sums the components
-//! once per step and reads its sub-steps from an expansion about the step's start
-//! ([`LocalWaves`], [`Waves::kinematics_in_step`]); [`Waves::kinematics`] sums them at any point.
+//! its acceleration the time derivative at the fixed point. The sign of w is the one that makes
+//! the flow incompressible and irrotational (it is ∇ of the potential Σ (aᵢ g/ωᵢ) e^{−kᵢ d} sin θᵢ)
+//! and the surface move with the water: at d = 0, w = −∂ζ/∂t. Under a crest the water moves
+//! forward, a quarter period later down (+z): the velocity turns from the heading towards +z.
+//! The components are drawn once from the seed: the wave field has no state of its own beyond
+//! time. The plant sums the components once per step and reads its sub-steps from an expansion
+//! about the step's start ([`LocalWaves`], [`Waves::kinematics_in_step`]); [`Waves::kinematics`]
+//! sums them at any point.
 
 use rand_chacha::rand_core::SeedableRng;
 use rand_chacha::ChaCha8Rng;
@@ -64,6 +68,27 @@ impl WaveConfig {
     }
 }
 
+impl WaveConfig {
+    /// The band the components are drawn from, [0.5 ωₚ, 3 ωₚ] (rad/s).
+    pub fn band(&self) -> (f64, f64) {
+        let omega_p = 2.0 * PI / self.peak_period;
+        (0.5 * omega_p, 3.0 * omega_p)
+    }
+
+    /// The one-sided elevation spectrum S_ζ(ω) the components are drawn from (m² s/rad): the
+    /// JONSWAP shape on [`Self::band`] scaled so that its integral is Hs²/16, 0 outside. The
+    /// scale is integrated once, here (midpoint rule on 4000 bins).
+    pub fn spectrum(&self) -> impl Fn(f64) -> f64 + '_ {
+        let (lo, hi) = self.band();
+        let omega_p = 2.0 * PI / self.peak_period;
+        const BINS: usize = 4000;
+        let dw = (hi - lo) / BINS as f64;
+        let area: f64 = (0..BINS).map(|i| jonswap_shape(lo + (i as f64 + 0.5) * dw, omega_p, self.gamma) * dw).sum();
+        let scale = self.significant_height * self.significant_height / 16.0 / area;
+        move |omega| if (lo..=hi).contains(&omega) { scale * jonswap_shape(omega, omega_p, self.gamma) } else { 0.0 }
+    }
+}
+
 /// The JONSWAP shape (unnormalised): ω⁻⁵ exp(−5/4 (ωₚ/ω)⁴) γ^r.
 pub fn jonswap_shape(omega: f64, omega_p: f64, gamma: f64) -> f64 {
     let sigma = if omega <= omega_p { 0.07 } else { 0.09 };
@@ -82,6 +107,25 @@ struct Component {
     /// ω, ω², ω³, ω² cos β / g, ω² sin β / g, ω³ cos β / g, ω³ sin β / g: the weights of
     /// [`Waves::local`]'s sums.
     weights: [f64; 7],
+}
+
+impl Component {
+    /// θ at (x, y, t).
+    fn theta(&self, x: f64, y: f64, t: f64) -> f64 {
+        self.k * (x * self.heading[0] + y * self.heading[1]) - self.omega * t + self.phase
+    }
+
+    /// V and W at (p, t) with the depth d below the mean surface: with A = a ω e^{−k d},
+    /// V = A [cos θ cos β, cos θ sin β, −sin θ] is the velocity (NED, so the third entry is minus
+    /// the upward velocity, A sin θ) and W = A [sin θ cos β, sin θ sin β, cos θ] = −∂V/∂θ, whence
+    /// ∂W/∂θ = V and, with ∂θ/∂t = −ω, the acceleration ωW. The only place the sign of w is set.
+    fn terms(&self, position: &Vec3, d: f64, t: f64) -> ([f64; 3], [f64; 3]) {
+        let [cb, sb] = self.heading;
+        let (sin, cos) = self.theta(position.x, position.y, t).sin_cos();
+        let amp = self.amplitude * self.omega * (-self.k * d).exp();
+        let (cc, ss) = (amp * cos, amp * sin);
+        ([cc * cb, cc * sb, -ss], [ss * cb, ss * sb, cc])
+    }
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -189,9 +233,15 @@ impl Waves {
         &self.config
     }
 
+    /// The components' frequencies ωᵢ (rad/s), in the order drawn: what a check of the
+    /// dispersion relation (kᵢ = ωᵢ²/g, phase speed g/ωᵢ) needs to know of the sea.
+    pub fn frequencies(&self) -> impl Iterator<Item = f64> + '_ {
+        self.components.iter().map(|c| c.omega)
+    }
+
     /// Surface elevation ζ (m, up) at the horizontal position (x, y) at time t.
     pub fn elevation(&self, x: f64, y: f64, t: f64) -> f64 {
-        self.components.iter().map(|c| c.amplitude * (c.k * (x * c.heading[0] + y * c.heading[1]) - c.omega * t + c.phase).cos()).sum()
+        self.components.iter().map(|c| c.amplitude * c.theta(x, y, t).cos()).sum()
     }
 
     /// The water's velocity and acceleration (NED, m/s and m/s²) at (x, y, z) at time t; zero
@@ -200,35 +250,27 @@ impl Waves {
         let d = (position.z - self.config.surface_z).max(0.0);
         let (mut v, mut a) = (Vec3::zeros(), Vec3::zeros());
         for c in &self.components {
-            let theta = c.k * (position.x * c.heading[0] + position.y * c.heading[1]) - c.omega * t + c.phase;
-            let (s, co) = theta.sin_cos();
-            let amp = c.amplitude * c.omega * (-c.k * d).exp();
-            // d/dt at a fixed point: dθ/dt = −ω.
-            v += Vec3::new(amp * co * c.heading[0], amp * co * c.heading[1], amp * s);
-            a += Vec3::new(amp * c.omega * s * c.heading[0], amp * c.omega * s * c.heading[1], -amp * c.omega * co);
+            let (vv, ww) = c.terms(position, d, t);
+            v += Vec3::from(vv);
+            a += Vec3::from(ww) * c.omega;
         }
         (v, a)
     }
 
     /// The field about (p₀, t₀) for [`LocalWaves::kinematics`]: one pass over the components,
     /// as [`Self::kinematics`], summing the derivatives as well. With C = Aᵢ cos θᵢ, S = Aᵢ sin θᵢ
-    /// (Aᵢ = aᵢ ωᵢ e^{−kᵢ d}), V = [C cos βᵢ, C sin βᵢ, S] and W = [S cos βᵢ, S sin βᵢ, −C], a
-    /// component's velocity is V and, since ∂θ/∂t = −ω, ∂θ/∂x = k cos β, ∂/∂z of the decay is −k
-    /// and k = ω²/g: a = ωW, ∂a/∂t = −ω²V, ∂²a/∂t² = −ω³W, ∂v/∂x = −(ω²/g) cos β W,
-    /// ∂a/∂x = (ω³/g) cos β V (y with sin β), ∂v/∂z = −kV = (∂a/∂t)/g, ∂a/∂z = −k ωW = (∂²a/∂t²)/g.
+    /// (Aᵢ = aᵢ ωᵢ e^{−kᵢ d}), V = [C cos βᵢ, C sin βᵢ, −S] and W = [S cos βᵢ, S sin βᵢ, C]
+    /// (`Component::terms`: ∂V/∂θ = −W, ∂W/∂θ = V), a component's velocity is V and, since
+    /// ∂θ/∂t = −ω, ∂θ/∂x = k cos β, ∂/∂z of the decay is −k and k = ω²/g: a = ωW, ∂a/∂t = −ω²V,
+    /// ∂²a/∂t² = −ω³W, ∂v/∂x = −(ω²/g) cos β W, ∂a/∂x = (ω³/g) cos β V (y with sin β),
+    /// ∂v/∂z = −kV = (∂a/∂t)/g, ∂a/∂z = −k ωW = (∂²a/∂t²)/g.
     pub fn local(&self, position: &Vec3, t: f64) -> LocalWaves {
         let d = (position.z - self.config.surface_z).max(0.0);
         // Sums of weight × V or W, in the order v, a, a_t, a_tt, v_x, v_y, a_x, a_y; plain arrays
         // (the loop is the plant's hot path with waves on).
         let mut sums = [[0.0f64; 3]; 8];
         for c in &self.components {
-            let [cb, sb] = c.heading;
-            let theta = c.k * (position.x * cb + position.y * sb) - c.omega * t + c.phase;
-            let (sin, cos) = theta.sin_cos();
-            let amp = c.amplitude * c.omega * (-c.k * d).exp();
-            let (cc, ss) = (amp * cos, amp * sin);
-            let vv = [cc * cb, cc * sb, ss];
-            let ww = [ss * cb, ss * sb, -cc];
+            let (vv, ww) = c.terms(position, d, t);
             let [w1, w2, w3, w2cb, w2sb, w3cb, w3sb] = c.weights;
             for i in 0..3 {
                 sums[0][i] += vv[i];

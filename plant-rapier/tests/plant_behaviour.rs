@@ -223,3 +223,62 @@ fn pitching_over_keeps_the_euler_angles_continuous_and_true_to_the_attitude() {
     }
     assert!(theta_min < 1.0, "the test needs the vehicle to swing back through 90°: θ only fell to {theta_min}");
 }
+
+/// Noise-free sensors at rates that share no grid with each other or with the sub-step.
+fn exact_sensors() -> plant_rapier::sensors::SensorsConfig {
+    use plant_rapier::sensors::{Sensor, SensorsConfig};
+    let rates = [3.0, 7.0, 200.0, 13.0, 331.0];
+    SensorsConfig { groups: rates.map(|rate| Sensor { sigma: 0.0, bias_walk: 0.0, rate }), ..SensorsConfig::default() }
+}
+
+#[test]
+fn the_sensors_read_the_plants_state_at_their_own_instants_and_count_their_readings() {
+    let rates = exact_sensors().groups.map(|g| g.rate);
+    let config = PlantConfig { sensors: Some(exact_sensors()), nu0: moving_start(), ..Default::default() };
+    let h = config.max_substep;
+    let mut plant = RapierPlant::new(config).unwrap();
+    plant.set_thrust_command(&Thrust::from([3.0, 1.0, -2.0, 0.5, 2.0, 1.0, 1.0, 1.0]));
+    // One sub-step per call: the states at the sub-step ends, between which the sensors interpolate.
+    let mut states = vec![plant_rapier::sensors::truth(&plant.eta(), &plant.nu())];
+    for k in 1..=2000 {
+        plant.step(h);
+        states.push(plant_rapier::sensors::truth(&plant.eta(), &plant.nu()));
+        let t = k as f64 * h;
+        let (eta_m, nu_m) = plant.measured();
+        for (g, (name, entries)) in plant_rapier::sensors::GROUPS.iter().enumerate() {
+            let c = plant.sensor_counts()[g];
+            assert_eq!(c, (t * rates[g] + 1e-9).floor() as u64 + 1, "{name} at t = {t}");
+            // The latest reading, at (c - 1) / rate, from the states around it.
+            let at = (c - 1) as f64 / rates[g] / h;
+            let (j, s) = (at.floor() as usize, at - at.floor());
+            for &i in entries.iter() {
+                let want = states[j][i] + s * (states[(j + 1).min(k)][i] - states[j][i]);
+                let got = if i < 6 { eta_m[i] } else { nu_m[i - 6] };
+                assert!((got - want).abs() < 1e-12, "{name} entry {i} at t = {t}: {got} vs {want}");
+            }
+        }
+    }
+}
+
+#[test]
+fn the_sensor_counts_continue_from_a_snapshot_and_count_sub_steps_without_sensors() {
+    let mut ideal = RapierPlant::new(PlantConfig::default()).unwrap();
+    assert_eq!(ideal.sensor_counts(), [1; 5]);
+    // 0.01 s is 4 sub-steps of 2.5 ms, 0.0037 s is ceil(1.48) = 2.
+    for _ in 0..10 {
+        ideal.step(0.01);
+    }
+    ideal.step(0.0037);
+    assert_eq!(ideal.sensor_counts(), [43; 5]);
+    for config in [PlantConfig::default(), PlantConfig { sensors: Some(exact_sensors()), ..Default::default() }] {
+        let mut a = RapierPlant::new(config.clone()).unwrap();
+        a.step(1.234);
+        let mut b = RapierPlant::from_snapshot(config, &a.snapshot()).unwrap();
+        assert_eq!(a.sensor_counts(), b.sensor_counts());
+        for _ in 0..100 {
+            a.step(COMM_STEP);
+            b.step(COMM_STEP);
+            assert_eq!((a.sensor_counts(), a.measured()), (b.sensor_counts(), b.measured()));
+        }
+    }
+}

@@ -120,7 +120,7 @@ def simulate(run, plant_path, controller_path):
             set_controller(0.0, health_at(run, 0.0))
             cs.exitInitializationMode()
 
-            acc = Accumulator(step, run["fault_time"], run["theta_min"], run["theta_max"])
+            acc = Accumulator(step, run["fault_time"], run["theta_min"], run["theta_max"], kappa_r=run["kappa_r"])
             for k in range(steps + 1):
                 t = k * step
                 health = health_at(run, t)
@@ -129,7 +129,8 @@ def simulate(run, plant_path, controller_path):
                 inside = bool(cs.getBoolean(c_inside)[0])
                 f_th = list(out[:8])
                 d_hat = list(out[17:20]) if has_d else [0.0, 0.0, 0.0]
-                acc.add(t, eta, eta_d, f_th, out[8], inside, out[9:17], d_hat)
+                # The controller was given the plant's eta itself (no sensors here): measured = true.
+                acc.add(t, eta, eta_d, f_th, out[8], inside, out[9:17], d_hat, eta_measured=eta)
                 if k == steps:
                     break
                 ps.setReal(p_in, health + f_th)

@@ -175,7 +175,8 @@ pub fn read_rows(reader: impl std::io::Read, fields: &[Field], mut each: impl Fn
 
 /// Every sample of a run CSV (all of [`COLUMN_GROUPS`] must be there): the inverse of
 /// [`write_samples`]. `inside_region` is read as inside when above 0.5; `disturbance_hat`, not a
-/// column, is 0.
+/// column, is 0; `eta_measured` and `nu_measured`, not columns either, are NaN (unknown: the
+/// file does not say what the controller was given).
 pub fn read_samples(reader: impl std::io::Read) -> Result<Vec<Sample>, ReadError> {
     let all: Vec<Field> = COLUMN_GROUPS.iter().map(|g| g.0).collect();
     let mut out = Vec::new();
@@ -186,6 +187,8 @@ pub fn read_samples(reader: impl std::io::Read) -> Result<Vec<Sample>, ReadError
             t: r.get(Field::T)[0],
             eta: arr6(Field::Eta),
             nu: arr6(Field::Nu),
+            eta_measured: [f64::NAN; 6],
+            nu_measured: [f64::NAN; 6],
             eta_d: arr6(Field::EtaD),
             f_th: arr8(Field::FTh),
             tau: arr6(Field::Tau),
@@ -212,6 +215,8 @@ mod tests {
             t: k as f64 * 0.01,
             eta: std::array::from_fn(x),
             nu: std::array::from_fn(|i| x(i + 6)),
+            eta_measured: std::array::from_fn(|i| x(i + 40)),
+            nu_measured: std::array::from_fn(|i| x(i + 46)),
             eta_d: std::array::from_fn(|i| x(i + 12)),
             f_th: std::array::from_fn(|i| x(i + 18) * 1e12),
             tau: [-0.0, 1.0, 2.5, 1e-300, -3.0, 4.0],

@@ -24,12 +24,20 @@ pub use parquet_file::write_samples_parquet;
 #[derive(Clone, Debug, PartialEq)]
 pub struct Sample {
     pub t: f64,
+    /// The plant's true pose and velocity (what the metrics score by default).
     pub eta: [f64; 6],
     pub nu: [f64; 6],
+    /// What the controller was given as its `eta` / `nu` inputs at this point: the sensor
+    /// readings (the true state with ideal sensors), or an estimate of it. Kept in memory for the
+    /// `*_measured` metrics, not a CSV column (the default CSVs keep their columns).
+    pub eta_measured: [f64; 6],
+    pub nu_measured: [f64; 6],
     pub eta_d: [f64; 6],
     /// Commanded thruster forces (what the controller output and the plant was given).
     pub f_th: [f64; 8],
     pub tau: [f64; 6],
+    /// The controller's `region_f` and `inside_region` outputs: the region as judged from what
+    /// it was given ([`Sample::eta_measured`]), not from the true pose.
     pub region_f: f64,
     pub inside: bool,
     pub theta_hat: [f64; 8],
@@ -40,8 +48,31 @@ pub struct Sample {
 }
 
 impl Sample {
-    /// ‖η − η_d‖ over all six components (m and rad together, as the region (33) does).
+    /// ‖η − η_d‖ over all six components (m and rad together, as the region (33) does), of the
+    /// true pose.
     pub fn error(&self) -> f64 {
-        self.eta.iter().zip(&self.eta_d).map(|(a, b)| (a - b).powi(2)).sum::<f64>().sqrt()
+        distance(&self.eta, &self.eta_d)
     }
+
+    /// ‖η_measured − η_d‖: the error the controller saw.
+    pub fn error_measured(&self) -> f64 {
+        distance(&self.eta_measured, &self.eta_d)
+    }
+
+    /// The region function of the true pose, f = Σᵢ sᵢ (ηᵢ − η_d,ᵢ)² − κ_r², with the operations
+    /// of the controller's own `region_f` (region_control::region::region_error: δ = η − η_d,
+    /// (s ∘ δ) · δ summed in index order from 0, then − κ_r κ_r), so that with ideal sensors it
+    /// is the controller's output bit for bit. No angle is wrapped, as in the controller.
+    pub fn region_f_true(&self, kappa_r: f64, scale: &[f64; 6]) -> f64 {
+        let mut sum = 0.0;
+        for ((eta, eta_d), s) in self.eta.iter().zip(&self.eta_d).zip(scale) {
+            let d = eta - eta_d;
+            sum += s * d * d;
+        }
+        sum - kappa_r * kappa_r
+    }
+}
+
+fn distance(a: &[f64; 6], b: &[f64; 6]) -> f64 {
+    a.iter().zip(b).map(|(a, b)| (a - b).powi(2)).sum::<f64>().sqrt()
 }

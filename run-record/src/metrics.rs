@@ -43,25 +43,25 @@ metrics! {
     total_input_horizontal_ns => "total_input_horizontal_Ns",
     /// Σₖ ‖F_v(tₖ)‖₂ Δt, the vertical thrusters 5-8 (N·s).
     total_input_vertical_ns => "total_input_vertical_Ns",
-    /// The largest region function f over all samples (≤ 0: never outside).
+    /// The largest region function f of the true pose over all samples (≤ 0: never outside).
     max_region_f => "max_region_f",
-    /// max ‖η − η_d‖ over all samples (m and rad together).
+    /// max ‖η − η_d‖ of the true pose over all samples (m and rad together).
     max_error_m => "max_error_m",
-    /// rms ‖η − η_d‖ over all samples, the start-up transient included.
+    /// rms ‖η − η_d‖ of the true pose over all samples, the start-up transient included.
     rms_error_m => "rms_error_m",
-    /// ‖η − η_d‖ at the last sample.
+    /// ‖η − η_d‖ of the true pose at the last sample.
     final_error_m => "final_error_m",
-    /// The fraction of all samples outside the region.
+    /// The fraction of all samples whose true pose is outside the region.
     fraction_outside => "fraction_outside",
     /// max |F_i| over all samples and thrusters (N).
     max_abs_force_n => "max_abs_force_N",
-    /// The largest f at and after the fault time (NaN without a fault).
+    /// The largest f of the true pose at and after the fault time (NaN without a fault).
     max_region_f_after_fault => "max_region_f_after_fault",
-    /// The fraction of the samples at and after the fault time outside the region (NaN without a fault).
+    /// The fraction of the samples at and after the fault time whose true pose is outside the region (NaN without a fault).
     fraction_outside_after_fault => "fraction_outside_after_fault",
-    /// The fraction of the samples at and after 60 s inside the region (NaN for a shorter run).
+    /// The fraction of the samples at and after 60 s whose true pose is inside the region (NaN for a shorter run).
     fraction_inside_after_60s => "fraction_inside_after_60s",
-    /// The time of the first sample inside the region (NaN if never inside).
+    /// The time of the first sample whose true pose is inside the region (NaN if never inside).
     first_inside_s => "first_inside_s",
     /// The smallest (θ̂ᵢ − θ_min,i)/(θ_max,i − θ_min,i) over all samples and parameters.
     theta_hat_rel_min => "theta_hat_rel_min",
@@ -75,12 +75,36 @@ metrics! {
     total_input_vertical_sum_n => "total_input_vertical_sum_N",
     /// Σₖ (‖F_h(tₖ)‖₂ + ‖F_v(tₖ)‖₂) without Δt (N).
     total_input_sum_n => "total_input_sum_N",
-    /// rms ‖η − η_d‖ over the samples at and after 60 s (Table 1's "rms error after 60 s"; NaN for a shorter run).
+    /// rms ‖η − η_d‖ of the true pose over the samples at and after 60 s (Table 1's "rms error after 60 s"; NaN for a shorter run).
     rms_error_after_60s => "rms_error_after_60s",
-    /// max ‖η − η_d‖ over the samples at and after 60 s (NaN for a shorter run).
+    /// max ‖η − η_d‖ of the true pose over the samples at and after 60 s (NaN for a shorter run).
     max_error_after_60s => "max_error_after_60s",
-    /// The fraction of the samples at and after 60 s outside the region (NaN for a shorter run).
+    /// The fraction of the samples at and after 60 s whose true pose is outside the region (NaN for a shorter run).
     fraction_outside_after_60s => "fraction_outside_after_60s",
+    /// The largest region_f the controller output (f of the pose it was given) over all samples.
+    max_region_f_measured => "max_region_f_measured",
+    /// max ‖η_measured − η_d‖ over all samples: the pose the controller was given.
+    max_error_m_measured => "max_error_m_measured",
+    /// rms ‖η_measured − η_d‖ over all samples (the pose the controller was given).
+    rms_error_m_measured => "rms_error_m_measured",
+    /// ‖η_measured − η_d‖ at the last sample (the pose the controller was given).
+    final_error_m_measured => "final_error_m_measured",
+    /// The fraction of all samples the controller judged outside (its inside_region, from the pose it was given).
+    fraction_outside_measured => "fraction_outside_measured",
+    /// The largest region_f the controller output at and after the fault time (NaN without a fault).
+    max_region_f_after_fault_measured => "max_region_f_after_fault_measured",
+    /// The fraction of the samples at and after the fault time the controller judged outside (NaN without a fault).
+    fraction_outside_after_fault_measured => "fraction_outside_after_fault_measured",
+    /// The fraction of the samples at and after 60 s the controller judged inside (NaN for a shorter run).
+    fraction_inside_after_60s_measured => "fraction_inside_after_60s_measured",
+    /// The time of the first sample the controller judged inside (NaN if never).
+    first_inside_s_measured => "first_inside_s_measured",
+    /// rms ‖η_measured − η_d‖ over the samples at and after 60 s (the pose the controller was given; NaN for a shorter run).
+    rms_error_after_60s_measured => "rms_error_after_60s_measured",
+    /// max ‖η_measured − η_d‖ over the samples at and after 60 s (the pose the controller was given; NaN for a shorter run).
+    max_error_after_60s_measured => "max_error_after_60s_measured",
+    /// The fraction of the samples at and after 60 s the controller judged outside (NaN for a shorter run).
+    fraction_outside_after_60s_measured => "fraction_outside_after_60s_measured",
 }
 
 /// How many of [`Metrics::NAMES`] a campaign records when its file names none: the first 16, the
@@ -95,34 +119,95 @@ fn group_norm(f: &[f64; 8], group: &[usize; 4]) -> f64 {
     group.iter().map(|&i| f[i] * f[i]).sum::<f64>().sqrt()
 }
 
+/// The region scaling s (the controller FMU's `region_scale`) the true region is scored with: its
+/// default, 1 on every axis, which no master (sim, the Python loop, the system structures) sets.
+pub const REGION_SCALE: [f64; 6] = [1.0; 6];
+
+/// One sample as a region and error figure see it: the region function, inside or not, and the
+/// error, of either the true pose or the pose the controller was given.
+#[derive(Clone, Copy)]
+struct Scored {
+    t: f64,
+    f: f64,
+    inside: bool,
+    error: f64,
+}
+
+/// The figures that depend on which pose is scored, in the order of their fields in [`Metrics`].
+struct Tracking {
+    max_f: f64,
+    max_error: f64,
+    rms_error: f64,
+    final_error: f64,
+    outside: f64,
+    max_f_after_fault: f64,
+    outside_after_fault: f64,
+    inside_after_60s: f64,
+    first_inside: f64,
+    rms_error_after_60s: f64,
+    max_error_after_60s: f64,
+    outside_after_60s: f64,
+}
+
+impl Tracking {
+    fn of(scored: &[Scored], fault_time: Option<f64>) -> Tracking {
+        let n = scored.len().max(1) as f64;
+        let outside_of = |v: &[&Scored]| v.iter().filter(|s| !s.inside).count() as f64;
+        let all: Vec<&Scored> = scored.iter().collect();
+        let (max_f_after_fault, outside_after_fault) = match fault_time {
+            None => (f64::NAN, f64::NAN),
+            Some(tf) => {
+                let after: Vec<&Scored> = scored.iter().filter(|s| s.t >= tf).collect();
+                (after.iter().map(|s| s.f).fold(f64::NEG_INFINITY, f64::max), outside_of(&after) / after.len().max(1) as f64)
+            }
+        };
+        let late: Vec<&Scored> = scored.iter().filter(|s| s.t >= SETTLED_AFTER_S).collect();
+        // With no sample after 60 s (a run shorter than the transient) the settled figures are
+        // NaN, not a misleading 0.
+        let n_late = if late.is_empty() { f64::NAN } else { late.len() as f64 };
+        Tracking {
+            max_f: scored.iter().map(|s| s.f).fold(f64::NEG_INFINITY, f64::max),
+            max_error: scored.iter().map(|s| s.error).fold(0.0, f64::max),
+            rms_error: (scored.iter().map(|s| s.error.powi(2)).sum::<f64>() / n).sqrt(),
+            final_error: scored.last().map_or(f64::NAN, |s| s.error),
+            outside: outside_of(&all) / n,
+            max_f_after_fault,
+            outside_after_fault,
+            inside_after_60s: late.iter().filter(|s| s.inside).count() as f64 / n_late,
+            first_inside: scored.iter().find(|s| s.inside).map_or(f64::NAN, |s| s.t),
+            rms_error_after_60s: (late.iter().map(|s| s.error.powi(2)).sum::<f64>() / n_late).sqrt(),
+            max_error_after_60s: late.iter().map(|s| s.error).fold(if late.is_empty() { f64::NAN } else { 0.0 }, f64::max),
+            outside_after_60s: outside_of(&late) / n_late,
+        }
+    }
+}
+
 impl Metrics {
     /// The value of the metric called `name`, if there is one.
     pub fn get(&self, name: &str) -> Option<f64> {
         Self::NAMES.iter().position(|n| *n == name).map(|i| self.values()[i])
     }
 
-    /// All metrics of a run sampled every `step` s. The `_after_fault` ones cover the samples at
-    /// and after `fault_time` (the start-up transient, which every run has, is left out); they
-    /// are NaN for a fault-free run. `theta_min`, `theta_max` are the bounds θ̂ is measured
-    /// against: `theta_hat_rel_*` is (θ̂ᵢ − θ_min,i)/(θ_max,i − θ_min,i), in [0, 1] while θ̂ is
-    /// inside them.
-    pub fn compute(samples: &[Sample], step: f64, fault_time: Option<f64>, theta_min: &[f64; 8], theta_max: &[f64; 8]) -> Metrics {
+    /// All metrics of a run sampled every `step` s, for a region of half-size `kappa_r` (scaled
+    /// by [`REGION_SCALE`]). The region and error figures score the true pose (`Sample::eta`,
+    /// the region f of [`Sample::region_f_true`]); their `*_measured` twins score what the
+    /// controller was given (its own `region_f` / `inside_region` outputs and
+    /// `Sample::eta_measured`). The `_after_fault` ones cover the samples at and after
+    /// `fault_time` (the start-up transient, which every run has, is left out); they are NaN for
+    /// a fault-free run. `theta_min`, `theta_max` are the bounds θ̂ is measured against:
+    /// `theta_hat_rel_*` is (θ̂ᵢ − θ_min,i)/(θ_max,i − θ_min,i), in [0, 1] while θ̂ is inside them.
+    pub fn compute(samples: &[Sample], step: f64, fault_time: Option<f64>, kappa_r: f64, theta_min: &[f64; 8], theta_max: &[f64; 8]) -> Metrics {
         let h: f64 = samples.iter().map(|s| group_norm(&s.f_th, &HORIZONTAL)).sum();
         let v: f64 = samples.iter().map(|s| group_norm(&s.f_th, &VERTICAL)).sum();
-        let n = samples.len().max(1) as f64;
-        let (max_f_after, outside_after) = match fault_time {
-            None => (f64::NAN, f64::NAN),
-            Some(tf) => {
-                let after: Vec<&Sample> = samples.iter().filter(|s| s.t >= tf).collect();
-                let max_f = after.iter().map(|s| s.region_f).fold(f64::NEG_INFINITY, f64::max);
-                let outside = after.iter().filter(|s| !s.inside).count() as f64 / after.len().max(1) as f64;
-                (max_f, outside)
-            }
-        };
-        let late: Vec<&Sample> = samples.iter().filter(|s| s.t >= SETTLED_AFTER_S).collect();
-        // With no sample after 60 s (a run shorter than the transient) the settled figures are
-        // NaN, not a misleading 0.
-        let n_late = if late.is_empty() { f64::NAN } else { late.len() as f64 };
+        let true_pose: Vec<Scored> = samples
+            .iter()
+            .map(|s| {
+                let f = s.region_f_true(kappa_r, &REGION_SCALE);
+                Scored { t: s.t, f, inside: f <= 0.0, error: s.error() }
+            })
+            .collect();
+        let given: Vec<Scored> = samples.iter().map(|s| Scored { t: s.t, f: s.region_f, inside: s.inside, error: s.error_measured() }).collect();
+        let (truth, seen) = (Tracking::of(&true_pose, fault_time), Tracking::of(&given, fault_time));
         let width: Vec<f64> = (0..8).map(|i| theta_max[i] - theta_min[i]).collect();
         let rel = samples.iter().flat_map(|s| (0..8).map(|i| (s.theta_hat[i] - theta_min[i]) / width[i]).collect::<Vec<_>>());
         let (rel_min, rel_max) = rel.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), r| (lo.min(r), hi.max(r)));
@@ -130,25 +215,37 @@ impl Metrics {
             total_input_ns: (h + v) * step,
             total_input_horizontal_ns: h * step,
             total_input_vertical_ns: v * step,
-            max_region_f: samples.iter().map(|s| s.region_f).fold(f64::NEG_INFINITY, f64::max),
-            max_error_m: samples.iter().map(|s| s.error()).fold(0.0, f64::max),
-            rms_error_m: (samples.iter().map(|s| s.error().powi(2)).sum::<f64>() / n).sqrt(),
-            final_error_m: samples.last().map(|s| s.error()).unwrap_or(f64::NAN),
-            fraction_outside: samples.iter().filter(|s| !s.inside).count() as f64 / n,
+            max_region_f: truth.max_f,
+            max_error_m: truth.max_error,
+            rms_error_m: truth.rms_error,
+            final_error_m: truth.final_error,
+            fraction_outside: truth.outside,
             max_abs_force_n: samples.iter().flat_map(|s| s.f_th.iter()).map(|f| f.abs()).fold(0.0, f64::max),
-            max_region_f_after_fault: max_f_after,
-            fraction_outside_after_fault: outside_after,
-            fraction_inside_after_60s: if late.is_empty() { f64::NAN } else { late.iter().filter(|s| s.inside).count() as f64 / late.len() as f64 },
-            first_inside_s: samples.iter().find(|s| s.inside).map_or(f64::NAN, |s| s.t),
+            max_region_f_after_fault: truth.max_f_after_fault,
+            fraction_outside_after_fault: truth.outside_after_fault,
+            fraction_inside_after_60s: truth.inside_after_60s,
+            first_inside_s: truth.first_inside,
             theta_hat_rel_min: rel_min,
             theta_hat_rel_max: rel_max,
             max_abs_disturbance_hat_n: samples.iter().flat_map(|s| s.disturbance_hat.iter()).map(|d| d.abs()).fold(0.0, f64::max),
             total_input_horizontal_sum_n: h,
             total_input_vertical_sum_n: v,
             total_input_sum_n: h + v,
-            rms_error_after_60s: (late.iter().map(|s| s.error().powi(2)).sum::<f64>() / n_late).sqrt(),
-            max_error_after_60s: late.iter().map(|s| s.error()).fold(if late.is_empty() { f64::NAN } else { 0.0 }, f64::max),
-            fraction_outside_after_60s: late.iter().filter(|s| !s.inside).count() as f64 / n_late,
+            rms_error_after_60s: truth.rms_error_after_60s,
+            max_error_after_60s: truth.max_error_after_60s,
+            fraction_outside_after_60s: truth.outside_after_60s,
+            max_region_f_measured: seen.max_f,
+            max_error_m_measured: seen.max_error,
+            rms_error_m_measured: seen.rms_error,
+            final_error_m_measured: seen.final_error,
+            fraction_outside_measured: seen.outside,
+            max_region_f_after_fault_measured: seen.max_f_after_fault,
+            fraction_outside_after_fault_measured: seen.outside_after_fault,
+            fraction_inside_after_60s_measured: seen.inside_after_60s,
+            first_inside_s_measured: seen.first_inside,
+            rms_error_after_60s_measured: seen.rms_error_after_60s,
+            max_error_after_60s_measured: seen.max_error_after_60s,
+            fraction_outside_after_60s_measured: seen.outside_after_60s,
         }
     }
 }
@@ -169,14 +266,20 @@ pub fn left_region(samples: &[Sample]) -> bool {
 mod tests {
     use super::*;
 
+    /// A sample at `t` whose true pose is `ex` m off in x, and the controller's claim about the
+    /// region (`f`, `inside`) set apart from it, so that a figure scoring the wrong one shows.
+    /// The controller was given the true pose (ideal sensors) unless a test changes it.
     fn s(t: f64, ex: f64, f: f64, inside: bool, f1: f64) -> Sample {
         let mut f_th = [0.0; 8];
         f_th[0] = f1;
         f_th[4] = 2.0 * f1;
+        let eta = [ex, 0.0, 0.0, 0.0, 0.0, 0.0];
         Sample {
             t,
-            eta: [ex, 0.0, 0.0, 0.0, 0.0, 0.0],
+            eta,
             nu: [0.0; 6],
+            eta_measured: eta,
+            nu_measured: [0.0; 6],
             eta_d: [0.0; 6],
             f_th,
             tau: [0.0; 6],
@@ -190,9 +293,11 @@ mod tests {
 
     const LO: [f64; 8] = [0.0; 8];
     const HI: [f64; 8] = [2.0; 8];
+    /// κ_r² = 12.25: the true f of a pose `ex` off is ex² − 12.25 (inside for |ex| ≤ 3.5).
+    const KAPPA: f64 = 3.5;
 
     fn compute(samples: &[Sample], step: f64, fault_time: Option<f64>) -> Metrics {
-        Metrics::compute(samples, step, fault_time, &LO, &HI)
+        Metrics::compute(samples, step, fault_time, KAPPA, &LO, &HI)
     }
 
     #[test]
@@ -210,21 +315,36 @@ mod tests {
 
     #[test]
     fn settled_figures_count_only_from_60_s() {
+        // True poses 5, 3, 4 m off: outside, inside, outside a 3.5 m region; the controller
+        // claims outside, outside, inside.
         let mut v = [s(10.0, 5.0, 0.0, false, 9.0), s(60.0, 3.0, 0.0, false, 1.0), s(61.0, 4.0, 0.0, true, -2.0)];
         v[0].f_th = [9.0; 8];
+        // The controller was given poses 1 and 2 m off after 60 s.
+        v[1].eta_measured[1] = 1.0;
+        v[2].eta_measured = [0.0, 0.0, 2.0, 0.0, 0.0, 0.0];
         let m = compute(&v, 1.0, None);
         assert_eq!(m.max_error_after_60s, 4.0);
         assert!((m.rms_error_after_60s - 12.5f64.sqrt()).abs() < 1e-12);
-        assert_eq!(m.fraction_outside_after_60s, 0.5);
+        // 3 m and 1 m → √10; 2 m: rms of √10 and 2 is √7, the max √10.
+        assert_eq!(m.max_error_after_60s_measured, 10f64.sqrt());
+        assert!((m.rms_error_after_60s_measured - 7f64.sqrt()).abs() < 1e-12);
+        assert_eq!((m.fraction_outside_after_60s, m.fraction_inside_after_60s), (0.5, 0.5));
+        assert_eq!((m.fraction_outside_after_60s_measured, m.fraction_inside_after_60s_measured), (0.5, 0.5));
         assert_eq!(m.max_abs_force_n, 9.0);
         let short = compute(&v[..1], 1.0, None);
-        assert!(short.rms_error_after_60s.is_nan() && short.max_error_after_60s.is_nan() && short.fraction_outside_after_60s.is_nan());
+        for x in [short.rms_error_after_60s, short.max_error_after_60s, short.fraction_outside_after_60s, short.fraction_inside_after_60s] {
+            assert!(x.is_nan(), "{short:?}");
+        }
+        for x in [short.rms_error_after_60s_measured, short.max_error_after_60s_measured, short.fraction_outside_after_60s_measured, short.fraction_inside_after_60s_measured] {
+            assert!(x.is_nan(), "{short:?}");
+        }
     }
 
     #[test]
     fn settling_estimate_and_disturbance_metrics_on_a_hand_example() {
-        // Outside at 0 and 30 s, inside from 59.5 s, out again at 61 s: after 60 s (60, 61, 62)
-        // two of three samples are inside.
+        // The true pose is on the path throughout (inside from t = 0); the controller judges
+        // outside at 0 and 30 s, inside from 59.5 s, out again at 61 s: after 60 s (60, 61, 62)
+        // it judged two of three samples inside.
         let mut v: Vec<Sample> = [(0.0, false), (30.0, false), (59.5, true), (60.0, true), (61.0, false), (62.0, true)]
             .iter()
             .map(|&(t, inside)| s(t, 0.0, 0.0, inside, 0.0))
@@ -233,36 +353,73 @@ mod tests {
         v[4].theta_hat[7] = -1.0; // -0.5: below
         v[2].disturbance_hat = [0.5, -4.0, 1.0];
         let m = compute(&v, 0.5, None);
-        assert_eq!(m.fraction_inside_after_60s, 2.0 / 3.0);
-        assert_eq!(m.first_inside_s, 59.5);
+        assert_eq!((m.fraction_inside_after_60s_measured, m.first_inside_s_measured), (2.0 / 3.0, 59.5));
+        assert_eq!((m.fraction_inside_after_60s, m.first_inside_s), (1.0, 0.0));
+        assert_eq!((m.fraction_outside, m.fraction_outside_measured), (0.0, 0.5));
         assert_eq!((m.theta_hat_rel_min, m.theta_hat_rel_max), (-0.5, 1.5));
         assert_eq!(m.max_abs_disturbance_hat_n, 4.0);
-        // Never inside, never past 60 s: NaN for both; estimates at 1 of 2 give 0.5.
-        let m = compute(&[s(0.0, 1.0, 1.0, false, 0.0)], 0.5, None);
+        // Never past 60 s: NaN; 4 m off, never truly inside, nor by the controller: NaN too.
+        let m = compute(&[s(0.0, 4.0, 1.0, false, 0.0)], 0.5, None);
         assert!(m.fraction_inside_after_60s.is_nan() && m.first_inside_s.is_nan(), "{m:?}");
+        assert!(m.fraction_inside_after_60s_measured.is_nan() && m.first_inside_s_measured.is_nan(), "{m:?}");
         assert_eq!((m.theta_hat_rel_min, m.theta_hat_rel_max, m.max_abs_disturbance_hat_n), (0.5, 0.5, 0.0));
     }
 
     #[test]
     fn metrics_on_a_hand_computed_example() {
+        // True f: 9 − 12.25 = −3.25 (inside), 16 − 12.25 = 3.75 (outside); the controller
+        // claimed −1 and 0.5.
         let samples = [s(0.0, 3.0, -1.0, true, 1.0), s(0.5, -4.0, 0.5, false, -3.0)];
         let m = compute(&samples, 0.5, None);
         // Horizontal |F| = 1, 3; vertical 2, 6: (4 + 8) * 0.5.
         assert_eq!((m.total_input_ns, m.total_input_horizontal_ns, m.total_input_vertical_ns), (6.0, 2.0, 4.0));
-        assert_eq!((m.max_region_f, m.max_error_m), (0.5, 4.0));
+        assert_eq!((m.max_region_f, m.max_region_f_measured, m.max_error_m), (3.75, 0.5, 4.0));
         assert!((m.rms_error_m - 12.5f64.sqrt()).abs() < 1e-15);
-        assert_eq!((m.final_error_m, m.fraction_outside, m.max_abs_force_n), (4.0, 0.5, 6.0));
+        assert_eq!((m.final_error_m, m.fraction_outside, m.fraction_outside_measured, m.max_abs_force_n), (4.0, 0.5, 0.5, 6.0));
         assert!(m.max_region_f_after_fault.is_nan() && m.fraction_outside_after_fault.is_nan(), "no fault: nothing after it");
+        assert!(m.max_region_f_after_fault_measured.is_nan() && m.fraction_outside_after_fault_measured.is_nan());
         assert!(left_region(&samples));
         // Fault at 0.5 s: only the second sample counts.
         let m = compute(&samples, 0.5, Some(0.5));
-        assert_eq!((m.max_region_f_after_fault, m.fraction_outside_after_fault), (0.5, 1.0));
+        assert_eq!((m.max_region_f_after_fault, m.fraction_outside_after_fault), (3.75, 1.0));
+        assert_eq!((m.max_region_f_after_fault_measured, m.fraction_outside_after_fault_measured), (0.5, 1.0));
         let three = [s(0.0, 3.0, -1.0, true, 1.0), s(0.5, -4.0, 0.5, false, -3.0), s(1.0, 0.0, -0.2, true, 0.0)];
-        // Three samples, fault between the first two, then at the last one.
+        // Three samples, fault between the first two, then at the last one (true f −12.25).
         let m = compute(&three, 0.5, Some(0.25));
-        assert_eq!((m.max_region_f_after_fault, m.fraction_outside_after_fault), (0.5, 0.5));
+        assert_eq!((m.max_region_f_after_fault, m.fraction_outside_after_fault), (3.75, 0.5));
         let m = compute(&three, 0.5, Some(1.0));
-        assert_eq!((m.max_region_f_after_fault, m.fraction_outside_after_fault), (-0.2, 0.0));
+        assert_eq!((m.max_region_f_after_fault, m.fraction_outside_after_fault), (-12.25, 0.0));
+        assert_eq!((m.max_region_f_after_fault_measured, m.fraction_outside_after_fault_measured), (-0.2, 0.0));
+    }
+
+    #[test]
+    fn true_figures_score_the_true_pose_and_measured_ones_the_given_pose() {
+        // Truly 3 m off (inside the 3.5 m region), the sensors put it 4 m off; and the reverse.
+        let mut a = s(0.0, 3.0, 3.75, false, 0.0);
+        a.eta_measured = [4.0, 0.0, 0.0, 0.0, 0.0, 0.0];
+        let mut b = s(1.0, 4.0, -3.25, true, 0.0);
+        b.eta_measured = [0.0, -3.0, 0.0, 0.0, 0.0, 0.0];
+        let m = compute(&[a, b], 1.0, None);
+        assert_eq!((m.first_inside_s, m.first_inside_s_measured), (0.0, 1.0));
+        assert_eq!((m.max_error_m, m.final_error_m), (4.0, 4.0));
+        assert_eq!((m.max_error_m_measured, m.final_error_m_measured), (4.0, 3.0));
+        assert_eq!((m.rms_error_m, m.rms_error_m_measured), (12.5f64.sqrt(), 12.5f64.sqrt()));
+        assert_eq!((m.max_region_f, m.max_region_f_measured), (3.75, 3.75));
+    }
+
+    #[test]
+    fn the_true_region_function_is_the_scaled_squared_offset_less_kappa_squared() {
+        // Every axis counts, the angles unwrapped (a yaw 2π off is far outside, as in the controller).
+        let mut x = s(0.0, 0.0, 0.0, true, 0.0);
+        x.eta = [1.0, -2.0, 0.5, 0.25, 0.0, 3.0];
+        x.eta_d = [0.5, -1.0, 0.0, 0.0, 0.5, 1.0];
+        // Offsets 0.5, −1, 0.5, 0.25, −0.5, 2: with s = (4, 1, 2, 16, 1, 0.25),
+        // 1 + 1 + 0.5 + 1 + 0.25 + 1 = 4.75, less κ² = 0.25.
+        assert_eq!(x.region_f_true(0.5, &[4.0, 1.0, 2.0, 16.0, 1.0, 0.25]), 4.5);
+        assert_eq!(x.region_f_true(0.5, &REGION_SCALE), 0.25 + 1.0 + 0.25 + 0.0625 + 0.25 + 4.0 - 0.25);
+        x.eta = [0.0, 0.0, 0.0, 0.0, 0.0, 2.0 * std::f64::consts::PI];
+        x.eta_d = [0.0; 6];
+        assert!(x.region_f_true(0.25, &REGION_SCALE) > 39.0);
     }
 
     #[test]
@@ -274,9 +431,15 @@ mod tests {
         for (name, value) in Metrics::NAMES.iter().zip(m.values()) {
             assert_eq!(m.get(name).map(f64::to_bits), Some(value.to_bits()), "{name}");
         }
-        assert_eq!(Metrics::NAMES.len(), 22);
+        assert_eq!(Metrics::NAMES.len(), 34);
         assert_eq!(&Metrics::NAMES[..3], &["total_input_Ns", "total_input_horizontal_Ns", "total_input_vertical_Ns"]);
         assert_eq!(Metrics::NAMES[CAMPAIGN_DEFAULT - 1], "max_abs_disturbance_hat_N");
+        assert_eq!(Metrics::NAMES[21], "fraction_outside_after_60s");
+        // Each true region or error figure has its measured twin after the first 22.
+        for twin in &Metrics::NAMES[22..] {
+            let base = twin.strip_suffix("_measured").unwrap();
+            assert!(Metrics::NAMES[..22].contains(&base), "{twin}");
+        }
         assert!(m.get("rms_error").is_none());
     }
 

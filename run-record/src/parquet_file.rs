@@ -74,6 +74,8 @@ mod tests {
             t: k as f64 * 0.01,
             eta: std::array::from_fn(x),
             nu: std::array::from_fn(|j| x(10 + j)),
+            eta_measured: std::array::from_fn(|j| x(70 + j)),
+            nu_measured: std::array::from_fn(|j| x(80 + j)),
             eta_d: std::array::from_fn(|j| x(20 + j)),
             f_th: std::array::from_fn(|j| -x(30 + j)),
             tau: std::array::from_fn(|j| x(40 + j)),

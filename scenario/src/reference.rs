@@ -58,6 +58,12 @@ impl ScenarioPath {
         (pos, vel, acc)
     }
 
+    /// The path's mean NED z over a whole heave period (m): where a depth-dependent model (the
+    /// observer's wave model) is evaluated for the whole run.
+    pub fn mean_depth(&self) -> f64 {
+        self.depth + self.heave_amplitude
+    }
+
     /// The reference with the path's point and a given scaling.
     pub fn reference(&self, t: f64, scaling: &Reference) -> Reference {
         let (eta_d, eta_d_dot, eta_d_ddot) = self.at(t);

@@ -6,6 +6,7 @@ use crate::master::{run, Coupling, ReferenceMode, RunResult, RunSpec};
 use crate::record::write_every;
 pub use crate::record::RecordFormat;
 use anyhow::{bail, Context, Result};
+use navigation::ObserverKind;
 use plant_rapier::PlantConfig;
 use rayon::prelude::*;
 use run_record::Metrics;
@@ -78,11 +79,41 @@ pub struct ScenarioFile {
     /// ⌈step / max_substep⌉ equal sub-steps. The default 0.0025 s is the paper's plant; up to
     /// [`MAX_SUBSTEP_LIMIT`], a coarser one buys speed (one 0.01 s sub-step costs about a
     /// quarter of four) for an error against the RK4 reference that docs/plant.md measures
-    /// (within 1 cm / 0.5° over 60 s at 0.01 s; `plant-rapier/tests/agreement.rs`). With noisy
-    /// sensors, at most the fastest sensor's period (the IMU's rates at 200 Hz: 0.005 s), since
-    /// the sensors sample at the sub-steps.
+    /// (within 1 cm / 0.5° over 60 s at 0.01 s; `plant-rapier/tests/agreement.rs`). Noisy
+    /// sensors read at their own instants whatever the sub-step (docs/ocean.md).
     #[serde(skip_serializing_if = "is_default_substep")]
     pub max_substep: f64,
+    /// What stands between the sensors and the controller (docs/navigation.md): "none" (the
+    /// readings as they are; the default), "kf" (an EKF that filters noise), "wave_filter" (the
+    /// DP observer: the controller gets the low-frequency motion only).
+    #[serde(skip_serializing_if = "is_no_observer")]
+    pub observer: ObserverKind,
+    /// Real parameters of the controller FMU by their names in its model description, set at
+    /// initialization: a `[controller]` table, e.g. `fade_band = 0.1`, `K_v = [54, 54, 54, 1.1,
+    /// 1.1, 1.1]` (an array sets `K_v[1..6]`). Empty, the default: the FMU's own values.
+    #[serde(skip_serializing_if = "std::collections::BTreeMap::is_empty")]
+    pub controller: std::collections::BTreeMap<String, ParameterValue>,
+}
+
+/// A value of the `[controller]` table: one number or an array.
+#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[serde(untagged)]
+pub enum ParameterValue {
+    Scalar(f64),
+    Array(Vec<f64>),
+}
+
+impl ParameterValue {
+    fn values(&self) -> Vec<f64> {
+        match self {
+            ParameterValue::Scalar(x) => vec![*x],
+            ParameterValue::Array(v) => v.clone(),
+        }
+    }
+}
+
+fn is_no_observer(o: &ObserverKind) -> bool {
+    *o == ObserverKind::None
 }
 
 /// The coarsest `max_substep` a scenario may ask for (s): the largest sub-step whose agreement
@@ -362,6 +393,8 @@ impl Default for ScenarioFile {
             waves: None,
             record_every: 1,
             max_substep: plant_rapier::DEFAULT_MAX_SUBSTEP,
+            observer: ObserverKind::None,
+            controller: Default::default(),
         }
     }
 }
@@ -399,23 +432,6 @@ impl ScenarioFile {
                 self.max_substep,
                 plant_rapier::DEFAULT_MAX_SUBSTEP
             );
-        }
-        if let Some(c) = &sensors {
-            // The sensors sample at the plant's sub-steps: a sub-step longer than a sensor's
-            // period would sample it more slowly than its rate (and step its bias walk fewer times).
-            let (name, rate) = plant_rapier::sensors::GROUPS
-                .iter()
-                .zip(&c.groups)
-                .map(|((name, _), g)| (*name, g.rate))
-                .fold(("", 0.0), |a, b| if b.1 > a.1 { b } else { a });
-            if self.max_substep > 1.0 / rate + 1e-12 {
-                bail!(
-                    "key `max_substep`: {} s is longer than the period of the noisy sensors' {name} sensor ({} s at {rate} Hz), which sample at the plant's sub-steps: at most {} s with sensors = \"noisy\"",
-                    self.max_substep,
-                    1.0 / rate,
-                    1.0 / rate
-                );
-            }
         }
         if !(0..=1).contains(&self.law) {
             bail!("law must be 0 (the paper's law) or 1 (the robust region law), got {}", self.law);
@@ -491,6 +507,8 @@ impl ScenarioFile {
                     allocator: self.allocator,
                     controller_f_max: self.controller_f_max,
                     law: self.law,
+                    observer: self.observer,
+                    controller_parameters: self.controller.iter().map(|(k, v)| (k.clone(), v.values())).collect(),
                 });
             }
         }
@@ -541,7 +559,7 @@ fn summarize(r: &RunResult, file: &str, format: RecordFormat, record_every: usiz
         kappa_r: r.spec.kappa_r,
         law: r.spec.law,
         faults: r.spec.faults.iter().map(|f| f.to_string()).collect(),
-        metrics: Metrics::compute(&r.samples, r.spec.step, fault_time, &theta_min, &theta_max),
+        metrics: Metrics::compute(&r.samples, r.spec.step, fault_time, r.spec.kappa_r, &theta_min, &theta_max),
         sample_interval_s: r.spec.step,
         // Every sample: the metrics above are computed from all of them, whatever the CSV holds.
         samples: r.samples.len(),

@@ -9,4 +9,5 @@ pub mod atomic;
 pub mod experiment;
 pub mod fmi2;
 pub mod master;
+pub mod navigate;
 pub mod record;

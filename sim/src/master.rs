@@ -2,8 +2,10 @@
 //! coupled at a fixed communication step, with the path and the fault schedule driven here.
 
 use crate::fmi2::{Fmu, LogRecord, Slave, VariableType};
+use crate::navigate::{self, Navigator};
 use crate::record::Sample;
 use anyhow::{Context, Result};
+use navigation::ObserverKind;
 use plant_rapier::{PlantConfig, RapierPlant};
 use scenario::{cases::health_at, Allocator, Case, ControllerKind, Fault, ScenarioPath};
 use std::sync::Arc;
@@ -60,6 +62,12 @@ pub struct RunSpec {
     pub controller_f_max: Option<f64>,
     /// The controller FMU's `law` (0 = the paper's law, 1 = the robust region law).
     pub law: i32,
+    /// What stands between the sensors and the controller (docs/navigation.md): none (the
+    /// readings as they are, the default), an EKF, or the wave-filtering observer.
+    pub observer: ObserverKind,
+    /// Further Real parameters of the controller FMU, set by name at initialization after the
+    /// ones above: (`fade_band`, [0.1]) for a scalar, (`K_v`, [6 values]) for `K_v[1..6]`.
+    pub controller_parameters: Vec<(String, Vec<f64>)>,
 }
 
 pub struct RunResult {
@@ -132,13 +140,23 @@ struct Command {
     inside: bool,
 }
 
+/// What the controller was given at one point: its `eta`, `nu` and `eta_d` inputs, recorded as
+/// they were set (the metrics score the region the controller saw from these).
+#[derive(Clone, Copy)]
+struct Given {
+    eta: [f64; 6],
+    nu: [f64; 6],
+    eta_d: [f64; 6],
+}
+
 impl Controller {
-    fn set_inputs(&mut self, t: f64, plant: &RapierPlant, health: &Thrust) -> Result<[f64; 6]> {
+    /// Sets the controller's inputs at time t: the pose and velocity `state` it acts on (the
+    /// readings or the observer's estimate, [`controller_state`]), the health and the path.
+    fn set_inputs(&mut self, t: f64, state: ([f64; 6], [f64; 6]), health: &Thrust) -> Result<Given> {
         let (eta_d, eta_d_dot, eta_d_ddot) = self.path.at(t);
-        // What the sensors report (the true state when the plant has no sensors).
-        let (eta, nu) = plant.measured();
-        self.slave.set_real(&self.ports.eta, eta.as_slice())?;
-        self.slave.set_real(&self.ports.nu, nu.as_slice())?;
+        let given = Given { eta: state.0, nu: state.1, eta_d: eta_d.into() };
+        self.slave.set_real(&self.ports.eta, &given.eta)?;
+        self.slave.set_real(&self.ports.nu, &given.nu)?;
         self.slave.set_real(&self.ports.health, health.as_slice())?;
         if self.reference == ReferenceMode::Inputs {
             let mut r = [0.0; 18];
@@ -147,7 +165,7 @@ impl Controller {
             r[12..].copy_from_slice(eta_d_ddot.as_slice());
             self.slave.set_real(&self.ports.eta_d, &r)?;
         }
-        Ok(eta_d.into())
+        Ok(given)
     }
 
     fn read(&mut self) -> Result<Command> {
@@ -166,12 +184,29 @@ impl Controller {
     }
 }
 
-fn sample(t: f64, plant: &RapierPlant, eta_d: [f64; 6], c: &Command, health: &Thrust) -> Sample {
+/// What the controller acts on: the observer's estimate when there is one, else what the
+/// sensors report (the true state when the plant has no sensors).
+fn controller_state(plant: &RapierPlant, nav: Option<&Navigator>) -> ([f64; 6], [f64; 6]) {
+    match nav {
+        Some(n) => {
+            let e = n.estimate();
+            (e.eta, e.nu)
+        }
+        None => {
+            let (eta, nu) = plant.measured();
+            (eta.into(), nu.into())
+        }
+    }
+}
+
+fn sample(t: f64, plant: &RapierPlant, given: &Given, c: &Command, health: &Thrust) -> Sample {
     Sample {
         t,
         eta: plant.eta().into(),
         nu: plant.nu().into(),
-        eta_d,
+        eta_measured: given.eta,
+        nu_measured: given.nu,
+        eta_d: given.eta_d,
         f_th: c.f_th,
         tau: c.tau,
         region_f: c.region_f,
@@ -182,8 +217,8 @@ fn sample(t: f64, plant: &RapierPlant, eta_d: [f64; 6], c: &Command, health: &Th
     }
 }
 
-/// Most samples one run keeps in memory: a [`Sample`] is about 430 bytes, so 1e6 samples are
-/// about 0.4 GB (300 s at 0.3 ms). Checked before anything is allocated.
+/// Most samples one run keeps in memory: a [`Sample`] is about 530 bytes, so 1e6 samples are
+/// about 0.5 GB (300 s at 0.3 ms). Checked before anything is allocated.
 pub const MAX_SAMPLES: usize = 1_000_000;
 
 /// The number of communication steps of a run of `duration` s at `step` s: the duration must be
@@ -204,7 +239,7 @@ pub fn step_count(duration: f64, step: f64) -> std::result::Result<usize, (&'sta
     }
     let ratio = duration / step;
     if !(ratio < MAX_SAMPLES as f64) {
-        return Err(("duration", format!("{duration} s at {step} s is {ratio:.3e} samples, more than the {MAX_SAMPLES} a run may keep in memory (about 0.4 GB)")));
+        return Err(("duration", format!("{duration} s at {step} s is {ratio:.3e} samples, more than the {MAX_SAMPLES} a run may keep in memory (about 0.5 GB)")));
     }
     let n = ratio.round();
     if (ratio - n).abs() > 1e-9 * n {
@@ -236,7 +271,9 @@ pub fn run(fmu: Arc<Fmu>, spec: &RunSpec, mut progress: impl FnMut(usize, usize)
 
     ctrl.slave.setup_experiment(0.0, Some(spec.duration))?;
     ctrl.slave.enter_initialization_mode()?;
-    ctrl.slave.set_real(&[ctrl.ports.kappa_r], &[spec.kappa_r])?;
+    let observer = navigate::observer_config(spec.observer, spec.step, &spec.plant);
+    // The region the controller aims for; the run is scored against spec.kappa_r.
+    ctrl.slave.set_real(&[ctrl.ports.kappa_r], &[navigate::controller_kappa(spec.kappa_r, observer.as_ref())])?;
     if spec.allocator != Allocator::Pseudoinverse {
         // An Integer at the FMI boundary: the FMU's number of the allocator.
         let vr = ctrl.slave.fmu().description.scalar("allocator", VariableType::Integer)?;
@@ -261,10 +298,23 @@ pub fn run(fmu: Arc<Fmu>, spec: &RunSpec, mut progress: impl FnMut(usize, usize)
         let start: Vec<f64> = theta.iter().map(|t| t * fraction).collect();
         ctrl.slave.set_real(&ctrl.ports.theta_hat_start, &start)?;
     }
+    for (name, values) in &navigate::controller_parameters(spec.law, observer.as_ref(), &spec.controller_parameters) {
+        let md = &ctrl.slave.fmu().description;
+        let vrs = match values.len() {
+            1 => md.scalar(name, VariableType::Real).map(|v| vec![v]),
+            n => md.array(name, n, VariableType::Real),
+        }
+        .with_context(|| format!("controller parameter `{name}` ({} values)", values.len()))?;
+        ctrl.slave.set_real(&vrs, values).with_context(|| format!("controller parameter `{name}` = {values:?}"))?;
+    }
     let reference = (spec.reference == ReferenceMode::BuiltIn) as i32;
     ctrl.slave.set_integer(&[ctrl.ports.reference], &[reference])?;
     let health0 = health_at(&spec.faults, 0.0);
-    ctrl.set_inputs(0.0, &plant, &health0)?;
+    let mut nav = match observer {
+        Some(config) => Some(Navigator::new(config, &plant)?),
+        None => None,
+    };
+    ctrl.set_inputs(0.0, controller_state(&plant, nav.as_ref()), &health0)?;
     ctrl.slave.exit_initialization_mode()?;
 
     let mut samples = Vec::with_capacity(steps + 1);
@@ -272,13 +322,13 @@ pub fn run(fmu: Arc<Fmu>, spec: &RunSpec, mut progress: impl FnMut(usize, usize)
     for k in 0..=steps {
         let t = time(k);
         let health = health_at(&spec.faults, t);
-        let eta_d = ctrl.set_inputs(t, &plant, &health)?;
+        let given = ctrl.set_inputs(t, controller_state(&plant, nav.as_ref()), &health)?;
         let command = match spec.coupling {
             Coupling::Sequential => ctrl.read()?,
             // The outputs read after the previous step (inputs set since are seen next step).
             Coupling::Jacobi => applied.clone(),
         };
-        samples.push(sample(t, &plant, eta_d, &command, &health));
+        samples.push(sample(t, &plant, &given, &command, &health));
         if k == steps {
             break;
         }
@@ -286,6 +336,10 @@ pub fn run(fmu: Arc<Fmu>, spec: &RunSpec, mut progress: impl FnMut(usize, usize)
         plant.set_thrust_command(&Thrust::from(command.f_th));
         // A plant whose state left its physical bounds fails the run (it used to freeze and say OK).
         plant.try_step(spec.step).with_context(|| format!("plant step from t = {t} s"))?;
+        if let Some(n) = &mut nav {
+            // The thrust the plant was given over the step, with the health it applied.
+            n.step(&plant, &command.f_th, &health.into());
+        }
         ctrl.slave.do_step(t, spec.step)?;
         if spec.coupling == Coupling::Jacobi {
             applied = ctrl.read()?;

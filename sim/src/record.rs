@@ -68,6 +68,8 @@ mod tests {
             t,
             eta: [0.0; 6],
             nu: [0.0; 6],
+            eta_measured: [0.0; 6],
+            nu_measured: [0.0; 6],
             eta_d: [0.0; 6],
             f_th: [0.0; 8],
             tau: [0.0; 6],
