@@ -55,8 +55,8 @@ def test_dask_native_rows_are_the_local_rows_with_the_ocean_and_fmpy_refuses_an_
             cli.execute(p, tmp_path / engine, client, FMU / "OdinPlant.fmu", FMU / "OdinRegionController.fmu",
                         engine=engine, per_task=1 if engine == "native" else None)
     head, local = csv_lines(tmp_path / "local" / "results.csv")
-    assert head.split(",")[12:20] == ["ocean", "sensors", "sensor_seed", "wave_height_m", "wave_period_s",
-                                      "wave_seed", "current_sigma_mps", "current_seed"]
+    assert head.split(",")[12:21] == ["ocean", "sensors", "sensor_seed", "wave_height_m", "wave_period_s",
+                                      "wave_seed", "current_sigma_mps", "current_seed", "observer"]
     assert head.split(",") == results.header(p)
     h, native = csv_lines(tmp_path / "native" / "results.csv")
     assert h == head and native == local

@@ -26,7 +26,7 @@ from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import FMU2Slave
 from fmpy.fmi3 import FMU3Slave
 
-ALL = ("Dahlquist", "OdinRegionController", "OdinRegionController3", "OdinPlant", "OdinPlant3")
+ALL = ("Dahlquist", "OdinRegionController", "OdinRegionController3", "OdinPlant", "OdinPlant3", "OdinNavigation", "OdinNavigation3")
 ANGLE_UNITS = {"rad": "deg", "rad/s": "deg/s", "rad/s2": "deg/s2"}
 
 
@@ -131,7 +131,7 @@ def test_one_generation_tool_and_a_utc_generation_time(fmus):
     assert len(stamps) == 1, "one build stamps every FMU alike"
 
 
-@pytest.mark.parametrize("name", ["OdinRegionController", "OdinRegionController3", "OdinPlant", "OdinPlant3"])
+@pytest.mark.parametrize("name", ["OdinRegionController", "OdinRegionController3", "OdinPlant", "OdinPlant3", "OdinNavigation", "OdinNavigation3"])
 def test_angles_are_shown_in_degrees(fmus, name):
     md = read_model_description(str(fmus[name]))
     units = {u.name: u for u in md.unitDefinitions}
@@ -146,7 +146,7 @@ def test_angles_are_shown_in_degrees(fmus, name):
         assert v.displayUnit == ANGLE_UNITS[v.unit], (v.name, v.displayUnit)
 
 
-@pytest.mark.parametrize("name", ["OdinRegionController", "OdinPlant", "Dahlquist"])
+@pytest.mark.parametrize("name", ["OdinRegionController", "OdinPlant", "Dahlquist", "OdinNavigation"])
 def test_every_declared_range_is_enforced_by_the_fmu(fmus, name):
     md = read_model_description(str(fmus[name]))
     fmu = FMU2Slave(guid=md.guid, unzipDirectory=extract(str(fmus[name])), modelIdentifier=md.coSimulation.modelIdentifier, instanceName="r")

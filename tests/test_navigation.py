@@ -6,11 +6,20 @@ matrix exponential (scipy) for every block, where the Rust filter uses the close
 exponential of the low-frequency block and a third-order series for its Q_d; it updates each
 axis with all of its new readings at once (a batch update), where the Rust filter updates one
 scalar reading at a time. In exact arithmetic both give the same estimate.
+
+The same stream drives the packaged observer FMUs (OdinNavigation.fmu, FMI 2.0, and
+OdinNavigation3.fmu, FMI 3.0) through fmpy: the `fresh` flags become `sensor_count`
+increments, the observer starts on the readings set in initialization mode, and every doStep's
+outputs agree with the numpy filter as the replay's do.
 """
 import subprocess
 
 import numpy as np
 import pytest
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import FMU2Slave
+from fmpy.fmi3 import FMU3Slave
+from fmpy.validation import validate_fmu
 from scipy.linalg import expm
 
 import odin_numpy as odin
@@ -194,3 +203,112 @@ def test_the_observer_matches_an_independent_numpy_filter_step_by_step(debug_bin
     scale = 1e-9 * (1 + np.abs(ref))
     worst = np.unravel_index(np.argmax(err / scale), err.shape)
     assert np.all(err <= scale), f"step {worst[0]}, column {worst[1]}: rust {rust[worst]} numpy {ref[worst]}"
+
+
+# The observer FMUs' outputs, in their description's order, and the same from the numpy filter.
+NAV_OUTPUTS = [("eta_hat", 6), ("nu_hat", 6), ("current_hat", 3), ("wave_position", 3), ("wave_velocity", 3),
+               ("sd_position", 3), ("sd_velocity", 3), ("sd_attitude", 3)]
+
+
+def numpy_outputs(obs):
+    e = obs.estimate()
+    return np.concatenate([e[:12], obs.x[:, 2], obs.x[:, 4], obs.x[:, 5], np.sqrt(obs.p[:, 0, 0]),
+                           np.sqrt(obs.p[:, 1, 1]), np.sqrt(obs.pa[:, 0, 0])])
+
+
+class NavigationFmu:
+    """OdinNavigation(3).fmu through fmpy, with its inputs and outputs by name."""
+
+    def __init__(self, path, kind):
+        md = read_model_description(str(path))
+        self.fmi3 = md.fmiVersion.startswith("3")
+        self.vr = {v.name: v.valueReference for v in md.modelVariables}
+        cls = FMU3Slave if self.fmi3 else FMU2Slave
+        self.fmu = cls(guid=md.guid, unzipDirectory=extract(str(path)), modelIdentifier=md.coSimulation.modelIdentifier, instanceName="nav")
+        if self.fmi3:
+            self.fmu.instantiate()
+        else:
+            self.fmu.instantiate(loggingOn=False)
+            self.fmu.setupExperiment(startTime=0.0)
+        self.set_int("observer", [{"kf": 1, "wave_filter": 2}[kind]])
+        self.set_real("sensor_sigma", SIGMA)
+        self.set_real("gyro_rate", [GYRO_RATE])
+        self.set_real("gyro_bias_walk", [GYRO_WALK])
+        self.set_real("wave_omega0", [WAVE["omega0"]])
+        self.set_real("wave_zeta", [WAVE["zeta"]])
+        self.set_real("wave_sigma", WAVE["sigma"])
+        if self.fmi3:
+            self.fmu.enterInitializationMode(startTime=0.0)
+        else:
+            self.fmu.enterInitializationMode()
+
+    def refs(self, name, n):
+        if self.fmi3:
+            return [self.vr[name]]
+        return [self.vr[name]] if n == 1 else [self.vr[f"{name}[{i + 1}]"] for i in range(n)]
+
+    def set_real(self, name, values):
+        values = [float(v) for v in values]
+        (self.fmu.setFloat64 if self.fmi3 else self.fmu.setReal)(self.refs(name, len(values)), values)
+
+    def set_int(self, name, values):
+        values = [int(v) for v in values]
+        (self.fmu.setInt32 if self.fmi3 else self.fmu.setInteger)(self.refs(name, len(values)), values)
+
+    def inputs(self, row, counts):
+        self.set_real("eta_measured", row[:6])
+        self.set_real("nu_measured", row[6:12])
+        self.set_real("F_th", row[17:25])
+        self.set_real("thruster_health", row[25:33])
+        self.set_int("sensor_count", counts)
+
+    def outputs(self):
+        if self.fmi3:
+            return np.concatenate([self.fmu.getFloat64(self.refs(name, n), nValues=n) for name, n in NAV_OUTPUTS])
+        return np.concatenate([self.fmu.getReal(self.refs(name, n)) for name, n in NAV_OUTPUTS])
+
+
+@pytest.fixture(scope="module")
+def navigation_fmus(fmu_dir):
+    paths = {n: fmu_dir / f"{n}.fmu" for n in ("OdinNavigation", "OdinNavigation3")}
+    missing = [str(p) for p in paths.values() if not p.exists()]
+    if missing:
+        pytest.fail(f"missing {missing}: run `cargo xtask fmu` first", pytrace=False)
+    return paths
+
+
+@pytest.mark.parametrize("name", ["OdinNavigation", "OdinNavigation3"])
+def test_the_navigation_fmus_pass_fmpys_validation(navigation_fmus, name):
+    assert validate_fmu(str(navigation_fmus[name])) == []
+
+
+@pytest.mark.parametrize("name", ["OdinNavigation", "OdinNavigation3"])
+@pytest.mark.parametrize("kind", ["kf", "wave_filter"])
+def test_the_observer_fmu_matches_the_numpy_filter_step_by_step(navigation_fmus, name, kind):
+    data = stream(3000, seed=4)
+    # A reading is new where its group's count moved: the plant's sensor_count, from the flags.
+    counts = np.cumsum(data[:, 12:17] != 0, axis=0).astype(int)
+    nav = NavigationFmu(navigation_fmus[name], kind)
+    nav.inputs(data[0], counts[0])
+    nav.fmu.exitInitializationMode()
+    obs = NumpyObserver(kind, data[0, :6], data[0, 6:12])
+    fmu_out, ref = [nav.outputs()], [numpy_outputs(obs)]
+    for k in range(1, len(data)):
+        row = data[k]
+        # Stepped after the plant: the readings at the step's end, the thrust applied over it.
+        nav.inputs(row, counts[k])
+        nav.fmu.doStep(currentCommunicationPoint=(k - 1) * H, communicationStepSize=H)
+        fmu_out.append(nav.outputs())
+        obs.predict(row[17:25], row[25:33])
+        obs.correct(row[:6], row[6:12], row[12:17] != 0)
+        ref.append(numpy_outputs(obs))
+    nav.fmu.terminate()
+    nav.fmu.freeInstance()
+    fmu_out, ref = np.array(fmu_out), np.array(ref)
+    # The wave states are 0 throughout without a wave model: a comparison that cannot fail there,
+    # but it can everywhere else (the filter moves every other column).
+    assert np.ptp(fmu_out[:, :12], axis=0).min() > 0
+    err = np.abs(fmu_out - ref)
+    scale = 1e-9 * (1 + np.abs(ref))
+    worst = np.unravel_index(np.argmax(err / scale), err.shape)
+    assert np.all(err <= scale), f"step {worst[0]}, column {worst[1]}: fmu {fmu_out[worst]} numpy {ref[worst]}"

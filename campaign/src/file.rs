@@ -108,6 +108,10 @@ pub struct ParameterAxes {
     /// Seed of the current process (with a [current_process]). Absent: the ocean's.
     #[serde(default)]
     pub current_seed: Option<Vec<Spanned<i64>>>,
+    /// What stands between the sensors and the controller: "none", "kf" or "wave_filter"
+    /// (docs/navigation.md). Absent: the ocean's (none unless its file sets `observer`).
+    #[serde(default)]
+    pub observer: Option<Vec<Spanned<String>>>,
 }
 
 impl Default for ParameterAxes {
@@ -129,6 +133,7 @@ impl Default for ParameterAxes {
             wave_seed: None,
             current_sigma: None,
             current_seed: None,
+            observer: None,
         }
     }
 }
@@ -533,7 +538,8 @@ impl Checker<'_> {
             || p.wave_period.is_some()
             || p.wave_seed.is_some()
             || p.current_sigma.is_some()
-            || p.current_seed.is_some();
+            || p.current_seed.is_some()
+            || p.observer.is_some();
         if !used {
             return Ok(None);
         }
@@ -578,7 +584,20 @@ impl Checker<'_> {
         let wave_seed = self.opt_seeds("parameters.wave_seed", &p.wave_seed)?;
         let current_sigma = self.opt_reals("parameters.current_sigma", &p.current_sigma, |s| s >= 0.0, "a standard deviation >= 0 m/s")?;
         let current_seed = self.opt_seeds("parameters.current_seed", &p.current_seed)?;
-        let sizes = [files.len(), sensors.len(), sensor_seed.len(), wave_height.len(), wave_period.len(), wave_seed.len(), current_sigma.len(), current_seed.len()];
+        let observer = match self.list("parameters.observer", &p.observer)? {
+            None => vec![None],
+            Some(v) => {
+                let mut out = Vec::new();
+                for o in &v {
+                    match o.get_ref().parse::<navigation::ObserverKind>() {
+                        Ok(k) => out.push(Some(k)),
+                        Err(m) => return self.err("parameters.observer", o.span(), m),
+                    }
+                }
+                out
+            }
+        };
+        let sizes = [files.len(), sensors.len(), sensor_seed.len(), wave_height.len(), wave_period.len(), wave_seed.len(), current_sigma.len(), current_seed.len(), observer.len()];
         if sizes.iter().try_fold(1u64, |n, &k| n.checked_mul(k as u64)).is_none_or(|n| n > MAX_RUNS) {
             return self.err(key, names[0].span(), format!("the ocean axes' cross product ({sizes:?}) is more than the {MAX_RUNS} runs a campaign may have"));
         }
@@ -590,7 +609,7 @@ impl Checker<'_> {
                         for &wp in &wave_period {
                             for &ws in &wave_seed {
                                 for &cs in &current_sigma {
-                                    for &cseed in &current_seed {
+                                    for (&cseed, &obs) in current_seed.iter().flat_map(|c| observer.iter().map(move |o| (c, o))) {
                                         let o = ocean::Overrides {
                                             sensors: s.clone(),
                                             sensor_seed: ss,
@@ -599,6 +618,7 @@ impl Checker<'_> {
                                             wave_seed: ws,
                                             current_sigma: cs,
                                             current_seed: cseed,
+                                            observer: obs,
                                         };
                                         let run = ocean::resolve(name, base, &o).or_else(|m| self.err(key, span.clone(), format!("ocean {name} with {o:?}: {m}")))?;
                                         if out.iter().any(|r| r.name == run.name && r.tables == run.tables) {

@@ -6,6 +6,7 @@
 //! disagree on what a table means. A run carries its ocean as the scenario-file keys that differ
 //! from the defaults (JSON, [`OceanRun::tables`]): the Dask runner's workers need no file.
 
+use navigation::ObserverKind;
 use plant_rapier::PlantConfig;
 use serde::{Deserialize, Serialize};
 use serde_json::{Map, Value};
@@ -24,7 +25,9 @@ pub const DEFAULT_WAVE_PERIOD: f64 = 5.0;
 /// leaves them at the paper's values. An ocean file that sets one is refused, naming it, rather
 /// than having it silently ignored. Every other key of a scenario file is ocean.
 /// `record_every` thins `odin-sim run`'s CSVs; a campaign writes none, so it has no meaning here.
-pub const NOT_OCEAN: [&str; 14] = [
+/// A `[controller]` table would bypass the campaign's own controller axes (law, allocator, κ_r),
+/// so it is refused too. (`observer` is part of the ocean: what the sensors' readings go through.)
+pub const NOT_OCEAN: [&str; 15] = [
     "duration",
     "step",
     "kappa_region",
@@ -39,10 +42,11 @@ pub const NOT_OCEAN: [&str; 14] = [
     "controller_f_max",
     "law",
     "record_every",
+    "controller",
 ];
 
 /// The results.csv columns of a campaign with ocean axes, after `lost_rank` (results.rs).
-pub const COLUMNS: [&str; 8] = ["ocean", "sensors", "sensor_seed", "wave_height_m", "wave_period_s", "wave_seed", "current_sigma_mps", "current_seed"];
+pub const COLUMNS: [&str; 9] = ["ocean", "sensors", "sensor_seed", "wave_height_m", "wave_period_s", "wave_seed", "current_sigma_mps", "current_seed", "observer"];
 
 /// The values the ocean axes give one run; `None`: the ocean file's own.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -58,6 +62,8 @@ pub struct Overrides {
     /// Stationary σ of the current's speed process (m/s).
     pub current_sigma: Option<f64>,
     pub current_seed: Option<u64>,
+    /// What stands between the sensors and the controller (docs/navigation.md).
+    pub observer: Option<ObserverKind>,
 }
 
 /// The ocean of one run: its name, the values its results row shows, and the tables the plant
@@ -79,9 +85,16 @@ pub struct OceanRun {
     /// σ of the current's speed process (m/s), 0 without a process.
     pub current_sigma_mps: f64,
     pub current_seed: Option<u64>,
+    /// The observer between the sensors and the controller ("none" in plans written before it).
+    #[serde(default, skip_serializing_if = "is_none")]
+    pub observer: ObserverKind,
     /// The scenario-file keys of this ocean that differ from the defaults (an empty object:
     /// calm), as `ScenarioFile` serializes them.
     pub tables: Map<String, Value>,
+}
+
+fn is_none(o: &ObserverKind) -> bool {
+    *o == ObserverKind::None
 }
 
 fn as_map(s: &ScenarioFile) -> Map<String, Value> {
@@ -130,6 +143,9 @@ pub fn read(path: &Path) -> Result<ScenarioFile, String> {
 /// (as the current's direction is at zero speed).
 pub fn resolve(name: &str, base: &ScenarioFile, o: &Overrides) -> Result<OceanRun, String> {
     let mut s = base.clone();
+    if let Some(v) = o.observer {
+        s.observer = v;
+    }
     if let Some(v) = &o.sensors {
         s.sensors = v.clone();
     }
@@ -174,6 +190,7 @@ pub fn resolve(name: &str, base: &ScenarioFile, o: &Overrides) -> Result<OceanRu
         wave_seed: s.waves.as_ref().map(|w| w.seed),
         current_sigma_mps: s.current_process.as_ref().map_or(0.0, |c| c.speed.sigma),
         current_seed: s.current_process.as_ref().map(|c| c.seed),
+        observer: s.observer,
         tables: diff(&s),
     })
 }
@@ -190,6 +207,7 @@ impl OceanRun {
             // Ignored where there is no current process, as in the file.
             current_sigma: Some(self.current_sigma_mps),
             current_seed: self.current_seed,
+            observer: Some(self.observer),
         }
     }
 
@@ -228,6 +246,7 @@ impl OceanRun {
             opt(self.wave_seed),
             self.current_sigma_mps.to_string(),
             opt(self.current_seed),
+            self.observer.to_string(),
         ]
     }
 }

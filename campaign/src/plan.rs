@@ -311,8 +311,8 @@ impl Run {
             // The allocators are told the plant's true limit.
             controller_f_max: Some(self.f_max),
             law: self.law,
-            // Campaigns have no observer axis yet: the readings as they are.
-            observer: Default::default(),
+            // The ocean's observer (none without ocean axes: the readings as they are).
+            observer: self.ocean.as_ref().map(|o| o.observer).unwrap_or_default(),
             controller_parameters: Vec::new(),
         })
     }

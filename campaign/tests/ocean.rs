@@ -69,10 +69,10 @@ fn the_ocean_campaign_plans_calm_once_and_the_harbour_per_sensor_seed() {
     }
     // The columns: the ocean's only in the campaign with ocean axes, after lost_rank.
     let head = results::header(&p);
-    assert_eq!(&head[12..20], ocean::COLUMNS.map(String::from).as_slice());
+    assert_eq!(&head[12..21], ocean::COLUMNS.map(String::from).as_slice());
     assert_eq!(results::header(&plain)[12], "total_input_Ns");
     let row = results::row(p.runs.iter().find(|r| r.ocean.as_ref().unwrap().sensor_seed == Some(2)).unwrap(), Ok(&[0.0; 6]), 6, 0.0);
-    assert_eq!(&row[12..20], ["../scenarios/harbour.toml", "noisy", "2", "0.3", "4", "3", "0.03", "2"]);
+    assert_eq!(&row[12..21], ["../scenarios/harbour.toml", "noisy", "2", "0.3", "4", "3", "0.03", "2", "none"]);
     assert_eq!(row.len(), head.len());
 }
 
@@ -106,6 +106,24 @@ fn wave_height_switches_waves_and_seeds_collapse_where_their_model_is_off() {
 }
 
 #[test]
+fn the_observer_is_an_ocean_axis_that_reaches_the_run() {
+    // The harbour with and without the wave filter: two runs, told apart by their ids, their
+    // results rows and the observer their specs carry; "none" is the run campaigns always had.
+    let p = plan_in(&format!("{HEAD}ocean = [\"scenarios/harbour.toml\"]\nobserver = [\"none\", \"wave_filter\"]\n"), &root());
+    assert_eq!(p.runs.len(), 2);
+    let kinds: Vec<_> = p.runs.iter().map(|r| r.spec().observer).collect();
+    assert!(kinds.contains(&navigation::ObserverKind::None) && kinds.contains(&navigation::ObserverKind::WaveFilter), "{kinds:?}");
+    assert_ne!(p.runs[0].id, p.runs[1].id);
+    let plain = plan_in(&format!("{HEAD}ocean = [\"scenarios/harbour.toml\"]\n"), &root());
+    let none = p.runs.iter().find(|r| r.spec().observer == navigation::ObserverKind::None).unwrap();
+    assert_eq!(none.id, plain.runs[0].id, "the observer-free run keeps its id");
+    let cells = p.runs.iter().map(|r| r.ocean.as_ref().unwrap().cells().last().cloned().unwrap()).collect::<Vec<_>>();
+    assert!(cells.contains(&"wave_filter".to_string()) && cells.contains(&"none".to_string()), "{cells:?}");
+    let e = refused(&format!("{HEAD}observer = [\"none\",\n  \"wave\"]\n"), &root()).to_string();
+    assert!(e.contains("parameters.observer") && e.contains("\"wave\""), "{e}");
+}
+
+#[test]
 fn bad_ocean_values_are_refused_naming_line_and_key() {
     let dir = tempfile::tempdir().unwrap();
     let d = dir.path();
@@ -115,12 +133,16 @@ fn bad_ocean_values_are_refused_naming_line_and_key() {
     std::fs::write(d.join("above.toml"), "[seabed]\ndepth = -1.3\n").unwrap();
     std::fs::write(d.join("low.toml"), "[seabed]\ndepth = 0.0\n").unwrap();
     std::fs::write(d.join("thin.toml"), "record_every = 10\n[seabed]\ndepth = 2.0\n").unwrap();
+    std::fs::write(d.join("tuned.toml"), "[controller]\nfade_band = 0.1\n[seabed]\ndepth = 2.0\n").unwrap();
     for (axis, why) in [
         ("ocean = [\"calm\",\n  \"missing.toml\"]", "missing.toml not found"),
         ("ocean = [\"calm\",\n  \"typo.toml\"]", "sed"),
         ("ocean = [\"calm\",\n  \"duration.toml\"]", "sets `duration`, which is not part of the ocean"),
         // odin-sim's CSV thinning: a campaign writes no time series, so it is refused, not ignored.
         ("ocean = [\"calm\",\n  \"thin.toml\"]", "sets `record_every`, which is not part of the ocean"),
+        // Campaigns set the controller through their own axes: an ocean file's [controller]
+        // table would bypass them, so it is refused.
+        ("ocean = [\"calm\",\n  \"tuned.toml\"]", "sets `controller`, which is not part of the ocean"),
         ("ocean = [\"calm\",\n  \"negative.toml\"]", "sigma"),
         ("ocean = [\"calm\",\n  \"above.toml\"]", "seabed depth"),
         ("sensors = [\"ideal\",\n  \"noisey\"]", "'noisey' is not a sensor model"),

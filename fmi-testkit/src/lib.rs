@@ -4,9 +4,9 @@
 //! call sequences with random arguments: no crash, no fmiFatal, every error logged); [`bench`]
 //! is what the FMU benches share.
 //!
-//! A dev-dependency of `controller-fmu` and `plant-fmu` only: the FMUs never link it, and
-//! `fmi-shell` (the layer below them) does not load anything built above it. The FMUs are
-//! built by `cargo xtask fmu`; a test that finds none says so.
+//! A dev-dependency of `controller-fmu`, `plant-fmu` and `navigation-fmu` only: the FMUs never
+//! link it, and `fmi-shell` (the layer below them) does not load anything built above it. The
+//! FMUs are built by `cargo xtask fmu`; a test that finds none says so.
 
 pub mod bench;
 pub mod fmi2;

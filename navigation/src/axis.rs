@@ -140,49 +140,52 @@ impl AxisFilter {
         // low-frequency block has the closed-form exponential below.
         let beta = 2.0 * self.model.drag * (v - c).abs();
         let g = decay_integral(beta, h);
-        let e = 1.0 - beta * g; // e^{−βh}
-                                // ∫₀ʰ g(s) ds = (h − g)/β, by its series where βh is small (no cancellation).
+        // e^{−βh}, and ∫₀ʰ g(s) ds = (h − g)/β by its series where βh is small (no cancellation).
+        let e = 1.0 - beta * g;
         let bh = beta * h;
         let g2 = if bh < 1e-3 { h * h * (0.5 - bh / 6.0 + bh * bh / 24.0 - bh * bh * bh / 120.0) } else { (h - g) / beta };
-        let mut phi = Cov::identity();
+        let mut phi = Lf::identity();
         phi[(P_L, V_L)] = g;
         phi[(P_L, CURRENT)] = h - g;
         phi[(P_L, BIAS)] = g2;
         phi[(V_L, V_L)] = e;
         phi[(V_L, CURRENT)] = 1.0 - e;
         phi[(V_L, BIAS)] = g;
-        let mut q = Cov::zeros();
-        q.fixed_view_mut::<4, 4>(0, 0).copy_from(&self.lf_noise(beta));
+        // P ← Φ P Φᵀ + Q by blocks: Φ is block-diagonal (the low-frequency block and the wave
+        // block do not drive each other), so the 6×6 products split into a 4×4, a 4×2 and a 2×2.
+        let p_ll = phi * self.p.fixed_view::<4, 4>(0, 0) * phi.transpose() + self.lf_noise(beta);
+        self.p.fixed_view_mut::<4, 4>(0, 0).copy_from(&p_ll);
         if let Some(w) = &self.wave {
             let xw = w.phi * self.x.fixed_rows::<2>(P_W);
             self.x.fixed_rows_mut::<2>(P_W).copy_from(&xw);
-            phi.fixed_view_mut::<2, 2>(P_W, P_W).copy_from(&w.phi);
-            q.fixed_view_mut::<2, 2>(P_W, P_W).copy_from(&w.q);
+            let p_lw = phi * self.p.fixed_view::<4, 2>(0, P_W) * w.phi.transpose();
+            let p_ww = w.phi * self.p.fixed_view::<2, 2>(P_W, P_W) * w.phi.transpose() + w.q;
+            self.p.fixed_view_mut::<4, 2>(0, P_W).copy_from(&p_lw);
+            self.p.fixed_view_mut::<2, 4>(P_W, 0).copy_from(&p_lw.transpose());
+            self.p.fixed_view_mut::<2, 2>(P_W, P_W).copy_from(&p_ww);
         }
-        self.p = phi * self.p * phi.transpose() + q;
     }
 
     /// Q_d of the low-frequency block, Van Loan's integral ∫₀ʰ e^{As} Q_c e^{Aᵀs} ds by its
-    /// series to fourth order in h (the next term is (βh)⁴ ≈ 1e-11 of the first at ODIN's speeds).
+    /// series to fourth order in h (the next term is (βh)⁴ ≈ 1e-11 of the first at ODIN's
+    /// speeds), written out entry by entry for A's sparsity (the expansion is
+    /// docs/navigation.md's; tests/test_navigation.py checks it against scipy's Van Loan).
     fn lf_noise(&self, beta: f64) -> Lf {
-        let h = self.h;
-        let mut a = Lf::zeros();
-        a[(0, 1)] = 1.0;
-        a[(1, 1)] = -beta;
-        a[(1, 2)] = beta;
-        a[(1, 3)] = 1.0;
-        let qc = Lf::from_diagonal(&nalgebra::Vector4::new(0.0, self.model.q_velocity, self.model.q_current, self.model.q_bias));
-        // Σₙ hⁿ⁺¹/(n+1)! Σₖ C(n,k) Aᵏ Q (Aᵀ)ⁿ⁻ᵏ, the terms built by the recursion
-        // Tₙ = A Tₙ₋₁ + Tₙ₋₁ Aᵀ (which gives the binomial sums).
-        let mut term = qc;
-        let mut sum = qc * h;
-        let mut coef = h;
-        for n in 1..=3 {
-            term = a * term + term * a.transpose();
-            coef *= h / (n + 1) as f64;
-            sum += term * coef;
-        }
-        sum
+        let (h, qv, qc, qb) = (self.h, self.model.q_velocity, self.model.q_current, self.model.q_bias);
+        let bh = beta * h;
+        let (h2, h3) = (h * h, h * h * h);
+        let mut q = Lf::zeros();
+        q[(0, 0)] = h3 * qv * (4.0 - 3.0 * bh) / 12.0;
+        q[(0, 1)] = h2 * (3.0 * bh * bh * qc + 3.0 * h2 * qb + qv * (7.0 * bh * bh - 12.0 * bh + 12.0)) / 24.0;
+        q[(0, 2)] = beta * h3 * qc * (4.0 - bh) / 24.0;
+        q[(0, 3)] = h3 * qb * (4.0 - bh) / 24.0;
+        q[(1, 1)] = h * (bh * bh * qc * (4.0 - 3.0 * bh) + h2 * qb * (4.0 - 3.0 * bh) + 4.0 * qv * (3.0 - 3.0 * bh + 2.0 * bh * bh - bh * bh * bh)) / 12.0;
+        q[(1, 2)] = beta * h2 * qc * (12.0 - 4.0 * bh + bh * bh) / 24.0;
+        q[(1, 3)] = h2 * qb * (12.0 - 4.0 * bh + bh * bh) / 24.0;
+        q[(2, 2)] = h * qc;
+        q[(3, 3)] = h * qb;
+        q.fill_lower_triangle_with_upper_triangle();
+        q
     }
 
     /// A scalar reading y = H x + noise of variance r. Returns the innovation.

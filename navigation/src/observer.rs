@@ -170,6 +170,23 @@ pub struct Estimate {
     pub sd_attitude: [f64; 3],
 }
 
+/// The numbers of [`Observer::snapshot`]: 3 axes × (6 + 36), 3 angles × (2 + 4), the rates,
+/// the output pose and velocity (3 each).
+pub const SNAPSHOT_LEN: usize = 3 * (6 + 36) + 3 * (2 + 4) + 9;
+const SNAPSHOT_LEN_TEXT: &str = "153 numbers (Observer::snapshot)";
+
+/// The name of the part of a snapshot that number `i` belongs to.
+fn snapshot_part(i: usize) -> &'static str {
+    const PARTS: [&str; 6] = ["snapshot: north axis", "snapshot: east axis", "snapshot: down axis", "snapshot: roll", "snapshot: pitch", "snapshot: yaw"];
+    match i {
+        i if i < 3 * 42 => PARTS[i / 42],
+        i if i < 3 * 42 + 18 => PARTS[3 + (i - 126) / 6],
+        i if i < 3 * 42 + 21 => "snapshot: gyro rates",
+        i if i < 3 * 42 + 24 => "snapshot: output position",
+        _ => "snapshot: output velocity",
+    }
+}
+
 #[derive(Clone, Debug)]
 pub struct Observer {
     config: ObserverConfig,
@@ -234,6 +251,51 @@ impl Observer {
 
     pub fn config(&self) -> &ObserverConfig {
         &self.config
+    }
+
+    /// Everything that evolves, as numbers in a fixed order ([`SNAPSHOT_LEN`] of them): per
+    /// axis its state and covariance, per angle its state and covariance, the latest gyro
+    /// reading and the consistent output. The rest follows from the configuration, which
+    /// [`Observer::from_snapshot`] is given (an FMU's serialized state holds its parameters).
+    pub fn snapshot(&self) -> Vec<f64> {
+        let mut out = Vec::with_capacity(SNAPSHOT_LEN);
+        for a in &self.axes {
+            out.extend(a.x.iter().chain(a.p.iter()));
+        }
+        for f in &self.angles {
+            out.extend(f.x.iter().chain(f.p.iter()));
+        }
+        out.extend(self.rates.iter().chain(&self.p_out).chain(&self.v_out));
+        out
+    }
+
+    /// The observer [`Observer::snapshot`] was taken of, for `config` (which may have another
+    /// step: the state is kept, the discretisation is rebuilt). Refuses a snapshot of the wrong
+    /// length or with a number that is not finite, naming the part it belongs to.
+    pub fn from_snapshot(config: ObserverConfig, snapshot: &[f64]) -> Result<Self, NavError> {
+        if snapshot.len() != SNAPSHOT_LEN {
+            return Err(NavError { what: "snapshot length", value: snapshot.len() as f64, expected: SNAPSHOT_LEN_TEXT });
+        }
+        if let Some(i) = snapshot.iter().position(|v| !v.is_finite()) {
+            return Err(NavError { what: snapshot_part(i), value: snapshot[i], expected: "finite" });
+        }
+        // Built at a neutral reading for the configuration's matrices, then given the state.
+        let neutral = Reading { eta: [0.0; 6], nu: [0.0; 6], fresh: [false; 5] };
+        let mut obs = Self::new(config, &neutral)?;
+        let mut numbers = snapshot.iter().copied();
+        let mut take = |dst: &mut [f64]| dst.iter_mut().for_each(|d| *d = numbers.next().expect("length checked"));
+        for a in &mut obs.axes {
+            take(a.x.as_mut_slice());
+            take(a.p.as_mut_slice());
+        }
+        for f in &mut obs.angles {
+            take(f.x.as_mut_slice());
+            take(f.p.as_mut_slice());
+        }
+        take(&mut obs.rates);
+        take(&mut obs.p_out);
+        take(&mut obs.v_out);
+        Ok(obs)
     }
 
     fn attitude(&self) -> [f64; 3] {
@@ -322,6 +384,74 @@ impl Observer {
             sd_velocity: sd(V_L),
             sd_current: sd(CURRENT),
             sd_attitude: std::array::from_fn(|i| self.angles[i].sd_angle()),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::axis::AxisWave;
+
+    fn config() -> ObserverConfig {
+        let noise = SensorNoise { sigma: [0.1, 0.01, 0.005, 0.026, 0.0012], gyro_rate: 200.0, gyro_bias_walk: 1e-4 };
+        let mut c = ObserverConfig::new(ObserverKind::WaveFilter, 0.01, OdinParams::paper(), noise);
+        c.wave = Some(WaveModel { axes: [0.0684, 0.0395, 0.0790].map(|sigma| AxisWave { omega0: 1.5758, zeta: 0.2, sigma }) });
+        c
+    }
+
+    /// A reading at step k: a slow circle with a wiggle, each group new at its own rate.
+    fn reading(k: usize) -> Reading {
+        let t = k as f64 * 0.01;
+        let eta = [1.5 * (0.06 * t).cos() + 0.05 * (1.5 * t).sin(), 1.5 * (0.06 * t).sin(), -1.2 + 0.04 * (1.6 * t).sin(), 0.02 * (0.5 * t).sin(), 0.01, 0.1 * t];
+        let nu = [0.09 * (0.3 * t).cos(), 0.05, 0.06 * (1.6 * t).cos(), 0.01, 0.004 * (0.4 * t).sin(), 0.1];
+        Reading { eta, nu, fresh: [k.is_multiple_of(100), k.is_multiple_of(10), true, k.is_multiple_of(5), true] }
+    }
+
+    fn step(o: &mut Observer, k: usize) {
+        let f: [f64; 8] = std::array::from_fn(|i| 20.0 * (0.2 * k as f64 * 0.01 + i as f64).sin());
+        o.predict(&f, &[1.0; 8]);
+        o.correct(&reading(k));
+    }
+
+    #[test]
+    fn a_restored_observer_continues_bit_for_bit() {
+        let mut a = Observer::new(config(), &reading(0)).unwrap();
+        for k in 1..=250 {
+            step(&mut a, k);
+        }
+        let snap = a.snapshot();
+        assert_eq!(snap.len(), SNAPSHOT_LEN);
+        let mut b = Observer::from_snapshot(config(), &snap).unwrap();
+        for k in 251..=600 {
+            step(&mut a, k);
+            step(&mut b, k);
+            assert_eq!(a.estimate(), b.estimate(), "step {k}");
+        }
+        // Bit for bit, not merely equal as numbers (a -0.0 against 0.0 would pass the above).
+        let bits = |o: &Observer| o.snapshot().iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+        assert_eq!(bits(&a), bits(&b));
+        // The snapshot is a state: a fresh observer differs from the one that ran.
+        assert_ne!(Observer::new(config(), &reading(0)).unwrap().snapshot(), snap);
+    }
+
+    #[test]
+    fn a_wrong_snapshot_is_refused_by_name() {
+        let snap = Observer::new(config(), &reading(0)).unwrap().snapshot();
+        let short = Observer::from_snapshot(config(), &snap[1..]).unwrap_err();
+        assert_eq!((short.what, short.value), ("snapshot length", 152.0));
+        for (i, part) in [
+            (0, "snapshot: north axis"),
+            (42 + 7, "snapshot: east axis"),
+            (130, "snapshot: roll"),
+            (143, "snapshot: yaw"),
+            (145, "snapshot: gyro rates"),
+            (152, "snapshot: output velocity"),
+        ] {
+            let mut bad = snap.clone();
+            bad[i] = f64::NAN;
+            let e = Observer::from_snapshot(config(), &bad).unwrap_err();
+            assert_eq!(e.what, part, "number {i}");
         }
     }
 }

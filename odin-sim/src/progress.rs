@@ -36,7 +36,7 @@ impl RunBars {
     pub fn start(&self, spec: &RunSpec) -> impl FnMut(usize, usize) {
         let bar = RunBar(self.bars.add(ProgressBar::new(0)));
         bar.0.set_style(self.style.clone());
-        bar.0.set_prefix(format!("{}_{}", spec.case, spec.controller));
+        bar.0.set_prefix(spec.label.clone());
         move |k, n| {
             bar.0.set_length(n as u64);
             bar.0.set_position(k as u64);

@@ -8,10 +8,11 @@ use clap::{Args, ValueEnum};
 use render::draw::{Options, Run};
 use render::{RenderError, Trajectory};
 use run_record::Sample;
-use scenario::{Allocator, Fault};
-use sim::experiment::{run_all, table1, write_outputs_as, RecordFormat, ScenarioFile};
-use sim::master::{Coupling, ReferenceMode, RunResult};
-use std::path::PathBuf;
+use scenario::{Allocator, ControllerKind, Fault};
+use sim::experiment::{run_all, table1_against, write_outputs_as, RecordFormat, ScenarioFile};
+use sim::fmi2::LogRecord;
+use sim::master::{Coupling, ReferenceMode, RunResult, RunSpec};
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 #[derive(Args, Clone)]
@@ -40,7 +41,7 @@ pub struct RunArgs {
     /// The controller's thruster limit F_max (N) used by allocators 1-3 (the plant's is the scenario's f_max).
     #[arg(long)]
     controller_f_max: Option<f64>,
-    /// Control law of every run: 0 the paper's (21)-(22), 1 the robust region law (docs/controller.md).
+    /// Control law of every run: 0 the paper's (21)-(22), 1 the robust region law (docs/controller.md). With law 1 the paper's tracking of each case (law 0) runs alongside, written nowhere, for Table 1 to compare region control with it too.
     #[arg(long)]
     law: Option<i32>,
     /// What stands between the sensors and the controller (docs/navigation.md): none (the readings as they are, the default), kf (an EKF that filters noise), wave_filter (the DP observer: the controller acts on the low-frequency motion only). Also the scenario key `observer`.
@@ -141,6 +142,39 @@ fn parse_record_every(s: &str) -> Result<usize, String> {
 }
 
 pub fn run(args: &RunArgs) -> Result<ExitCode> {
+    let scenario = scenario(args)?;
+    if !args.fmu.exists() {
+        anyhow::bail!("{} not found: build it with `cargo xtask fmu` (or run the main job, `scripts/paper.sh`)", args.fmu.display());
+    }
+    check_fault_times(&scenario, args)?;
+    let specs = scenario.runs_with(args.coupling.into(), args.reference.into())?;
+    let bars = RunBars::new(!args.quiet);
+    // The paper's tracking runs alongside the four, in the same pool, and is written nowhere.
+    let mut results = run_all(&args.fmu, &[specs.clone(), paper_tracking(&specs)].concat(), |spec| bars.start(spec))?;
+    let paper = results.split_off(specs.len());
+    let format = RecordFormat::from(args.format);
+    let summaries = write_outputs_as(&args.out, &results, scenario.record_every, format)?;
+    for r in results.iter().chain(&paper) {
+        for line in log_lines(&r.spec.label, &r.log) {
+            eprintln!("{line}");
+        }
+    }
+    println!("{}", table1_against(&summaries, &paper));
+    drop(paper);
+    let kind = if format == RecordFormat::Parquet { "Parquet" } else { "CSV" };
+    println!("wrote {} ({kind} per run, summary.json)", args.out.display());
+    if args.no_images {
+        return Ok(ExitCode::SUCCESS);
+    }
+    // The images of the runs just made, from the results in memory (each run's samples are
+    // dropped once it is drawn), into the output folder, with the render defaults and the
+    // scenario's seabed and obstacles (none by default: open water).
+    let solids = specs.first().map(|s| crate::render_cmd::solids(&s.plant)).unwrap_or_default();
+    Ok(crate::render_cmd::draw(results.into_iter().map(drawable), &Options { solids, ..Options::new(&args.out) }))
+}
+
+/// The scenario of the run: the file's (or the defaults) with the flags given on top.
+fn scenario(args: &RunArgs) -> Result<ScenarioFile> {
     let mut scenario = match &args.scenario {
         Some(p) => ScenarioFile::load(p)?,
         None => ScenarioFile::default(),
@@ -175,30 +209,75 @@ pub fn run(args: &RunArgs) -> Result<ExitCode> {
     if !args.faults.is_empty() {
         scenario.faults = args.faults.iter().map(|f| f.to_string()).collect();
     }
-    if !args.fmu.exists() {
-        anyhow::bail!("{} not found: build it with `cargo xtask fmu` (or run the main job, `scripts/paper.sh`)", args.fmu.display());
+    Ok(scenario)
+}
+
+/// Refuses a fault of case 2 after the end of the run in the words of the command line: which
+/// faults, where they came from (the defaults, `--fault` or the scenario's key `faults`), and the
+/// two ways out. The library refuses the same runs (`ScenarioFile::runs_with`) in the words of
+/// a scenario file, which know no flags.
+fn check_fault_times(scenario: &ScenarioFile, args: &RunArgs) -> Result<()> {
+    let end = scenario.duration;
+    // A duration that is none is refused by the library, naming it.
+    if !(end > 0.0 && end.is_finite()) {
+        return Ok(());
     }
-    let specs = scenario.runs_with(args.coupling.into(), args.reference.into())?;
-    let bars = RunBars::new(!args.quiet);
-    let results = run_all(&args.fmu, &specs, |spec| bars.start(spec))?;
-    let format = RecordFormat::from(args.format);
-    let summaries = write_outputs_as(&args.out, &results, scenario.record_every, format)?;
-    for r in &results {
-        for m in r.log.iter().filter(|m| m.status >= 1) {
-            eprintln!("{}_{}: FMU {}: {}", r.spec.case, r.spec.controller, m.category, m.message);
+    let faults = scenario.fault_list()?;
+    if sim::master::check_fault_times(&faults, end).is_ok() {
+        return Ok(());
+    }
+    let late: Vec<String> = faults.iter().filter(|f| f.time > end).map(Fault::to_string).collect();
+    let latest = faults.iter().map(|f| f.time).fold(end, f64::max);
+    let source = if !args.faults.is_empty() {
+        "given with --fault".to_string()
+    } else if scenario.faults == ScenarioFile::default().faults {
+        "the defaults, as no --fault is given".to_string()
+    } else {
+        format!("key `faults` of {}", args.scenario.as_deref().unwrap_or(Path::new("the scenario")).display())
+    };
+    let (what, verb) = if late.len() == 1 { ("fault", "is") } else { ("faults", "are") };
+    anyhow::bail!(
+        "case 2's {what} {} ({source}) {verb} after the end of the run at {end} s: give --fault THRUSTER@TIME with TIME within the run (at most {end} s; repeat the flag for several faults), or a --duration of at least {latest} s",
+        late.join(", ")
+    )
+}
+
+/// For a law other than the paper's, the paper's conventional tracking of each case under the
+/// same scenario (law 0, the scenario's κ_r of conventional control): Table 1 compares region
+/// control against it as well as against that law's own tracking. None for the paper's law,
+/// whose tracking is already one of the four runs.
+fn paper_tracking(specs: &[RunSpec]) -> Vec<RunSpec> {
+    specs
+        .iter()
+        .filter(|s| s.controller == ControllerKind::Conventional && s.law != 0)
+        .map(|s| RunSpec { law: 0, label: format!("{}_law0", s.label), ..s.clone() })
+        .collect()
+}
+
+/// How many copies of one FMU message a run prints before it counts the rest.
+const LOG_REPEATS_SHOWN: usize = 3;
+
+/// The lines of a run's FMU log records of status ≥ 1 (warnings and errors), `<run>: FMU
+/// <category>: <message>`: the first [`LOG_REPEATS_SHOWN`] of each distinct (category, message)
+/// in order, then one line per message that came more often, counting the copies left out (a
+/// saturated allocator reports each time it saturates again: 54 times in a harbour run).
+fn log_lines(run: &str, log: &[LogRecord]) -> Vec<String> {
+    let mut counts: Vec<(&str, &str, usize)> = Vec::new();
+    let mut lines = Vec::new();
+    for m in log.iter().filter(|m| m.status >= 1) {
+        let k = counts.iter().position(|(c, t, _)| *c == m.category && *t == m.message).unwrap_or_else(|| {
+            counts.push((&m.category, &m.message, 0));
+            counts.len() - 1
+        });
+        counts[k].2 += 1;
+        if counts[k].2 <= LOG_REPEATS_SHOWN {
+            lines.push(format!("{run}: FMU {}: {}", m.category, m.message));
         }
     }
-    println!("{}", table1(&summaries));
-    let kind = if format == RecordFormat::Parquet { "Parquet" } else { "CSV" };
-    println!("wrote {} ({kind} per run, summary.json)", args.out.display());
-    if args.no_images {
-        return Ok(ExitCode::SUCCESS);
+    for (category, message, n) in counts.into_iter().filter(|(_, _, n)| *n > LOG_REPEATS_SHOWN) {
+        lines.push(format!("{run}: FMU {category}: … {} more like this: {message}", n - LOG_REPEATS_SHOWN));
     }
-    // The images of the runs just made, from the results in memory (each run's samples are
-    // dropped once it is drawn), into the output folder, with the render defaults and the
-    // scenario's seabed and obstacles (none by default: open water).
-    let solids = specs.first().map(|s| crate::render_cmd::solids(&s.plant)).unwrap_or_default();
-    Ok(crate::render_cmd::draw(results.into_iter().map(drawable), &Options { solids, ..Options::new(&args.out) }))
+    lines
 }
 
 /// A run of the master as the renderer draws it: named as its CSV (`<case>_<controller>`), with
@@ -247,6 +326,54 @@ mod tests {
         }
         assert_eq!(Coupling::from(CouplingArg::Sequential), Coupling::default());
         assert_eq!(ReferenceMode::from(ReferenceArg::Inputs), ReferenceMode::default());
+    }
+
+    /// Each distinct (category, message) of status ≥ 1 is printed at most three times, in the
+    /// order they came, and the copies left out are counted once per message.
+    #[test]
+    fn repeated_fmu_messages_are_counted_not_repeated() {
+        let record = |status, category: &str, message: &str| LogRecord { status, category: category.into(), message: message.into() };
+        let mut log = Vec::new();
+        for k in 0..5 {
+            log.push(record(1, "logStatusWarning", "saturated"));
+            log.push(record(0, "logEvents", "healthy again"));
+            if k == 1 {
+                log.push(record(3, "logStatusError", "once"));
+            }
+            if k < 4 {
+                // The same text in another category is another message.
+                log.push(record(1, "logEvents", "saturated"));
+            }
+        }
+        let expected = [
+            "r: FMU logStatusWarning: saturated",
+            "r: FMU logEvents: saturated",
+            "r: FMU logStatusWarning: saturated",
+            "r: FMU logStatusError: once",
+            "r: FMU logEvents: saturated",
+            "r: FMU logStatusWarning: saturated",
+            "r: FMU logEvents: saturated",
+            "r: FMU logStatusWarning: … 2 more like this: saturated",
+            "r: FMU logEvents: … 1 more like this: saturated",
+        ];
+        assert_eq!(log_lines("r", &log), expected);
+        assert!(log_lines("r", &[record(0, "logEvents", "fine")]).is_empty());
+    }
+
+    /// The paper's tracking runs alongside only for another law, as law 0 with the rest of the
+    /// conventional run's spec.
+    #[test]
+    fn the_papers_tracking_runs_alongside_another_law_only() {
+        let specs = ScenarioFile::default().runs().unwrap();
+        assert!(paper_tracking(&specs).is_empty());
+        let law1 = ScenarioFile { law: 1, ..ScenarioFile::default() }.runs().unwrap();
+        let extra = paper_tracking(&law1);
+        assert_eq!(extra.len(), 2);
+        for (e, conv) in extra.iter().zip(law1.iter().filter(|s| s.controller == ControllerKind::Conventional)) {
+            assert_eq!((e.law, e.case, e.controller, e.kappa_r, &e.faults), (0, conv.case, conv.controller, conv.kappa_r, &conv.faults));
+            assert_eq!(e.label, format!("{}_conventional_law0", conv.case));
+        }
+        assert_eq!(extra[0].kappa_r, ScenarioFile::default().kappa_conventional);
     }
 
     /// The samples in memory give the trajectory their CSV gives.

@@ -64,7 +64,7 @@ def ocean_cells(o):
     """The ocean's cells of a row (campaign/src/ocean.rs, `OceanRun::cells`)."""
     return [o["name"], o["sensors"], _opt(o["sensor_seed"]), _num(o["wave_height_m"]),
             "" if o["wave_period_s"] is None else _num(o["wave_period_s"]), _opt(o["wave_seed"]),
-            _num(o["current_sigma_mps"]), _opt(o["current_seed"])]
+            _num(o["current_sigma_mps"]), _opt(o["current_seed"]), o.get("observer", "none")]
 
 
 def _num(x):

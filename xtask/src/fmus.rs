@@ -39,6 +39,18 @@ thrusters saturate at F_max with an optional first-order lag.</p>\n\
 <code>nu</code>, to the controller's inputs of the same names. The outputs are states (no direct feedthrough), so the loop \
 plant → controller → plant needs no algebraic loop solver. Start pose and velocity: <code>eta_start</code>, <code>nu_start</code>.</p>";
 
+const NAVIGATION_ABOUT: &str = "<p>The <b>navigation observer</b> between ODIN's noisy, multi-rate sensors and the controller, in the manner of \
+dynamic positioning (Fossen 2021, ch. 13): per earth axis an extended Kalman filter on the low-frequency position and velocity \
+(with the hull's drag and the thrust), the current, a slow force and the first-order wave motion; per Euler angle a filter with the \
+gyro's bias. Parameter <code>observer</code>: 1 = kf (noise filtering), 2 = wave_filter (the default: the controller gets the \
+low-frequency motion and does not fight every wave). The defaults are the harbour's sensors and sea (docs/navigation.md).</p>\n\
+<h2>How to wire it</h2>\n<p>Inputs: OdinPlant's <code>eta_measured</code>, <code>nu_measured</code> and <code>sensor_count</code> \
+(a count that moved marks a new reading of its group), the thrust <code>F_th</code> (N) and <code>thruster_health</code> applied over \
+the step. Outputs <code>eta_hat</code>, <code>nu_hat</code> go to the controller's <code>eta</code>, <code>nu</code>. The outputs are \
+the estimate after the last step (no direct feedthrough): step the observer after the plant, so that each doStep(t, h) gets the \
+readings at t + h and the thrust the plant was given over [t, t + h]. The observer starts on the readings set in initialization \
+mode; every communication step must have the length of the first (its discretisation is built for it).</p>";
+
 const DAHLQUIST_ABOUT: &str = "<p>The Dahlquist test equation ẋ = −k x, a minimal FMU of the fmi-shell crate for checking \
 importers and the FMI plumbing (not part of the vehicle).</p>";
 
@@ -84,6 +96,23 @@ pub const FMUS: &[Fmu] = &[
         top_level_description: false,
         fmi: Fmi::V3,
         about: CONTROLLER_ABOUT,
+    },
+    // The observer's library, through its FMI 2.0 and its FMI 3.0 symbols.
+    Fmu {
+        package: "navigation-fmu",
+        model_identifier: "OdinNavigation",
+        file_stem: "OdinNavigation",
+        top_level_description: false,
+        fmi: Fmi::V2,
+        about: NAVIGATION_ABOUT,
+    },
+    Fmu {
+        package: "navigation-fmu",
+        model_identifier: "OdinNavigation3",
+        file_stem: "OdinNavigation3",
+        top_level_description: false,
+        fmi: Fmi::V3,
+        about: NAVIGATION_ABOUT,
     },
 ];
 
