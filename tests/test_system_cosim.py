@@ -182,8 +182,11 @@ def test_libcosim_matches_rust_master(run, lc_runs, rust_jacobi):
 NOISY_STRUCTURE = ROOT / "osp" / "noisy-sensors" / "OspSystemStructure.xml"
 # libcosim's h = 0.01 +- a few ulps (its nanosecond clock) leaves the loops ~1e-12 m apart, and the
 # noisy loop's frequent discrete decisions (a region boundary crossed on a noisy fix) turn that into
-# a jump at some point (measured: 5.5e-6 m at 48.14 s, 5 mm at 60 s). 40 s stays before it (1.3e-12 m).
-NOISY_DURATION = 40.0
+# a jump at some point. Since the sensors read at their own instants, the truth interpolated
+# inside a sub-step, the ulps reach the readings too: measured, |d F_th| passes 1e-12 N at 0.95 s,
+# 1e-10 at 24 s, 1e-8 at 31.25 s and 1e-6 at 34.4 s, |d eta| stays below 1e-12 m until 29.8 s
+# and below 1e-10 m to 40 s. 30 s stays before the thrust's 1e-8 N.
+NOISY_DURATION = 30.0
 
 
 def test_libcosim_wires_the_measured_state_as_the_master(tmp_path, controller_fmu, plant_fmu):

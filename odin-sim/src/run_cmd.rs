@@ -218,14 +218,15 @@ fn scenario(args: &RunArgs) -> Result<ScenarioFile> {
 /// a scenario file, which know no flags.
 fn check_fault_times(scenario: &ScenarioFile, args: &RunArgs) -> Result<()> {
     let end = scenario.duration;
-    // A duration that is none is refused by the library, naming it.
-    if !(end > 0.0 && end.is_finite()) {
+    // A duration or step the run cannot have is refused by the library, naming its key.
+    if sim::master::step_count(end, scenario.step).is_err() {
         return Ok(());
     }
     let faults = scenario.fault_list()?;
-    if sim::master::check_fault_times(&faults, end).is_ok() {
+    // The library's words first (a scenario file's and a campaign's), then the command line's.
+    let Err((key, why)) = sim::master::check_fault_times(&faults, end) else {
         return Ok(());
-    }
+    };
     let late: Vec<String> = faults.iter().filter(|f| f.time > end).map(Fault::to_string).collect();
     let latest = faults.iter().map(|f| f.time).fold(end, f64::max);
     let source = if !args.faults.is_empty() {
@@ -237,7 +238,7 @@ fn check_fault_times(scenario: &ScenarioFile, args: &RunArgs) -> Result<()> {
     };
     let (what, verb) = if late.len() == 1 { ("fault", "is") } else { ("faults", "are") };
     anyhow::bail!(
-        "case 2's {what} {} ({source}) {verb} after the end of the run at {end} s: give --fault THRUSTER@TIME with TIME within the run (at most {end} s; repeat the flag for several faults), or a --duration of at least {latest} s",
+        "key `{key}`: {why}: case 2's {what} {} ({source}) {verb} after the end of the run at {end} s: give --fault THRUSTER@TIME with TIME within the run (at most {end} s; repeat the flag for several faults), or a --duration of at least {latest} s",
         late.join(", ")
     )
 }

@@ -462,14 +462,16 @@ fn a_fault_after_the_end_of_the_run_names_the_flags_that_fix_it() {
     let ways_out = |end: &str, latest: &str| {
         format!("give --fault THRUSTER@TIME with TIME within the run (at most {end} s; repeat the flag for several faults), or a --duration of at least {latest} s")
     };
-    for (args, named, source, end, latest) in [
-        (&["--duration", "60"][..], "faults 1@120, 5@120", "(the defaults, as no --fault is given) are", "60", "120"),
-        (&["--duration", "60", "--fault", "1@30", "--fault", "5@70"], "fault 5@70", "(given with --fault) is", "60", "70"),
-        (&["--scenario", scenario.to_str().unwrap()], "fault 3@200", &format!("(key `faults` of {}) is", scenario.display()), "150", "200"),
+    for (args, first, named, source, end, latest) in [
+        (&["--duration", "60"][..], "120", "faults 1@120, 5@120", "(the defaults, as no --fault is given) are", "60", "120"),
+        (&["--duration", "60", "--fault", "1@30", "--fault", "5@70"], "70", "fault 5@70", "(given with --fault) is", "60", "70"),
+        (&["--scenario", scenario.to_str().unwrap()], "200", "fault 3@200", &format!("(key `faults` of {}) is", scenario.display()), "150", "200"),
     ] {
         let (code, _, stderr) = run_with(&out, args);
         assert_eq!(code, Some(1), "{args:?}: {stderr}");
-        let expected = format!("odin-sim: error: case 2's {named} {source} after the end of the run at {end} s: {}\n", ways_out(end, latest));
+        // The library's words (those of a scenario or campaign file) come first.
+        let library = format!("key `faults`: {first} s is after the end of the run ({end} s)");
+        let expected = format!("odin-sim: error: {library}: case 2's {named} {source} after the end of the run at {end} s: {}\n", ways_out(end, latest));
         assert_eq!(stderr, expected, "{args:?}");
     }
     assert!(!out.exists(), "a refused run writes nothing");
