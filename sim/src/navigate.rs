@@ -78,6 +78,9 @@ pub fn controller_parameters(law: i32, config: Option<&ObserverConfig>, own: &[(
 pub struct Navigator {
     observer: Observer,
     counts: [u64; 5],
+    /// The estimate after the last step (or the start): what the controller is given until the
+    /// next step, computed once per step.
+    last: Estimate,
 }
 
 fn reading(plant: &RapierPlant, last: &[u64; 5]) -> (Reading, [u64; 5]) {
@@ -92,7 +95,8 @@ impl Navigator {
     pub fn new(config: ObserverConfig, plant: &RapierPlant) -> Result<Self> {
         let (first, counts) = reading(plant, &[u64::MAX; 5]);
         let observer = Observer::new(config, &first).context("observer")?;
-        Ok(Self { observer, counts })
+        let last = observer.estimate();
+        Ok(Self { observer, counts, last })
     }
 
     /// After a plant step with the thrust `f_th` and `health` applied over it: the estimate at
@@ -102,11 +106,13 @@ impl Navigator {
         let (r, counts) = reading(plant, &self.counts);
         self.counts = counts;
         self.observer.correct(&r);
-        self.observer.estimate()
+        self.last = self.observer.estimate();
+        self.last
     }
 
+    /// The estimate of the last step.
     pub fn estimate(&self) -> Estimate {
-        self.observer.estimate()
+        self.last
     }
 }
 
