@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Runs osp/OspSystemStructure.xml with libcosim (libcosimpy) and returns or writes the samples.
+"""Runs osp/OspSystemStructure.xml (or another system structure: osp/noisy-sensors/, osp/observer/)
+with libcosim (libcosimpy) and returns or writes the samples.
 
 libcosim's fixed-step algorithm, as observed on these FMUs (logEvents trace, see docs/cosim.md):
 setupExperiment + enterInitializationMode on every FMU; N = 2 rounds of (set connected inputs,
@@ -31,6 +32,8 @@ STEP_NS = 10_000_000
 # What is recorded, per simulator: (prefix of the CSV column, variable base name, count).
 PLANT_SERIES = [("eta", 6), ("nu", 6), ("thruster_health", 8)]
 CONTROLLER_SERIES = [("F_th", 8), ("tau", 6), ("theta_hat", 8), ("region_f", 0), ("thruster_health", 8)]
+# With a simulator "navigation" (osp/observer/): the estimate it hands the controller.
+NAVIGATION_SERIES = [("eta_hat", 6), ("nu_hat", 6)]
 
 
 def _names(base, n):
@@ -59,7 +62,8 @@ def _real_samples(observer, slave, vr, count):
 
 def run(case="no_fault", kappa_r=0.25, duration=300.0, structure=STRUCTURE, log_level=CosimLogLevel.WARNING):
     """One closed-loop run. Returns a dict: 't_ns', 't', one array per recorded variable (names as in
-    the modelDescription), 'real_time_factor', 'wall_time_s' (simulate_until only)."""
+    the modelDescription, prefixed with the simulator), 'real_time_factor', 'wall_time_s'
+    (simulate_until only). kappa_r None keeps the structure's value."""
     if case not in ("no_fault", "fault"):
         raise ValueError(f"case must be no_fault or fault, got {case!r}")
     steps = round(duration / (STEP_NS / 1e9))
@@ -73,15 +77,23 @@ def run(case="no_fault", kappa_r=0.25, duration=300.0, structure=STRUCTURE, log_
     ctrl = execution.slave_index_from_instance_name("controller")
     if plant is None or ctrl is None:
         raise RuntimeError(f"{structure} must define simulators 'plant' and 'controller'")
+    nav = execution.slave_index_from_instance_name("navigation")
+    if nav is not None and case == "fault":
+        # The scenario file overrides the plant's and the controller's thruster_health only.
+        raise ValueError(f"{structure}: with a navigation simulator the fault is the plant's fault_time and "
+                         "fault_health (reported to the controller and the observer); set them as initial values")
     refs = {}
-    for index in (plant, ctrl):
-        refs[index] = {v.name.decode(): v.reference for v in execution.slave_variables(index)}
+    for index in (plant, ctrl, nav):
+        if index is not None:
+            refs[index] = {v.name.decode(): v.reference for v in execution.slave_variables(index)}
     # Set after the structure's initial values, so this one wins (checked by the conventional runs).
-    if not execution.real_initial_value(ctrl, refs[ctrl]["kappa_r"], float(kappa_r)):
+    if kappa_r is not None and not execution.real_initial_value(ctrl, refs[ctrl]["kappa_r"], float(kappa_r)):
         raise RuntimeError("libcosim refused the initial value of kappa_r")
 
     series = [(plant, n) for base, k in PLANT_SERIES for n in _names(base, k)]
     series += [(ctrl, n) for base, k in CONTROLLER_SERIES for n in _names(base, k)]
+    if nav is not None:
+        series += [(nav, n) for base, k in NAVIGATION_SERIES for n in _names(base, k)]
     # The unbuffered time-series observer keeps only the last 10 000 samples.
     observer = CosimObserver.create_time_series(buffer_size=steps + 1)
     execution.add_observer(observer)
@@ -100,9 +112,9 @@ def run(case="no_fault", kappa_r=0.25, duration=300.0, structure=STRUCTURE, log_
     wall = time.perf_counter() - started
     status = execution.status()
     out = {"real_time_factor": status.real_time_factor, "wall_time_s": wall}
+    prefixes = {plant: "plant.", ctrl: "controller.", nav: "navigation."}
     for index, name in series:
-        prefix = "plant." if index == plant else "controller."
-        t_ns, out[prefix + name] = _real_samples(observer, index, refs[index][name], steps + 1)
+        t_ns, out[prefixes[index] + name] = _real_samples(observer, index, refs[index][name], steps + 1)
     out["t_ns"] = t_ns
     out["t"] = t_ns / 1e9
     return out
@@ -112,12 +124,17 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description="Run the ODIN system structure with libcosim")
     ap.add_argument("--case", choices=["no_fault", "fault"], default="no_fault")
     ap.add_argument("--kappa-r", type=float, default=0.25)
+    ap.add_argument("--structure-kappa-r", action="store_true",
+                    help="keep the structure's kappa_r (osp/observer/ gives the controller its own)")
     ap.add_argument("--duration", type=float, default=300.0)
+    ap.add_argument("--structure", type=pathlib.Path, default=STRUCTURE,
+                    help="the OspSystemStructure.xml to run (osp/noisy-sensors/, osp/observer/)")
     ap.add_argument("--out", type=pathlib.Path, help="write the samples to this CSV file")
     a = ap.parse_args(argv)
     try:
-        r = run(a.case, a.kappa_r, a.duration)
-    except (FileNotFoundError, ValueError, RuntimeError) as e:
+        r = run(a.case, None if a.structure_kappa_r else a.kappa_r, a.duration, a.structure)
+    # libcosimpy reports a structure it cannot load with an AssertionError.
+    except (FileNotFoundError, ValueError, RuntimeError, AssertionError) as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
     print(f"{a.duration:g} s simulated in {r['wall_time_s']:.3f} s, libcosim real-time factor "

@@ -5,9 +5,11 @@
 # out/law1/. Extra arguments go to odin-sim (see `odin-sim --help`) and skip the law 1 run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-# The 3D scenes need a Vulkan driver (Mesa's lavapipe without a GPU); without one odin-sim still
-# writes the CSVs and plots and exits 3 with a one-line message.
-scripts/system-packages.sh || echo "continuing without them: 3D scenes need mesa-vulkan-drivers" >&2
+# Only what the job needs at run time (not the other platforms' toolchains and emulators, which
+# the tests and scripts/release.sh install). The 3D scenes need a Vulkan driver (Mesa's lavapipe
+# without a GPU); without one odin-sim still writes the CSVs and plots and exits 3 with a
+# one-line message.
+scripts/system-packages.sh runtime || echo "continuing without them: 3D scenes need mesa-vulkan-drivers" >&2
 cargo xtask fmu
 # The one binary, odin-sim (run, render, campaign), in target/release. The same selection as
 # `cargo build --release --workspace --bins`, so that a later build of it finds everything fresh.

@@ -5,6 +5,12 @@
 # comment), byte for byte.
 #
 #   scripts/same-outputs.sh BASE      e.g. scripts/same-outputs.sh HEAD~3, or origin/main
+#   scripts/same-outputs.sh --tolerance[=REL] BASE
+#                                     for a deliberate change of the defaults: prints, per CSV and
+#                                     for Table 1's figures, the largest relative difference
+#                                     |a − b| / max(|a|, |b|) and where it is; with REL, a
+#                                     difference above REL counts as one (descriptions and
+#                                     headers are still compared byte for byte)
 #
 # For refactorings, which must change none of them (docs/architecture.md). BASE is checked out as
 # a detached worktree under target/same-outputs/ and built in release there with its own target
@@ -13,8 +19,13 @@
 # difference (each one listed); 2: a build or run failed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+tolerance=""
+case "${1:-}" in
+  --tolerance) tolerance=report; shift ;;
+  --tolerance=*) tolerance=${1#--tolerance=}; shift ;;
+esac
 if [ $# -ne 1 ]; then
-  echo "usage: scripts/same-outputs.sh BASE (a git revision)" >&2
+  echo "usage: scripts/same-outputs.sh [--tolerance[=REL]] BASE (a git revision)" >&2
   exit 2
 fi
 base_rev=$(git rev-parse --verify "$1^{commit}") || { echo "same-outputs: not a revision: $1" >&2; exit 2; }
@@ -65,10 +76,57 @@ compare() {
     status=1
   fi
 }
+# The largest relative difference between two files' numbers, token by token (CSV fields, or
+# Table 1's words): "FILE: largest relative difference X at WHERE (a -> b)"; exit 1 when REL is
+# given and X exceeds it, or when the files differ in shape or in a word that is not a number.
+relative() {
+  python3 - "$1" "$2" "$3" "$tolerance" <<'PY'
+import re, sys
+name, a_path, b_path, rel = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4]
+def tokens(path):
+    out = []
+    for i, line in enumerate(open(path, encoding="utf-8")):
+        for j, tok in enumerate(re.split(r"[,\s]+", line.strip())):
+            if tok:
+                out.append(((i + 1, j + 1), tok.rstrip("%")))
+    return out
+a, b = tokens(a_path), tokens(b_path)
+if len(a) != len(b):
+    print(f"DIFFERS: {name}: {len(a)} against {len(b)} fields")
+    sys.exit(1)
+worst, where = 0.0, None
+for (pos, x), (_, y) in zip(a, b):
+    try:
+        fx, fy = float(x), float(y)
+    except ValueError:
+        if x != y:
+            print(f"DIFFERS: {name}: line {pos[0]} field {pos[1]}: {x!r} against {y!r}")
+            sys.exit(1)
+        continue
+    scale = max(abs(fx), abs(fy))
+    d = abs(fx - fy) / scale if scale > 0 else 0.0
+    if d > worst or (d != d):
+        worst, where = d, (pos, x, y)
+if where is None:
+    print(f"{name}: identical numbers")
+    sys.exit(0)
+(line, field), x, y = where
+print(f"{name}: largest relative difference {worst:.3e} at line {line} field {field} ({x} -> {y})")
+sys.exit(1 if rel not in ("", "report") and not worst <= float(rel) else 0)
+PY
+}
 for csv in no_fault_region no_fault_conventional fault_region fault_conventional; do
-  compare "$work/base-out/out/$csv.csv" "$work/head-out/out/$csv.csv"
+  if [ -n "$tolerance" ]; then
+    relative "$csv.csv" "$work/base-out/out/$csv.csv" "$work/head-out/out/$csv.csv" || status=1
+  else
+    compare "$work/base-out/out/$csv.csv" "$work/head-out/out/$csv.csv"
+  fi
 done
-compare "$work/base-out/table1.txt" "$work/head-out/table1.txt"
+if [ -n "$tolerance" ]; then
+  relative "Table 1" "$work/base-out/table1.txt" "$work/head-out/table1.txt" || status=1
+else
+  compare "$work/base-out/table1.txt" "$work/head-out/table1.txt"
+fi
 for f in $(cd "$work/base-out/fmu" && find . -type f | sort); do
   if [ -e "$work/head-out/fmu/$f" ]; then
     compare "$work/base-out/fmu/$f" "$work/head-out/fmu/$f"
@@ -80,5 +138,9 @@ done
 for f in $(cd "$work/head-out/fmu" && find . -type f | sort); do
   [ -e "$work/base-out/fmu/$f" ] || echo "new in the working tree: fmu/${f#./} (not compared)"
 done
-[ $status -eq 0 ] && echo "same outputs as $base_rev: the four CSVs, Table 1, every model description and header"
+if [ $status -eq 0 ] && [ -n "$tolerance" ]; then
+  echo "within the tolerance of $base_rev (${tolerance}): the four CSVs and Table 1; every model description and header byte for byte"
+elif [ $status -eq 0 ]; then
+  echo "same outputs as $base_rev: the four CSVs, Table 1, every model description and header"
+fi
 exit $status

@@ -1,21 +1,34 @@
 #!/usr/bin/env bash
-# Debian packages the FMUs' tests and the renderer need at run time, and the Windows linker. Installs what is missing when
-# run as root (CI, containers); otherwise prints the apt-get line to run.
+# Debian packages, installed when missing if run as root (CI, containers); otherwise it prints
+# the apt-get line to run.
+#   scripts/system-packages.sh runtime   what the main job (scripts/paper.sh) needs: building
+#                                        and linking odin-sim and the FMUs, the plots' fonts and
+#                                        the offscreen renderer's Vulkan
+#   scripts/system-packages.sh           that, and what the tests and scripts/release.sh add:
+#                                        the other platforms' linker and emulators, ecospy's
+#                                        runtime, the symbol tools
 set -euo pipefail
 packages=(
   mesa-vulkan-drivers   # Vulkan on llvmpipe (lavapipe): the offscreen renderer without a GPU
   libvulkan1
-  libtbb12              # ecospy's runtime
   fonts-dejavu-core     # text in the plots
   libfontconfig-dev     # plotters' font lookup
-  gcc                   # the FMI header check and the importer's logger shim
-  binutils              # nm, readelf, objdump: the exported-symbol and platform checks
-  # The FMUs for other platforms (scripts/release.sh, tests/test_platforms.py):
-  gcc-mingw-w64-x86-64  # the Windows DLLs' linker
-  wine                  # runs the Windows DLLs
-  qemu-user             # runs the aarch64 Linux libraries
-  libc6-arm64-cross     # the aarch64 C library qemu-user loads them with
+  gcc                   # the linker Rust uses, and the sim crate's logger shim (cc)
 )
+if [ "${1:-all}" = "all" ]; then
+  packages+=(
+    libtbb12              # ecospy's runtime
+    binutils              # nm, readelf, objdump: the exported-symbol and platform checks
+    # The FMUs for other platforms (scripts/release.sh, tests/test_platforms.py):
+    gcc-mingw-w64-x86-64  # the Windows DLLs' linker
+    wine                  # runs the Windows DLLs
+    qemu-user             # runs the aarch64 Linux libraries
+    libc6-arm64-cross     # the aarch64 C library qemu-user loads them with
+  )
+elif [ "$1" != "runtime" ]; then
+  echo "usage: scripts/system-packages.sh [runtime|all], got \"$1\"" >&2
+  exit 2
+fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -20,6 +20,7 @@ import subprocess
 import sys
 import textwrap
 import time
+import zlib
 
 import numpy as np
 import pytest
@@ -109,14 +110,19 @@ def model_offset(blob: bytes) -> int:
     at += 8 + 8 + 1 + 8 + 1  # time, start time, stop flag + stop time, state
     (n,) = struct.unpack_from("<Q", blob, at)
     at += 8
-    assert len(blob) - at == n
+    assert len(blob) - at == n + 4  # the model's bytes, then the CRC32
     return at
+
+
+def resealed(blob) -> bytes:
+    """`blob` with its CRC32 made right again: the model's checks behind the checksum are tested."""
+    return bytes(blob[:-4]) + struct.pack("<I", zlib.crc32(bytes(blob[:-4])))
 
 
 def with_real(blob: bytes, vr: int, value: float) -> bytes:
     """The controller's state with reals[vr] replaced (its model bytes start with the reals)."""
     at = model_offset(blob) + 8 * vr
-    return blob[:at] + struct.pack("<d", value) + blob[at + 8:]
+    return resealed(blob[:at] + struct.pack("<d", value) + blob[at + 8:])
 
 
 # -- 1. restored states pass the checks of fmi2SetReal --------------------------------------
@@ -148,7 +154,7 @@ BIT_FLIP_FUZZ = textwrap.dedent("""
     import random, struct, sys
     sys.path.insert(0, sys.argv[1])
     from fmpy.fmi1 import FMICallException
-    from test_fmu_robustness import C2
+    from test_fmu_robustness import C2, resealed
     c = C2(sys.argv[2]).initialize(integers={"reference": 1, "allocator": int(sys.argv[3])})
     for _ in range(5):
         c.step()
@@ -165,7 +171,8 @@ BIT_FLIP_FUZZ = textwrap.dedent("""
             bit = rng.randrange(8 * len(b))
             b[bit // 8] ^= 1 << (bit % 8)
         try:
-            state = c.fmu.deSerializeFMUstate(bytes(b))
+            # Resealed: the CRC32 would refuse every one; what is tested is the model behind it.
+            state = c.fmu.deSerializeFMUstate(resealed(b))
         except FMICallException:
             refused += 1
             continue
@@ -333,3 +340,98 @@ def test_overflow_is_not_blamed_on_the_euler_jacobian(controller_fmu):
     errors = c.errors()
     assert any("overflows" in m and "eta[1] = 1e308" in m for m in errors), errors
     assert not any("singular" in m and "is at" in m for m in errors), errors
+
+
+# -- 8. numbers whose forces cannot be integrated: refused by name, or a step that fails -------
+#
+# Each case is refused where it is set (SetReal or ExitInitializationMode), naming the variable
+# and its bound, or the step fails (fmi2Error) with the state left as it was; an accepted stiff
+# rotor delivers its command, checked against the instantaneous thruster (thruster_model 0, no
+# lag), which delivers it exactly.
+
+def _refused_or_failed_cleanly(plant_fmu, integers, reals, names):
+    """'set', 'init' or 'step': where the plant said no; asserts one message holds all of `names`."""
+    p = C2(plant_fmu)
+    p.fmu.setupExperiment(startTime=0.0)
+    p.fmu.enterInitializationMode()
+    for k, v in integers.items():
+        p.fmu.setInteger([p.vr[k]], [v])
+    try:
+        for k, v in reals.items():
+            p.fmu.setReal([p.vr[k]], [v])
+    except FMICallException:
+        assert any(all(n in m for n in names) for m in p.errors()), p.errors()
+        return "set"
+    try:
+        p.fmu.exitInitializationMode()
+    except FMICallException:
+        assert any(all(n in m for n in names) for m in p.errors()), p.errors()
+        return "init"
+    before = p.get(*[f"eta[{i}]" for i in range(1, 7)], *[f"nu[{i}]" for i in range(1, 7)])
+    with pytest.raises(FMICallException):
+        p.step()
+    assert p.get(*[f"eta[{i}]" for i in range(1, 7)], *[f"nu[{i}]" for i in range(1, 7)]) == before
+    assert any(all(n in m for n in names) and "left as it was" in m for m in p.errors()), p.errors()
+    return "step"
+
+
+# (Rust writes 1e300 out in full: the messages are matched on the name and the bound.)
+@pytest.mark.parametrize("integers, reals, names, where", [
+    ({}, {"current[1]": 1e100}, ["current[1] = 1", "refused", "1000 m/s"], "set"),
+    ({}, {"current[2]": 1e50}, ["current[2] = 1", "refused", "1000 m/s"], "set"),
+    ({"current_model": 1}, {"current_mean[1]": 1e300, "current_max[1]": 1e301}, ["current_mean[1] = 1", "refused", "1000 m/s"], "set"),
+    ({"current_model": 1}, {"current_sigma[1]": 1e300}, ["current_sigma[1] = 1", "refused", "1000 m/s"], "set"),
+    ({"wave_model": 1}, {"wave_height": 1e300}, ["wave_height = 1", "refused", "at most 100 m"], "set"),
+    ({"wave_model": 1}, {"wave_period": 1e300}, ["wave_period = 1", "refused", "[0.1, 100] s"], "set"),
+    ({"wave_model": 1}, {"wave_period": 5e-324}, ["wave_period = 0.000", "refused", "[0.1, 100] s"], "set"),
+    # Yoerger's rotor at full thrust cannot be integrated with k_forward 5e-324: refused at once.
+    ({"thruster_model": 1}, {"thruster_k_forward": 5e-324}, ["thruster alpha, k_forward", "+-f_max"], "init"),
+    # nu_start is only checked finite: u = 1e200 makes the drag overflow in the first sub-step.
+    ({}, {"nu_start[1]": 1e200}, ["the step failed at t = 0", "hydrodynamic force or torque is not finite"], "step"),
+])
+def test_numbers_whose_forces_overflow_are_refused_by_name_or_fail_the_step(plant_fmu, integers, reals, names, where):
+    assert _refused_or_failed_cleanly(plant_fmu, integers, reals, names) == where
+
+
+def test_a_step_that_fails_midway_leaves_the_state_as_it_was(plant_fmu):
+    """1000 m/s of current is accepted (the bound) and blows the integration up within 10 s: the
+    10 s step fails and eta, nu are those before it, not those of the sub-step that diverged."""
+    p = C2(plant_fmu).initialize()
+    p.step(1.0)
+    names = [f"eta[{i}]" for i in range(1, 7)] + [f"nu[{i}]" for i in range(1, 7)]
+    before = p.get(*names)
+    p.fmu.setReal([p.vr["current[1]"]], [1000.0])
+    with pytest.raises(FMICallException):
+        p.step(10.0)
+    assert p.get(*names) == before
+    assert any("diverged" in m and "left as it was" in m for m in p.errors()), p.errors()
+
+
+@pytest.mark.parametrize("integers, reals", [
+    ({"thruster_model": 1}, {"thruster_alpha": 1e5}),
+    ({"thruster_model": 1}, {"thruster_k_forward": 1e-20, "thruster_k_reverse": 1e-20}),
+    ({"thruster_model": 2}, {"thruster_inertia": 1e-12}),
+    ({"thruster_model": 2}, {"thruster_inertia": 1e-8}),
+    ({"thruster_model": 2}, {"thruster_k_v1": 1e300}),
+    ({"thruster_model": 2}, {"thruster_k_v2": 1e300}),
+])
+def test_stiff_rotors_push_like_the_instantaneous_thruster_in_bounded_time(plant_fmu, integers, reals):
+    """Before, these gave no thrust (Bessa J 1e-12, K_v 1e300), a wrong one (J 1e-8), froze
+    (alpha 1e5) or NaN (k_forward 1e-20) under fmi2OK, and a 1 s step took seconds."""
+    command = [20.0, 20.0, -20.0, -20.0, 20.0, 20.0, 20.0, 20.0]
+    runs = []
+    for ints, rs in [(integers, reals), ({}, {})]:
+        p = C2(plant_fmu).initialize(integers=ints, reals=rs)
+        p.fmu.setReal([p.vr[f"F_th[{i}]"] for i in range(1, 9)], command)
+        started = time.monotonic()
+        p.step(1.0)  # fmpy raises on anything but fmi2OK / fmi2Warning
+        took = time.monotonic() - started
+        assert not p.errors(), p.errors()
+        assert took < 0.5, (reals, took)
+        runs.append(np.array(p.get(*[f"eta[{i}]" for i in range(1, 7)])))
+    stiff, instantaneous = runs
+    moved = np.abs(instantaneous[:3] - np.array([1.5, 0.0, -1.2])).max()
+    assert moved > 0.05, moved
+    # The rotor's first 2.5 ms sub-step pushes (0 + 5 F) / 6 (Simpson's mean from rest): an
+    # impulse of F h / 6 less, 1e-4 of what 1 s gives, and nothing else differs.
+    assert np.abs(stiff - instantaneous).max() < 1e-3 * moved, (stiff - instantaneous, moved)

@@ -113,7 +113,7 @@ class NumpyObserver:
         for i in range(3):
             self.ang[i, 0] += d_angle[i]
             self.pa[i] = self.phi_a @ self.pa[i] @ self.phi_a.T + self.q_a
-        self.p_out += H * self.v_out
+        self.p_out += 0.5 * H * self.v_out
 
     @staticmethod
     def batch(x, p, rows, ys, variances):
@@ -139,6 +139,8 @@ class NumpyObserver:
             if rows:
                 self.x[i], self.p[i] = self.batch(self.x[i], self.p[i], rows, ys, var)
             if self.wave:
+                # The trapezoid's second half, implicit in v_out: solved for p_out in closed form.
+                self.p_out[i] = (self.p_out[i] + 0.5 * H * (self.x[i, 1] + K_O * self.x[i, 0])) / (1 + 0.5 * H * K_O)
                 self.v_out[i] = self.x[i, 1] + K_O * (self.x[i, 0] - self.p_out[i])
             else:
                 self.p_out[i], self.v_out[i] = self.x[i, 0], self.x[i, 1]

@@ -31,7 +31,7 @@ def odin_sim(bins, tmp_path, *args, timeout=60):
     (["--duration", "1", "--step", "0.6"], "key `duration`: 1 s is not a whole number of steps of 0.6 s"),
     (["--step", "1e4"], "key `duration`: 300 s is shorter than one step (10000 s)"),
     (["--duration", "2"], "key `faults`: 120 s is after the end of the run (2 s)"),
-    (["--duration", "300", "--step", "1e-7"], "key `duration`: 300 s at 0.0000001 s is 3.000e9 samples"),
+    (["--duration", "300", "--step", "1e-7"], "key `duration`: 300 s at 1e-7 s is 3.000e9 samples"),
     (["--duration", "1e300", "--step", "1e-300"], "more than the 1000000 a run may keep in memory"),
 ])
 def test_odin_sim_refuses_runs_it_cannot_do_as_asked(bins, tmp_path, args, words):

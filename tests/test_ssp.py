@@ -37,7 +37,11 @@ STEP_NS = 10_000_000  # libcosim's step: integer nanoseconds
 DURATION = 300.0
 STEPS = round(DURATION / 0.01)
 REQUIRED = 1e-6
-COMPONENTS = {"plant": "OdinPlant", "controller": "OdinRegionController"}
+# Each .ssd of the package: its number of connections and its first set (libcosim's default).
+STRUCTURES = {"SystemStructure.ssd": (6 + 6 + 8 + 8, "no_fault_region"),
+              "SystemStructureNoisySensors.ssd": (6 + 6 + 8 + 8, "noisy_no_fault_region_law1"),
+              "SystemStructureObserver.ssd": (6 + 6 + 5 + 8 + 8 + 6 + 6 + 8 + 8, "observer_no_fault_region_law1")}
+COMPONENTS = {"plant": "OdinPlant", "controller": "OdinRegionController", "navigation": "OdinNavigation"}
 
 
 @pytest.fixture(scope="module")
@@ -106,12 +110,13 @@ def test_the_checked_in_copies_are_what_xtask_generated(package):
 def test_the_xml_is_valid_against_the_ssp_schemas():
     ssd_schema = etree.XMLSchema(file=str(SCHEMA / "SystemStructureDescription.xsd"))
     ssv_schema = etree.XMLSchema(file=str(SCHEMA / "SystemStructureParameterValues.xsd"))
-    for name in ("SystemStructure.ssd", "SystemStructureNoisySensors.ssd"):
+    for name in STRUCTURES:
         ssd = etree.parse(str(CHECKED_IN / name))
         assert ssd_schema.validate(ssd), (name, ssd_schema.error_log)
     ssvs = sorted((CHECKED_IN / "resources").glob("*.ssv"))
-    # 11 runs of the default structure and 4 of the noisy-sensor one, each on both components.
-    assert len(ssvs) == 2 * (11 + 4)
+    # 11 runs of the default structure and 4 of the noisy-sensor one, each on both components, and 4
+    # of the observer's on its three.
+    assert len(ssvs) == 2 * (11 + 4) + 3 * 4
     for path in ssvs:
         assert ssv_schema.validate(etree.parse(str(path))), (path.name, ssv_schema.error_log)
     # And a broken one is caught: the check can fail.
@@ -119,14 +124,16 @@ def test_the_xml_is_valid_against_the_ssp_schemas():
     assert not ssd_schema.validate(broken)
 
 
-def test_connectors_and_parameters_are_the_fmus_variables(package):
+@pytest.mark.parametrize("ssd", STRUCTURES)
+def test_connectors_and_parameters_are_the_fmus_variables(package, ssd):
     """Read independently of xtask (fmpy's model description reader on the FMUs inside): every
     connector is a variable of its FMU with that causality and type, every connection goes from an
     output to an input of the same type and unit, every parameter of every set is a parameter of
-    its FMU with that type, and every set binds both components."""
+    its FMU with that type, and every set binds every component of the structure."""
+    connection_count, first = STRUCTURES[ssd]
     unpacked = fmpy.extract(str(package))
     try:
-        root = ET.parse(pathlib.Path(unpacked) / "SystemStructure.ssd").getroot()
+        root = ET.parse(pathlib.Path(unpacked) / ssd).getroot()
         variables, bound = {}, {}
         for comp in root.iterfind("ssd:System/ssd:Elements/ssd:Component", NS):
             name = comp.get("name")
@@ -140,16 +147,17 @@ def test_connectors_and_parameters_are_the_fmus_variables(package):
                 assert typed.get("unit") == v.unit, c.get("name")
             bound[name] = [b.get("source") for b in comp.iterfind("ssd:ParameterBindings/ssd:ParameterBinding", NS)]
         connections = root.findall("ssd:System/ssd:Connections/ssd:Connection", NS)
-        assert len(connections) == 6 + 6 + 8 + 8
+        assert len(connections) == connection_count
         for c in connections:
             a = variables[c.get("startElement")][c.get("startConnector")]
             b = variables[c.get("endElement")][c.get("endConnector")]
             assert (a.causality, b.causality, a.type, a.unit) == ("output", "input", b.type, b.unit), (a.name, b.name)
         sets = [pathlib.Path(s).name.split(".")[0] for s in bound["plant"]]
-        assert sets[0] == "no_fault_region", "libcosim's default set is the first of each component"
-        assert [pathlib.Path(s).name.split(".")[0] for s in bound["controller"]] == sets
+        assert sets[0] == first, "libcosim's default set is the first of each component"
+        for name in bound:
+            assert [pathlib.Path(s).name.split(".")[0] for s in bound[name]] == sets, name
         for s in sets:
-            for name in COMPONENTS:
+            for name in bound:
                 for p, kind, _ in parameter_values(package, s, name):
                     v = variables[name][p]
                     assert (v.causality, v.type) == ("parameter", kind), (s, name, p)
@@ -178,7 +186,8 @@ def libcosim_run(path, set_name=None, steps=STEPS, step_ns=STEP_NS):
 
     log_output_level(CosimLogLevel.WARNING)
     execution = CosimExecution.from_ssp_file(str(path)) if step_ns is None else CosimExecution.from_ssp_file(str(path), step_ns)
-    index = {n: execution.slave_index_from_instance_name(n) for n in COMPONENTS}
+    # The components this structure holds (the observer's only in SystemStructureObserver.ssd).
+    index = {n: i for n in COMPONENTS if (i := execution.slave_index_from_instance_name(n)) is not None}
     refs = {n: {v.name.decode(): v.reference for v in execution.slave_variables(i)} for n, i in index.items()}
     if set_name is not None:
         for n, i in index.items():
@@ -263,6 +272,98 @@ def test_libcosim_runs_the_noisy_sensor_structure_as_the_master(package, libcosi
     assert np.abs(f - np.column_stack([ideal[f"F_th_{k}"] for k in range(1, 9)])).max() > 0.01
 
 
+def _observer_lockstep():
+    spec = importlib.util.spec_from_file_location("observer_lockstep", ROOT / "tests" / "observer_lockstep.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def _rust_constant(text, name):
+    """The numbers of `const NAME ... = ...;` in a Rust source, in order."""
+    import re
+
+    body = re.search(rf"const {name}\b[^=]*=(.*?);\n", text, re.S).group(1)
+    return [float(x) for x in re.findall(r"(?<![\w.])-?\d+(?:\.\d+)?(?:e-?\d+)?", body)]
+
+
+def test_the_observer_sets_carry_odin_sims_sea_numbers(package):
+    """The observer's sets give the observer the wave model and the controller the region and the
+    tuning odin-sim computes for the harbour's sea with --observer wave_filter --law 1, recomputed
+    here: the wave model from the JONSWAP spectrum (docs/navigation.md: omega0 at the peak of the
+    water velocity's spectrum at the path's mean depth, sigma from its integral, split by the
+    direction and spreading) in numpy, the region kappa_r - 1.25 |sigma/omega0| and the tuning from
+    sim/src/navigate.rs's constants; the sensor noise is the plant's."""
+    nav = dict((n, v) for n, _, v in parameter_values(package, "observer_no_fault_region_law1", "navigation"))
+    ctrl = dict((n, v) for n, _, v in parameter_values(package, "observer_no_fault_region_law1", "controller"))
+    plant = dict((n, v) for n, _, v in parameter_values(package, "observer_no_fault_region_law1", "plant"))
+    md = fmpy.read_model_description(str(ROOT / "target" / "fmu" / "OdinPlant.fmu"))
+    start = {v.name: float(v.start) for v in md.modelVariables if v.start is not None and v.type == "Real"}
+    waves = _observer_lockstep().harbour_waves()
+    assert (plant["wave_model"], plant["wave_height"], plant["wave_period"], plant["wave_seed"]) == (1, waves["height"], waves["period"], waves["seed"])
+    assert (plant["wave_direction"], plant["wave_spreading"], plant["sensors_model"], plant["sensors_seed"]) == (waves["direction"], waves["spreading"], 1, 1)
+    hs, tp, beta, spread = waves["height"], waves["period"], waves["direction"], waves["spreading"]
+    gamma, surface = start["wave_gamma"], start["wave_surface_z"]
+    wp = 2 * np.pi / tp
+    lo, hi = 0.5 * wp, 3.0 * wp
+    w = lo + (np.arange(4000) + 0.5) * (hi - lo) / 4000
+
+    def shape(w):
+        sig = np.where(w <= wp, 0.07, 0.09)
+        return w**-5.0 * np.exp(-1.25 * (wp / w) ** 4) * gamma ** np.exp(-(w - wp) ** 2 / (2 * sig**2 * wp**2))
+
+    s_zeta = hs**2 / 16 / (shape(w).sum() * (hi - lo) / 4000) * shape(w)
+    depth = (-1.2 + 0.25) - surface  # scenario.md's path: mean z = depth + heave amplitude
+    s_v = w**2 * np.exp(-2 * w**2 / 9.81 * depth) * s_zeta
+    c2 = np.cos(2 * beta) * np.exp(-2 * spread**2)
+    sigma = np.sqrt(s_v.sum() * (hi - lo) / 4000 * np.array([(1 + c2) / 2, (1 - c2) / 2, 1.0]))
+    omega0 = w[np.argmax(s_v)]
+    assert nav["observer"] == 2 and abs(nav["wave_omega0"] / omega0 - 1) < 1e-12, (nav["wave_omega0"], omega0)
+    for i in range(3):
+        assert abs(nav[f"wave_sigma[{i + 1}]"] / sigma[i] - 1) < 1e-9, (i, nav[f"wave_sigma[{i + 1}]"], sigma[i])
+    source = (ROOT / "sim" / "src" / "navigate.rs").read_text()
+    (margin,) = _rust_constant(source, "REGION_MARGIN_RADII")
+    kappa = 0.25 - margin * np.linalg.norm(sigma / omega0)
+    assert abs(ctrl["kappa_r"] - kappa) < 1e-12 and ctrl["law"] == 1, (ctrl["kappa_r"], kappa)
+    # SEA_TUNING_LAW1: fade_band, then K_v[1..6], then disturbance_gain[1..3].
+    tuning = _rust_constant(source, "SEA_TUNING_LAW1")
+    given = [ctrl["fade_band"]] + [ctrl[f"K_v[{i}]"] for i in range(1, 7)] + [ctrl[f"disturbance_gain[{i}]"] for i in range(1, 4)]
+    assert given == tuning, (given, tuning)
+    assert [nav[f"sensor_sigma[{i}]"] for i in range(1, 6)] == [start[f"sensor_sigma[{i}]"] for i in range(1, 6)]
+    assert (nav["gyro_rate"], nav["gyro_bias_walk"]) == (start["sensor_rate[5]"], start["sensor_bias_walk[5]"])
+    # The conventional runs keep their point-sized region (odin-sim leaves it as it is).
+    assert dict((n, v) for n, _, v in parameter_values(package, "observer_fault_conventional_law1", "controller"))["kappa_r"] == 0.001
+
+
+def test_libcosim_runs_the_observer_structure_as_odin_sim(package, libcosim, tmp_path):
+    """SystemStructureObserver.ssd (plant -> OdinNavigation -> controller in the harbour's sea) in
+    libcosim, 30 s of its first set, against odin-sim --observer wave_filter --law 1 on the scenario
+    the set stands for. libcosim steps the observer on the readings of the step before (its Jacobi
+    order; odin-sim steps it after the plant): tests/test_system_cosim.py shows each order call for
+    call and bounds the difference; here, the same: libcosim = the fmpy loop in libcosim's order
+    with the .ssv values, that loop in odin-sim's order = odin-sim bit for bit, and libcosim within
+    observer_lockstep.ORDER_TOLERANCE (measured 3.07e-3 m) of odin-sim."""
+    loop = _observer_lockstep()
+    with zipfile.ZipFile(package) as z:
+        z.extractall(tmp_path / "unpacked")
+    steps = 3000
+    r = libcosim(tmp_path / "unpacked" / "SystemStructureObserver.ssd", None, steps=steps)
+    scenario = tmp_path / "observer.toml"
+    scenario.write_text(loop.scenario())
+    m = odin_sim(tmp_path / "observer", "--scenario", str(scenario), "--law", "1", "--observer", "wave_filter", duration=30.0)["no_fault_region"]
+    values = {c: parameter_values(package, loop.FIRST_SET, c) for c in COMPONENTS}
+    jacobi, in_order = loop.run(values, steps, "jacobi"), loop.run(values, steps, "master")
+    eta = np.column_stack([r[f"plant.eta[{k}]"] for k in range(1, 7)])
+    f = np.column_stack([r[f"controller.F_th[{k}]"] for k in range(1, 9)])
+    assert np.array_equal(eta, jacobi["eta"]) and np.array_equal(f, jacobi["F_th"])
+    assert np.array_equal(in_order["eta"], eta_of(m))
+    assert np.array_equal(in_order["F_th"], np.column_stack([m[f"F_th_{k}"] for k in range(1, 9)]))
+    d = np.abs(eta - eta_of(m)).max()
+    print(f"libcosim observer_no_fault_region_law1: max |d eta| = {d:.3g} m over 30 s")
+    assert 1e-9 < d <= loop.ORDER_TOLERANCE, d
+    assert np.all(r["controller.kappa_r"] == values["controller"][1][2])
+
+
 # --- Ecos -----------------------------------------------------------------------------------------
 
 def ecos_run(path, set_name, steps=STEPS):
@@ -321,7 +422,7 @@ def test_fmpy_runs_the_package_but_starts_on_zero_inputs(package, master):
     from fmpy.ssp.ssd import Parameter, ParameterSet, read_ssv
 
     parameters = []
-    for name in COMPONENTS:
+    for name in ("plant", "controller"):  # SystemStructure.ssd's components
         ssv = read_ssv(str(package), resource=f"resources/fault_region.{name}.ssv")
         parameters += [Parameter(name=f"{name}.{p.name}", type=p.type, value=p.value) for p in ssv.parameters]
     started = time.perf_counter()

@@ -20,6 +20,7 @@ import importlib.util
 import pathlib
 import subprocess
 import sys
+import xml.etree.ElementTree as ET
 
 import numpy as np
 import pytest
@@ -47,6 +48,7 @@ def _load(name, path):
 
 libcosim = _load("run_libcosim", ROOT / "osp" / "run_libcosim.py")
 lockstep = _load("fmpy_lockstep", ROOT / "examples" / "fmpy_lockstep.py")
+observer_lockstep = _load("observer_lockstep", ROOT / "tests" / "observer_lockstep.py")
 
 
 def cols(base, n):
@@ -217,6 +219,105 @@ def test_libcosim_wires_the_measured_state_as_the_master(tmp_path, controller_fm
                    check=True, cwd=ROOT, stdout=subprocess.DEVNULL)
     ideal = block(read_csv(tmp_path / "calm" / "no_fault_region.csv"), "F_th", 8)
     assert np.abs(f_th - ideal).max() > 0.01, "the measured state did not reach the controller"
+
+
+OBSERVER_STRUCTURE = ROOT / "osp" / "observer" / "OspSystemStructure.xml"
+OSP_NS = {"osp": "http://opensimulationplatform.com/MSMI/OSPSystemStructure"}
+# The one step of lag in the observer's readings under libcosim: observer_lockstep.py.
+OBSERVER_ORDER_TOLERANCE = observer_lockstep.ORDER_TOLERANCE
+
+
+def osp_structure(path):
+    """{simulator: [(name, 'Real' | 'Integer', value)]} of the initial values and the set of
+    connections (simulator, variable, simulator, variable) of an OspSystemStructure.xml."""
+    root = ET.parse(path).getroot()
+    values = {}
+    for sim in root.iterfind("osp:Simulators/osp:Simulator", OSP_NS):
+        values[sim.get("name")] = []
+        for v in sim.iterfind("osp:InitialValues/osp:InitialValue", OSP_NS):
+            (typed,) = list(v)
+            kind = typed.tag.split("}")[1]
+            values[sim.get("name")].append((v.get("variable"), kind, float(typed.get("value")) if kind == "Real" else int(typed.get("value"))))
+    connections = set()
+    for c in root.iterfind("osp:Connections/osp:VariableConnection", OSP_NS):
+        a, b = c.iterfind("osp:Variable", OSP_NS)
+        connections.add((a.get("simulator"), a.get("name"), b.get("simulator"), b.get("name")))
+    return values, connections
+
+
+@pytest.fixture(scope="module")
+def observer_runs(tmp_path_factory, fmu_dir):
+    """osp/observer/ in libcosim, its values in the fmpy loop in both orders, and odin-sim (libcosim's
+    order, --observer wave_filter, law 1) on the scenario those values stand for, NOISY_DURATION each."""
+    for name in observer_lockstep.FMUS.values():
+        if not (fmu_dir / f"{name}.fmu").exists():
+            pytest.fail(f"{fmu_dir / name}.fmu is missing: run `cargo xtask fmu` first", pytrace=False)
+    out = tmp_path_factory.mktemp("observer")
+    (out / "observer.toml").write_text(observer_lockstep.scenario())
+    subprocess.run([str(ODIN_SIM), "--scenario", str(out / "observer.toml"), "--out", str(out / "master"), "--no-images", "--quiet",
+                    "--duration", str(NOISY_DURATION), "--coupling", "jacobi", "--reference", "built-in", "--law", "1",
+                    "--observer", "wave_filter"], check=True, cwd=ROOT, stdout=subprocess.DEVNULL)
+    values, _ = osp_structure(OBSERVER_STRUCTURE)
+    steps = round(NOISY_DURATION / 0.01)
+    return {"master": read_csv(out / "master" / "no_fault_region.csv"),
+            "libcosim": libcosim.run("no_fault", None, NOISY_DURATION, structure=OBSERVER_STRUCTURE),
+            "jacobi": observer_lockstep.run(values, steps, "jacobi"), "in_order": observer_lockstep.run(values, steps, "master")}
+
+
+def test_the_observer_structure_is_the_ssp_observer_system():
+    """osp/observer/ is ssp/SystemStructureObserver.ssd with its first set: the same connections
+    (plant readings and counts -> observer, controller thrust and plant health -> observer,
+    estimate -> controller, thrust -> plant, health -> controller) and the same parameter values."""
+    values, connections = osp_structure(OBSERVER_STRUCTURE)
+    ssv = observer_lockstep.ssv_parameters(ROOT / "ssp" / "resources")
+    assert {c: sorted(v) for c, v in values.items()} == {c: sorted(v) for c, v in ssv.items()}
+    ns = {"ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription"}
+    ssd = ET.parse(ROOT / "ssp" / "SystemStructureObserver.ssd").getroot()
+    wired = {(c.get("startElement"), c.get("startConnector"), c.get("endElement"), c.get("endConnector"))
+             for c in ssd.iterfind("ssd:System/ssd:Connections/ssd:Connection", ns)}
+    assert connections == wired and len(connections) == 6 + 6 + 5 + 8 + 8 + 6 + 6 + 8 + 8
+    assert ("navigation", "eta_hat[3]", "controller", "eta[3]") in connections
+    assert ("controller", "F_th[8]", "navigation", "F_th[8]") in connections
+    assert not any(a == "plant" and b == "controller" and n.startswith(("eta", "nu")) for a, n, b, _ in connections)
+
+
+def test_libcosim_steps_the_observer_loop_in_jacobi_order_call_for_call(observer_runs):
+    """libcosim on osp/observer/ = the fmpy loop in libcosim's order with the file's values, every
+    sample: what libcosim does with the three FMUs is understood exactly."""
+    lc, j = observer_runs["libcosim"], observer_runs["jacobi"]
+    for sim, base, n, key in (("plant", "eta", 6, "eta"), ("controller", "F_th", 8, "F_th"), ("navigation", "eta_hat", 6, "eta_hat")):
+        a = lc_block(lc, sim, base, n)
+        assert np.array_equal(a, j[key]), f"{base}: max diff {np.abs(a - j[key]).max():.3g}"
+
+
+def test_the_observer_loop_in_the_masters_order_is_odin_sim(observer_runs):
+    """The file's values in the fmpy loop stepped as odin-sim steps it (the observer after the plant,
+    on the new readings) give odin-sim's run with the scenario they stand for, bit for bit: the file
+    carries the sensors, the sea, the observer's wave model and noise, and the controller's sea tuning
+    and region margin odin-sim uses with --observer wave_filter --law 1."""
+    m, r = observer_runs["master"], observer_runs["in_order"]
+    for key, base, n in (("eta", "eta", 6), ("F_th", "F_th", 8)):
+        d = np.abs(r[key] - block(m, base, n)).max()
+        print(f"observer loop in odin-sim's order: max |d {base}| = {d:.3g}")
+        assert np.array_equal(r[key], block(m, base, n)), f"{base}: max diff {d:.3g}"
+
+
+def test_libcosim_runs_the_observer_loop_as_odin_sim_but_for_the_reading_lag(observer_runs):
+    """libcosim against odin-sim: within OBSERVER_ORDER_TOLERANCE (the one step of lag in the
+    observer's readings; not 0, or libcosim's order would have changed). And the observer does its
+    work: its horizontal position is nearer the truth than the position fixes (sigma 0.1 m per axis;
+    measured rms 7.6 and 4.1 cm, the waves moving the vehicle 4.4 and 4.7 cm about its LF motion)
+    and not the truth (the waves move the vehicle about the low-frequency motion it hands over)."""
+    lc, m = observer_runs["libcosim"], observer_runs["master"]
+    eta = lc_block(lc, "plant", "eta", 6)
+    d = np.abs(eta - block(m, "eta", 6)).max()
+    print(f"libcosim observer loop vs odin-sim: max |d eta| = {d:.3g} m over {NOISY_DURATION:g} s")
+    assert 1e-9 < d <= OBSERVER_ORDER_TOLERANCE, d
+    assert np.array_equal(lc_block(lc, "controller", "F_th", 8)[0], block(m, "F_th", 8)[0]), "the same start"
+    hat = lc_block(lc, "navigation", "eta_hat", 6)
+    rms = np.sqrt(((hat[:, :2] - eta[:, :2]) ** 2).mean(axis=0))
+    print(f"libcosim observer loop: rms of eta_hat - eta (north, east) = {rms} m")
+    assert np.all((1e-3 < rms) & (rms < 0.1)), rms
 
 
 @pytest.mark.parametrize("case,kappa,csv", [("no_fault", 0.25, "no_fault_region"), ("fault", 0.001, "fault_conventional"),

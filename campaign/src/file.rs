@@ -3,11 +3,14 @@
 //! error names the line and the key before any run starts.
 
 use crate::metrics::default_names;
-use crate::ocean::{self, OceanRun};
+use crate::ocean;
+use crate::plan::Ocean;
 use scenario::Allocator;
 use serde::Deserialize;
 use sim::experiment::ScenarioFile;
+use std::collections::HashMap;
 use std::path::Path;
+use std::sync::Arc;
 use toml::Spanned;
 
 #[derive(Debug, Deserialize)]
@@ -170,6 +173,11 @@ pub const LAWS: std::ops::RangeInclusive<i64> = 0..=1;
 /// before anything is built (a plan of 1e6 runs is about 1 GB of JSON for the Dask runner).
 pub const MAX_RUNS: u64 = 1_000_000;
 
+/// The most bytes the distinct oceans of a campaign may hold together (their tables as JSON):
+/// plan.json and the expander's memory hold each distinct ocean once, and an axis such as
+/// `sensor_seed` makes one per value (the harbour's tables are 0.7 kB: 360 000 seeds fit).
+pub const MAX_OCEAN_BYTES: usize = 256 << 20;
+
 /// A start offset: `radial_m` along +x (radially outward at the path's start) and `yaw_deg` added
 /// to ψ, relative to the scenario's η(0).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -250,9 +258,9 @@ pub struct Campaign {
     pub allocator: Vec<Allocator>,
     pub law: Vec<i32>,
     pub start_offset: Vec<StartOffset>,
-    /// The oceans of the ocean axes' cross product, each checked (None: the file has no ocean
-    /// axis, and every run is the calm one it always was).
-    pub ocean: Option<Vec<OceanRun>>,
+    /// The oceans of the ocean axes' cross product, each checked and each once (None: the file
+    /// has no ocean axis, and every run is the calm one it always was).
+    pub ocean: Option<Vec<Arc<Ocean>>>,
     pub metrics: Vec<String>,
 }
 
@@ -530,7 +538,7 @@ impl Checker<'_> {
 
     /// The oceans of the ocean axes' cross product, each resolved and its plant checked at every
     /// start offset (a seabed above a start is refused here, not in the middle of a campaign).
-    fn ocean(&self, p: &ParameterAxes, start_offset: &[StartOffset]) -> Result<Option<Vec<OceanRun>>, FileError> {
+    fn ocean(&self, p: &ParameterAxes, start_offset: &[StartOffset]) -> Result<Option<Vec<Arc<Ocean>>>, FileError> {
         let used = p.ocean.is_some()
             || p.sensors.is_some()
             || p.sensor_seed.is_some()
@@ -601,7 +609,7 @@ impl Checker<'_> {
         if sizes.iter().try_fold(1u64, |n, &k| n.checked_mul(k as u64)).is_none_or(|n| n > MAX_RUNS) {
             return self.err(key, names[0].span(), format!("the ocean axes' cross product ({sizes:?}) is more than the {MAX_RUNS} runs a campaign may have"));
         }
-        let mut out: Vec<OceanRun> = Vec::new();
+        let mut out = Distinct::default();
         for (name, span, base) in &files {
             for s in &sensors {
                 for &ss in &sensor_seed {
@@ -621,15 +629,23 @@ impl Checker<'_> {
                                             observer: obs,
                                         };
                                         let run = ocean::resolve(name, base, &o).or_else(|m| self.err(key, span.clone(), format!("ocean {name} with {o:?}: {m}")))?;
-                                        if out.iter().any(|r| r.name == run.name && r.tables == run.tables) {
-                                            continue;
-                                        }
+                                        let Some(run) = out.add(run) else { continue };
                                         for offset in start_offset {
                                             if let Err(e) = run.plant(plant_rapier::config::DEFAULT_F_MAX, [0.0; 3], crate::plan::start_pose(offset)) {
                                                 return self.err(key, span.clone(), format!("ocean {name} with start_offset \"{}\": {e:#}", offset.canonical()));
                                             }
                                         }
-                                        out.push(run);
+                                        if out.bytes > MAX_OCEAN_BYTES {
+                                            return self.err(
+                                                key,
+                                                span.clone(),
+                                                format!(
+                                                    "the ocean axes give {} distinct oceans whose tables are {} bytes, more than the {MAX_OCEAN_BYTES} a campaign may hold (plan.json holds each distinct ocean once): fewer seeds or a smaller ocean file",
+                                                    out.oceans.len(),
+                                                    out.bytes
+                                                ),
+                                            );
+                                        }
                                     }
                                 }
                             }
@@ -638,7 +654,33 @@ impl Checker<'_> {
                 }
             }
         }
-        Ok(Some(out))
+        Ok(Some(out.oceans))
+    }
+}
+
+/// The distinct oceans of a campaign, in axis order: an ocean already there is found by its
+/// name and tables' hash (then compared whole), not by a search of every earlier one, which made
+/// the expansion quadratic in the number of oceans (20 s for 4000 sensor seeds).
+#[derive(Default)]
+struct Distinct {
+    oceans: Vec<Arc<Ocean>>,
+    by_hash: HashMap<(String, u64), Vec<usize>>,
+    /// The tables' JSON, summed over the oceans ([`MAX_OCEAN_BYTES`]).
+    bytes: usize,
+}
+
+impl Distinct {
+    /// Adds `run` and returns it, or None when it is already there.
+    fn add(&mut self, run: ocean::OceanRun) -> Option<Arc<Ocean>> {
+        let o = Ocean::new(run);
+        let same = self.by_hash.entry((o.name.clone(), o.tables_hash())).or_default();
+        if same.iter().any(|&i| self.oceans[i].tables == o.tables) {
+            return None;
+        }
+        same.push(self.oceans.len());
+        self.bytes += o.tables_bytes();
+        self.oceans.push(o.clone());
+        Some(o)
     }
 }
 

@@ -4,7 +4,8 @@
 //! each row holding the metrics of [`metrics`] computed from the run's samples, which are then
 //! dropped. The Python Dask runner (`python/odin_campaign`) reads the same plan (`odin-sim
 //! campaign FILE --plan`) and runs its runs through [`run_json`] (`odin-sim campaign --run-json`),
-//! the same code as the local runner's. The command line is the `odin-sim` binary's
+//! the same code as the local runner's. A plan is cut into slices for a job array, and their
+//! folders merged again, by [`shard`]. The command line is the `odin-sim` binary's
 //! (`odin-sim/src/campaign.rs`); this library parses no arguments and draws no progress bar.
 
 pub mod file;
@@ -15,3 +16,4 @@ pub mod results;
 pub mod run_json;
 pub mod runner;
 pub mod schema;
+pub mod shard;

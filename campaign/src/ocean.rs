@@ -104,15 +104,22 @@ fn as_map(s: &ScenarioFile) -> Map<String, Value> {
     }
 }
 
+/// The default scenario file's keys, made once: every ocean of a plan is compared with them and
+/// built on them (a seed axis makes one ocean per value).
+fn defaults() -> &'static Map<String, Value> {
+    static DEFAULTS: std::sync::OnceLock<Map<String, Value>> = std::sync::OnceLock::new();
+    DEFAULTS.get_or_init(|| as_map(&ScenarioFile::default()))
+}
+
 /// The keys of `s` that differ from the default scenario file.
 fn diff(s: &ScenarioFile) -> Map<String, Value> {
-    let base = as_map(&ScenarioFile::default());
+    let base = defaults();
     as_map(s).into_iter().filter(|(k, v)| base.get(k) != Some(v)).collect()
 }
 
 /// The scenario file of these tables: the defaults with the tables' keys put in.
 pub fn scenario(tables: &Map<String, Value>) -> Result<ScenarioFile, String> {
-    let mut m = as_map(&ScenarioFile::default());
+    let mut m = defaults().clone();
     for (k, v) in tables {
         if NOT_OCEAN.contains(&k.as_str()) {
             return Err(format!("`{k}` is not an ocean key"));
@@ -122,11 +129,21 @@ pub fn scenario(tables: &Map<String, Value>) -> Result<ScenarioFile, String> {
     serde_json::from_value(Value::Object(m)).map_err(|e| format!("not the tables of a scenario file: {e}"))
 }
 
+/// The largest ocean file a campaign reads (bytes). Each distinct ocean's tables are held in
+/// memory, in plan.json and in every `--run-json` line of its runs: a hand-written ocean is a few
+/// kB (the harbour 1.1 kB), and a 5 MB one made a 10-run check take 1 GB.
+pub const MAX_FILE_BYTES: u64 = 1 << 20;
+
 /// Reads an ocean file with sim's scenario-file parser (unknown keys, bad faults refused there)
-/// and checks that it sets nothing but the ocean and that its tables make a valid plant.
+/// and checks that it is at most [`MAX_FILE_BYTES`], sets nothing but the ocean and that its
+/// tables make a valid plant.
 pub fn read(path: &Path) -> Result<ScenarioFile, String> {
+    let size = std::fs::metadata(path).map_err(|e| format!("cannot read {}: {e}", path.display()))?.len();
+    if size > MAX_FILE_BYTES {
+        return Err(format!("{} is {size} bytes, more than the {MAX_FILE_BYTES} an ocean file may have (its tables are held once per distinct ocean of the plan)", path.display()));
+    }
     let s = ScenarioFile::load(path).map_err(|e| format!("{e:#}"))?;
-    let (have, base) = (as_map(&s), as_map(&ScenarioFile::default()));
+    let (have, base) = (as_map(&s), defaults());
     if let Some(k) = NOT_OCEAN.iter().find(|k| have.get(**k) != base.get(**k)) {
         return Err(format!(
             "{} sets `{k}`, which is not part of the ocean: the campaign's own axes and defaults set it (an ocean file holds only the plant's models: [current_process], [waves], [seabed], obstacles, sensors, sensor_seed, [yoerger_thrusters] or [bessa_thrusters], and max_substep)",

@@ -4,12 +4,50 @@
 use crate::file::{Campaign, FaultSet};
 use crate::ocean::OceanRun;
 use scenario::{Allocator, Case, ControllerKind};
+use serde::ser::{SerializeStruct, Serializer};
 use serde::Serialize;
 use sim::master::{Coupling, ReferenceMode, RunSpec};
-use std::collections::HashSet;
+use std::collections::{HashMap, HashSet};
+use std::sync::Arc;
 
-/// One run, with everything either runner needs (the Python runner reads this as JSON).
-#[derive(Clone, Debug, Serialize, PartialEq)]
+/// An ocean of a plan, shared by every run in it: the runs hold an [`Arc`] of it and plan.json
+/// holds it once (`oceans`), so that its tables are neither copied nor hashed once per run (a
+/// 5 MB ocean file in a 10-run campaign made a 220 MB plan.json when each run carried its copy).
+#[derive(Debug, PartialEq)]
+pub struct Ocean {
+    run: OceanRun,
+    /// FNV-1a of the tables' canonical text: what a run id hashes (computed here, once).
+    tables_hash: u64,
+    /// The length of that text (bytes).
+    tables_bytes: usize,
+}
+
+impl Ocean {
+    pub fn new(run: OceanRun) -> Arc<Ocean> {
+        let text = run.tables_text();
+        Arc::new(Ocean { run, tables_hash: fnv1a(&text), tables_bytes: text.len() })
+    }
+
+    pub fn tables_hash(&self) -> u64 {
+        self.tables_hash
+    }
+
+    pub fn tables_bytes(&self) -> usize {
+        self.tables_bytes
+    }
+}
+
+impl std::ops::Deref for Ocean {
+    type Target = OceanRun;
+    fn deref(&self) -> &OceanRun {
+        &self.run
+    }
+}
+
+/// One run, with everything either runner needs (the Python runner reads this as JSON). Its
+/// JSON (`Serialize`) holds its ocean inline, as `--run-json` reads a run; in plan.json the
+/// ocean is the index of the plan's `oceans` instead ([`Plan`]'s `Serialize`).
+#[derive(Clone, Debug, PartialEq)]
 pub struct Run {
     pub id: String,
     pub label: String,
@@ -43,21 +81,123 @@ pub struct Run {
     pub lost_rank: bool,
     /// The ocean (ocean.rs), in a campaign with ocean axes only: absent from the plan of a
     /// campaign without them, whose runs stay what they were.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub ocean: Option<OceanRun>,
+    pub ocean: Option<Arc<Ocean>>,
+}
+
+/// How a run's JSON holds its ocean.
+enum OceanJson<'a> {
+    Inline(&'a OceanRun),
+    Index(usize),
+}
+
+impl Run {
+    /// The run's keys in the order plan.json has always had them, the ocean last.
+    fn serialize_with<S: Serializer>(&self, s: S, ocean: Option<OceanJson>) -> Result<S::Ok, S::Error> {
+        let mut m = s.serialize_struct("Run", 21)?;
+        m.serialize_field("id", &self.id)?;
+        m.serialize_field("label", &self.label)?;
+        m.serialize_field("fault_set", &self.fault_set)?;
+        m.serialize_field("fault_time", &self.fault_time)?;
+        m.serialize_field("kappa_r", &self.kappa_r)?;
+        m.serialize_field("theta_hat_fraction", &self.theta_hat_fraction)?;
+        m.serialize_field("theta_hat_start", &self.theta_hat_start)?;
+        m.serialize_field("current_speed", &self.current_speed)?;
+        m.serialize_field("current_direction_deg", &self.current_direction_deg)?;
+        m.serialize_field("current_ned", &self.current_ned)?;
+        m.serialize_field("f_max", &self.f_max)?;
+        m.serialize_field("allocator", &self.allocator)?;
+        m.serialize_field("law", &self.law)?;
+        m.serialize_field("start_offset", &self.start_offset)?;
+        m.serialize_field("eta0", &self.eta0)?;
+        m.serialize_field("theta_min", &self.theta_min)?;
+        m.serialize_field("theta_max", &self.theta_max)?;
+        m.serialize_field("duration", &self.duration)?;
+        m.serialize_field("step", &self.step)?;
+        m.serialize_field("lost_rank", &self.lost_rank)?;
+        match ocean {
+            None => m.skip_field("ocean")?,
+            Some(OceanJson::Inline(o)) => m.serialize_field("ocean", o)?,
+            Some(OceanJson::Index(i)) => m.serialize_field("ocean", &i)?,
+        }
+        m.end()
+    }
+}
+
+impl Serialize for Run {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        self.serialize_with(s, self.ocean.as_deref().map(|o| OceanJson::Inline(&o.run)))
+    }
 }
 
 /// The runs of a campaign and what to record of them.
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug)]
 pub struct Plan {
     pub metrics: Vec<String>,
     /// Hash of every run id and the metrics: a results folder belongs to one plan.
     pub fingerprint: String,
     /// The campaign has ocean axes: every run has an `ocean` and results.csv its columns
     /// ([`crate::ocean::COLUMNS`]). Absent (false) otherwise, so that older plans stay as they were.
-    #[serde(skip_serializing_if = "std::ops::Not::not")]
     pub ocean: bool,
+    /// The oceans the runs have, each once, in the order of their first run (empty without
+    /// ocean axes): plan.json's `oceans`, which its runs' `ocean` indexes.
+    pub oceans: Vec<Arc<Ocean>>,
+    /// Which slice of a whole plan this is (`odin-sim campaign FILE --shard I/N`; shard.rs).
+    pub shard: Option<crate::shard::Shard>,
     pub runs: Vec<Run>,
+}
+
+impl Plan {
+    /// A plan of these runs, its `oceans` collected from them.
+    pub fn new(metrics: Vec<String>, fingerprint: String, ocean: bool, runs: Vec<Run>) -> Plan {
+        let mut seen = HashSet::new();
+        let oceans = runs.iter().filter_map(|r| r.ocean.clone()).filter(|o| seen.insert(Arc::as_ptr(o))).collect();
+        Plan { metrics, fingerprint, ocean, oceans, shard: None, runs }
+    }
+}
+
+/// The runs of a plan as plan.json holds them: each ocean as its index in `oceans`.
+struct IndexedRuns<'a>(&'a Plan);
+
+/// One run of [`IndexedRuns`].
+struct IndexedRun<'a>(&'a Run, Option<usize>);
+
+impl Serialize for IndexedRun<'_> {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        self.0.serialize_with(s, self.1.map(OceanJson::Index))
+    }
+}
+
+impl Serialize for IndexedRuns<'_> {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let index: HashMap<*const Ocean, usize> = self.0.oceans.iter().enumerate().map(|(i, o)| (Arc::as_ptr(o), i)).collect();
+        s.collect_seq(self.0.runs.iter().map(|r| {
+            // Plan::new collects every run's ocean, so that each has its index.
+            IndexedRun(r, r.ocean.as_ref().map(|o| index[&Arc::as_ptr(o)]))
+        }))
+    }
+}
+
+impl Serialize for Plan {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let mut m = s.serialize_struct("Plan", 6)?;
+        m.serialize_field("metrics", &self.metrics)?;
+        m.serialize_field("fingerprint", &self.fingerprint)?;
+        // The keys added later are absent where they do not apply, so that older plans stay
+        // as they were.
+        if self.ocean {
+            m.serialize_field("ocean", &true)?;
+            m.serialize_field("oceans", &self.oceans.iter().map(|o| &o.run).collect::<Vec<_>>())?;
+        } else {
+            m.skip_field("ocean")?;
+            m.skip_field("oceans")?;
+        }
+        match &self.shard {
+            Some(shard) => m.serialize_field("shard", shard)?,
+            None => m.skip_field("shard")?,
+        }
+        m.serialize_field("runs", &IndexedRuns(self))?;
+        m.end()
+    }
 }
 
 /// FNV-1a 64: small, stable across platforms and versions (std's hasher is not).
@@ -119,7 +259,7 @@ impl Run {
         // its tables hashed, so that an edited ocean file gives new ids (and a resume of the old
         // results folder is refused by the plan's fingerprint).
         if let Some(o) = self.ocean.as_ref().filter(|o| !o.is_calm()) {
-            text.push_str(&format!(";ocean={}#{:016x}", o.name, fnv1a(&o.tables_text())));
+            text.push_str(&format!(";ocean={}#{:016x}", o.name, o.tables_hash()));
         }
         text
     }
@@ -156,7 +296,7 @@ pub struct Axes<'a> {
     pub duration: f64,
     pub step: f64,
     /// None: a campaign without ocean axes.
-    pub ocean: Option<&'a OceanRun>,
+    pub ocean: Option<&'a Arc<Ocean>>,
 }
 
 impl Run {
@@ -209,9 +349,9 @@ pub fn expand(c: &Campaign) -> Plan {
             faults.extend(c.fault_times.iter().map(|&t| (set.clone(), Some(t))));
         }
     }
-    let oceans: Vec<Option<OceanRun>> = match &c.ocean {
+    let oceans: Vec<Option<&Arc<Ocean>>> = match &c.ocean {
         None => vec![None],
-        Some(o) => o.iter().cloned().map(Some).collect(),
+        Some(o) => o.iter().map(Some).collect(),
     };
     let mut runs = Vec::new();
     let mut seen = HashSet::new();
@@ -237,7 +377,7 @@ pub fn expand(c: &Campaign) -> Plan {
                                     start_offset: offset,
                                     duration: c.duration,
                                     step: c.step,
-                                    ocean: ocean.as_ref(),
+                                    ocean: *ocean,
                                 });
                                 if seen.insert(run.id.clone()) {
                                     runs.push(run);
@@ -262,16 +402,21 @@ pub fn expand(c: &Campaign) -> Plan {
         keep.sort_unstable();
         runs = keep.into_iter().map(|i| runs[i].clone()).collect();
     }
-    let mut all = c.metrics.join(",");
-    for r in &runs {
-        all.push_str(&r.id);
-    }
     let ocean = c.ocean.is_some();
+    Plan::new(c.metrics.clone(), fingerprint(&c.metrics, runs.iter().map(|r| r.id.as_str()), ocean), ocean, runs)
+}
+
+/// The fingerprint of a plan of these metrics and run ids (in order), with or without ocean axes.
+pub fn fingerprint<'a>(metrics: &[String], ids: impl Iterator<Item = &'a str>, ocean: bool) -> String {
+    let mut all = metrics.join(",");
+    for id in ids {
+        all.push_str(id);
+    }
     if ocean {
         // Its results have the ocean columns: not a folder of the same runs without them.
         all.push_str(";ocean");
     }
-    Plan { metrics: c.metrics.clone(), fingerprint: format!("{:016x}", fnv1a(&all)), ocean, runs }
+    format!("{:016x}", fnv1a(&all))
 }
 
 impl Run {

@@ -4,7 +4,8 @@
 //! each run goes through [`runner::run_one`], the local runner's code, and its row is the local
 //! runner's row by construction.
 //!
-//! Input: one run object per line, exactly as `--plan` / plan.json's `runs` array holds them.
+//! Input: one run object per line, as `--plan` / plan.json's `runs` array holds them but with its
+//! `ocean` the object of the plan's `oceans` it indexes (a run's own JSON, `Run`'s `Serialize`).
 //! Every line is read and checked before anything runs (a refused call runs nothing): unknown or
 //! missing keys, wrong types, values a campaign file could not give, and a run whose id or
 //! derived values (`label`, `eta0`, `current_ned`, ...) are not what the plan gives for its
@@ -103,7 +104,7 @@ fn parse_fields(text: &str) -> Result<Run, (String, String)> {
         lost_rank: f.take("lost_rank")?,
         // Only a campaign with ocean axes gives its runs an ocean.
         ocean: match f.map.contains_key("ocean") {
-            true => Some(f.take("ocean")?),
+            true => Some(crate::plan::Ocean::new(f.take("ocean")?)),
             false => None,
         },
     };
@@ -136,11 +137,12 @@ fn parse_fields(text: &str) -> Result<Run, (String, String)> {
     let ocean = match &given.ocean {
         None => None,
         Some(o) => {
+            let o: &crate::ocean::OceanRun = o;
             let base = crate::ocean::scenario(&o.tables).map_err(|m| ("ocean".to_string(), format!("tables: {m}")))?;
             let again = crate::ocean::resolve(&o.name, &base, &o.overrides()).map_err(|m| ("ocean".to_string(), format!("tables: {m}")))?;
             check(&again == o, "ocean", || format!("{} is not what its tables give ({})", to_value(o), to_value(&again)))?;
             o.plant(given.f_max, given.current_ned, given.eta0).map_err(|e| ("ocean".to_string(), format!("{e:#}")))?;
-            Some(again)
+            Some(crate::plan::Ocean::new(again))
         }
     };
     // Everything else follows from the axis values: the run is refused unless it is exactly the

@@ -306,3 +306,66 @@ fn an_ocean_files_max_substep_reaches_the_campaigns_plant() {
     assert_eq!(p.runs.len(), 2);
     assert!(p.runs.iter().all(|r| r.spec().plant.max_substep == 0.005 && r.spec().plant.sensors.is_some()));
 }
+
+/// The harbour's tables, as a run's ocean holds them.
+fn harbour_tables_text() -> String {
+    let s = ocean::read(&harbour()).unwrap();
+    ocean::resolve("h", &s, &ocean::Overrides::default()).unwrap().tables_text()
+}
+
+#[test]
+fn plan_json_holds_each_ocean_once_and_its_runs_index_it() {
+    let p = plan_in(&format!("{HEAD}kappa_r = [0.1, 0.2, 0.3, 0.4, 0.5]\nf_max = [50, 100]\nocean = [\"calm\", \"scenarios/harbour.toml\"]\nsensor_seed = [1, 2]\n"), &root());
+    // 5 κ_r x 2 F_max x (calm + 2 harbour seeds).
+    assert_eq!(p.runs.len(), 30);
+    let text = serde_json::to_string(&p).unwrap();
+    // The seabed is a harbour table: once per distinct harbour ocean, not once per run.
+    assert_eq!(text.matches("\"seabed\"").count(), 2, "{text}");
+    let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    let oceans = v["oceans"].as_array().unwrap();
+    assert_eq!(oceans.len(), 3);
+    for (r, j) in p.runs.iter().zip(v["runs"].as_array().unwrap()) {
+        let o = &oceans[j["ocean"].as_u64().unwrap() as usize];
+        assert_eq!(o, &serde_json::to_value(&***r.ocean.as_ref().unwrap()).unwrap());
+        assert_eq!(j["id"], serde_json::json!(r.id));
+    }
+    // A run on its own (a --run-json line) holds its ocean inline and reads back as itself.
+    let line = serde_json::to_string(&p.runs[1]).unwrap();
+    assert_eq!(&run_json::parse_run(&line, 1).unwrap(), &p.runs[1]);
+    // The plan is about one ocean's tables per distinct ocean plus the runs, not per run.
+    assert!(text.len() < 30 * 1200 + 3 * harbour_tables_text().len(), "{} bytes", text.len());
+}
+
+#[test]
+fn thousands_of_sensor_seeds_plan_in_time_linear_in_the_oceans() {
+    // Ideal sensors ignore the seed: one ocean, whatever the seeds; noisy ones one per seed.
+    let seeds = (1..=3000).map(|s| s.to_string()).collect::<Vec<_>>().join(", ");
+    let t0 = std::time::Instant::now();
+    let p = plan_in(&format!("{HEAD}ocean = [\"scenarios/harbour.toml\"]\nsensors = [\"ideal\", \"noisy\"]\nsensor_seed = [{seeds}]\n"), &root());
+    let took = t0.elapsed().as_secs_f64();
+    assert_eq!((p.runs.len(), p.oceans.len()), (3001, 3001));
+    let mut seen: Vec<_> = p.runs.iter().map(|r| r.ocean.as_ref().unwrap().sensor_seed).collect();
+    seen.sort();
+    seen.dedup();
+    assert_eq!(seen.len(), 3001, "ideal (no seed) and 3000 noisy seeds");
+    // The search of every earlier ocean took 20 s for 4000 seeds (release); a hash is linear.
+    assert!(took < 10.0, "{took} s");
+}
+
+#[test]
+fn an_ocean_file_above_the_size_limit_is_refused_naming_it_and_the_limit() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut text = String::from("sensors = \"noisy\"\n");
+    while text.len() as u64 <= ocean::MAX_FILE_BYTES {
+        text.push_str("# a comment line that makes the file large, not its tables .......................\n");
+    }
+    std::fs::write(dir.path().join("big.toml"), &text).unwrap();
+    let e = refused(&format!("{HEAD}ocean = [\"calm\",\n  \"big.toml\"]\n"), dir.path());
+    assert_eq!((e.line, e.key.as_str()), (Some(6), "parameters.ocean"), "{e}");
+    assert!(e.message.contains("big.toml") && e.message.contains(&ocean::MAX_FILE_BYTES.to_string()), "{e}");
+    // At the limit it is read.
+    text.truncate(ocean::MAX_FILE_BYTES as usize - 100);
+    text.truncate(text.rfind('\n').unwrap() + 1);
+    std::fs::write(dir.path().join("big.toml"), &text).unwrap();
+    assert_eq!(plan_in(&format!("{HEAD}ocean = [\"big.toml\"]\n"), dir.path()).runs.len(), 1);
+}

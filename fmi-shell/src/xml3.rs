@@ -1,7 +1,7 @@
 //! The FMI 3.0 `modelDescription.xml` from the same [`ModelInfo`] and table as the FMI 2.0
 //! one, through the array view of [`crate::fmi3::arrays`]: `fmiVersion="3.0"`, the GUID as
 //! `instantiationToken`, typed variable elements (`Float64`, `Int32`, `Boolean`) with
-//! `<Dimension>` for arrays, the independent variable `time`, and `<ModelStructure>` by
+//! `<Dimension>` for arrays (bounds only where every element has the same), the independent variable `time`, and `<ModelStructure>` by
 //! value reference. Deterministic, like the FMI 2.0 writer.
 
 use crate::fmi3::arrays::{Fmi3Variable, View};
@@ -23,6 +23,12 @@ fn start_text(elements: &[Variable]) -> Option<String> {
     texts.map(|t| t.join(" "))
 }
 
+/// An element's `[min, max]` for an array's description (FMI 3.0 has one pair a variable).
+fn bounds_text(e: &Variable) -> String {
+    let end = |b: Option<f64>, open: &str| b.map_or(open.to_string(), real_text);
+    format!("[{}, {}]", end(e.min, "-inf"), end(e.max, "inf"))
+}
+
 fn variable(w: &mut W, table: &[Variable], fv: &Fmi3Variable, units: &[Unit]) {
     let elements = &table[fv.first..fv.first + fv.len];
     let v = &elements[0];
@@ -36,6 +42,9 @@ fn variable(w: &mut W, table: &[Variable], fv: &Fmi3Variable, units: &[Unit]) {
     if let Some(units) = &fv.mixed_units {
         description += &format!(" [element units: {}]", units.join(", "));
     }
+    if fv.mixed_bounds {
+        description += &format!(" [element bounds: {}]", elements.iter().map(bounds_text).collect::<Vec<_>>().join(", "));
+    }
     let mut attrs = variable_attributes(fv.name.clone(), fv.value_reference, description, v);
     if fv.var_type == VarType::Real {
         unit_attributes(&mut attrs, fv.unit, units);
@@ -43,7 +52,9 @@ fn variable(w: &mut W, table: &[Variable], fv: &Fmi3Variable, units: &[Unit]) {
     if let Some(s) = start_text(elements) {
         attrs.push(("start", s));
     }
-    bound_attributes(&mut attrs, v, fv.var_type);
+    if !fv.mixed_bounds {
+        bound_attributes(&mut attrs, v, fv.var_type);
+    }
     if fv.is_array {
         start(w, tag, &attrs);
         empty(w, "Dimension", &[("start", fv.len.to_string())]);

@@ -242,7 +242,7 @@ impl<M: Model> Drop for H<M> {
     }
 }
 
-use common::{Toy, FAIL, INP, OUT, PANIC};
+use common::{as_version_1, bit_flips, crc32_reference, names_the_damage, Toy, FAIL, INP, OUT, PANIC};
 
 fn set_int<M: Model>(h: &H<M>, vr: u32, x: i32) -> fmi3Status {
     unsafe { f::set_int32::<M>(h.c, &vr, 1, &x, 1) }
@@ -483,6 +483,47 @@ fn fmu_state_round_trip_and_serialization() {
     assert_eq!(unsafe { f::deserialize_fmu_state::<Vec3>(b.c, v2.as_ptr(), v2.len(), &mut r) }, ERROR);
     assert!(b.last().contains("FMI 2.0"), "{}", b.last());
     assert!(r.is_null());
+}
+
+/// As the FMI 2.0 test: every single-bit flip of a serialized FMI 3.0 state is refused, naming
+/// the damage, the FMUState passed in keeps what it held; the untouched bytes restore bit for bit,
+/// a state of the previous format (no checksum) is refused saying so.
+#[test]
+fn every_flipped_bit_of_a_serialized_fmi3_state_is_refused_and_changes_nothing() {
+    let a = H::<Vec3>::initialized();
+    assert_eq!(a.set(&[U], &[1.0, -2.0, 0.5]), OK);
+    assert_eq!(a.step(0.0, 0.1).0, OK);
+    let saved = a.got(&[Y, U], 6);
+    let mut s: fmi3FMUState = std::ptr::null_mut();
+    assert_eq!(unsafe { f::get_fmu_state::<Vec3>(a.c, &mut s) }, OK);
+    let mut size = 0usize;
+    assert_eq!(unsafe { f::serialized_fmu_state_size::<Vec3>(a.c, s, &mut size) }, OK);
+    let mut bytes = vec![0u8; size];
+    assert_eq!(unsafe { f::serialize_fmu_state::<Vec3>(a.c, s, bytes.as_mut_ptr(), size) }, OK);
+    assert_eq!(&bytes[size - 4..], &crc32_reference(&bytes[..size - 4]).to_le_bytes());
+    assert_eq!(a.set(&[U], &[0.0, 0.0, 0.0]), OK);
+    assert_eq!(a.step(0.1, 0.1).0, OK);
+    let moved = a.got(&[Y, U], 6);
+    assert_ne!(moved, saved);
+    for (bit, b) in bit_flips(&bytes) {
+        let mut into = s;
+        assert_eq!(unsafe { f::deserialize_fmu_state::<Vec3>(a.c, b.as_ptr(), b.len(), &mut into) }, ERROR, "bit {bit} flipped was accepted");
+        assert!(names_the_damage(bit, &a.last()), "bit {bit}: {}", a.last());
+    }
+    assert_eq!(a.got(&[Y, U], 6), moved, "refusals changed the instance");
+    assert_eq!(unsafe { f::set_fmu_state::<Vec3>(a.c, s) }, OK);
+    assert_eq!(a.got(&[Y, U], 6), saved, "refusals changed the FMUState they were given");
+    let old = as_version_1(&bytes);
+    let mut r: fmi3FMUState = std::ptr::null_mut();
+    assert_eq!(unsafe { f::deserialize_fmu_state::<Vec3>(a.c, old.as_ptr(), old.len(), &mut r) }, ERROR);
+    assert!(a.last().contains("format version 1") && a.last().contains("checksum"), "{}", a.last());
+    assert_eq!(unsafe { f::deserialize_fmu_state::<Vec3>(a.c, bytes.as_ptr(), bytes.len(), &mut r) }, OK);
+    let b = H::<Vec3>::initialized();
+    assert_eq!(unsafe { f::set_fmu_state::<Vec3>(b.c, r) }, OK);
+    let bits = |x: Vec<f64>| x.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+    assert_eq!(bits(b.got(&[Y, U], 6)), bits(saved));
+    assert_eq!(unsafe { f::free_fmu_state::<Vec3>(a.c, &mut r) }, OK);
+    assert_eq!(unsafe { f::free_fmu_state::<Vec3>(a.c, &mut s) }, OK);
 }
 
 #[test]

@@ -226,6 +226,10 @@ fn fmu_state_round_trip_in_memory_and_serialized() {
     let guid_at = bytes.windows(GUID.len()).position(|w| w.iter().zip(GUID.bytes()).all(|(&a, b)| a as u8 == b)).unwrap();
     let mut wrong = bytes.clone();
     wrong[guid_at + 1] = b'f' as fmi2Byte;
+    // A state of another model has a valid checksum of its own: it is the GUID that is refused.
+    let mut sealed: Vec<u8> = wrong.iter().map(|&b| b as u8).collect();
+    reseal(&mut sealed);
+    let wrong: Vec<fmi2Byte> = sealed.iter().map(|&b| b as fmi2Byte).collect();
     let mut s3: fmi2FMUstate = std::ptr::null_mut();
     assert_eq!(unsafe { f::de_serialize_fmu_state::<Toy>(h.c, wrong.as_ptr(), n, &mut s3) }, ERROR);
     assert!(h.last().contains("GUID"), "{}", h.last());
@@ -296,4 +300,56 @@ fn derivative_functions_are_refused_by_design() {
     assert_eq!(unsafe { f::set_real_input_derivatives::<Toy>(h.c, &INP, 1, &order, &1.0) }, ERROR);
     assert_eq!(unsafe { f::get_real_output_derivatives::<Toy>(h.c, &OUT, 1, &order, &mut x) }, ERROR);
     assert_eq!(h.step(0.0, 0.1), OK, "still usable");
+}
+
+/// Every single-bit flip of a serialized state is refused (the CRC32 catches all of them) with a
+/// message naming the damage, and refusing it changes nothing: the FMU state passed in keeps what
+/// it held, the instance goes on. The untouched bytes still restore bit for bit; bytes of the
+/// previous format (no checksum) are refused, saying so.
+#[test]
+fn every_flipped_bit_of_a_serialized_state_is_refused_and_changes_nothing() {
+    let h = Harness::initialized();
+    assert_eq!(h.set_reals(&[INP], &[0.75]), OK);
+    assert_eq!(h.step(0.0, 1.0), OK);
+    let saved = (h.get(OUT), h.get(INP));
+    let mut s: fmi2FMUstate = std::ptr::null_mut();
+    assert_eq!(unsafe { f::get_fmu_state::<Toy>(h.c, &mut s) }, OK);
+    let mut n = 0usize;
+    assert_eq!(unsafe { f::serialized_fmu_state_size::<Toy>(h.c, s, &mut n) }, OK);
+    let mut raw = vec![0 as fmi2Byte; n];
+    assert_eq!(unsafe { f::serialize_fmu_state::<Toy>(h.c, s, raw.as_mut_ptr(), n) }, OK);
+    let bytes: Vec<u8> = raw.iter().map(|&b| b as u8).collect();
+    assert_eq!(&bytes[8..12], &2u32.to_le_bytes(), "format version 2");
+    assert_eq!(&bytes[n - 4..], &crc32_reference(&bytes[..n - 4]).to_le_bytes(), "the last 4 bytes are the CRC32 of the rest");
+    let deserialize = |b: &[u8], into: &mut fmi2FMUstate| unsafe { f::de_serialize_fmu_state::<Toy>(h.c, b.as_ptr() as *const fmi2Byte, b.len(), into) };
+
+    // Move the instance on, so that a wrongly accepted state would show.
+    assert_eq!(h.set_reals(&[INP], &[-2.0]), OK);
+    assert_eq!(h.step(1.0, 1.0), OK);
+    let moved = (h.get(OUT), h.get(INP));
+    assert_ne!(moved, saved);
+    let mut refused = 0;
+    for (bit, b) in bit_flips(&bytes) {
+        // Into the existing FMU state `s`: a refusal must leave it as it was.
+        let mut into = s;
+        assert_eq!(deserialize(&b, &mut into), ERROR, "bit {bit} flipped was accepted");
+        assert!(names_the_damage(bit, &h.last()), "bit {bit}: {}", h.last());
+        assert_eq!(into, s);
+        refused += 1;
+    }
+    assert_eq!(refused, 8 * n);
+    assert_eq!((h.get(OUT), h.get(INP)), moved, "refusals changed the instance");
+    assert_eq!(unsafe { f::set_fmu_state::<Toy>(h.c, s) }, OK);
+    assert_eq!((h.get(OUT), h.get(INP)), saved, "refusals changed the FMU state they were given");
+
+    let old = as_version_1(&bytes);
+    let mut none: fmi2FMUstate = std::ptr::null_mut();
+    assert_eq!(deserialize(&old, &mut none), ERROR);
+    assert!(h.last().contains("format version 1") && h.last().contains("checksum"), "{}", h.last());
+    assert_eq!(deserialize(&bytes, &mut none), OK, "the untouched bytes");
+    let other = Harness::initialized();
+    assert_eq!(unsafe { f::set_fmu_state::<Toy>(other.c, none) }, OK);
+    assert_eq!((other.get(OUT).to_bits(), other.get(INP).to_bits()), (saved.0.to_bits(), saved.1.to_bits()));
+    assert_eq!(unsafe { f::free_fmu_state::<Toy>(h.c, &mut none) }, OK);
+    assert_eq!(unsafe { f::free_fmu_state::<Toy>(h.c, &mut s) }, OK);
 }

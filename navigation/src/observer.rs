@@ -322,7 +322,10 @@ impl Observer {
             f.predict(h * rate);
         }
         for i in 0..3 {
-            self.p_out[i] += h * self.v_out[i];
+            // The first half of the trapezoid that integrates the handed-over velocity; `correct`
+            // adds the second with the velocity it hands over (a forward-Euler pose lagged the
+            // velocity by one step and moved law 1's calm cost by 1.5 %: docs/navigation.md).
+            self.p_out[i] += 0.5 * h * self.v_out[i];
         }
     }
 
@@ -356,6 +359,9 @@ impl Observer {
         for i in 0..3 {
             let (p, v) = (self.axes[i].x[P_L], self.axes[i].x[V_L]);
             if self.config.kind == ObserverKind::WaveFilter {
+                // p_out += h/2 v_out with v_out = v + k_o (p - p_out), solved for p_out.
+                let h = self.config.step;
+                self.p_out[i] = (self.p_out[i] + 0.5 * h * (v + k_o * p)) / (1.0 + 0.5 * h * k_o);
                 self.v_out[i] = v + k_o * (p - self.p_out[i]);
             } else {
                 // The noise-only filter hands over its estimate as it is.

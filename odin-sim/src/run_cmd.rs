@@ -17,7 +17,7 @@ use std::process::ExitCode;
 
 #[derive(Args, Clone)]
 pub struct RunArgs {
-    /// Scenario file (TOML; keys: duration, step, kappa_region, kappa_conventional, faults, eta0, f_max, thruster_time_constant, current, l_d_scale, allocator, controller_f_max, law, sensors ("ideal" | "noisy"), sensor_seed, record_every, max_substep (the plant's longest rapier step, s: 0.0025 by default, at most 0.01), observer ("none" | "kf" | "wave_filter": docs/navigation.md), and the tables [current_process], [yoerger_thrusters], [seabed], [[obstacles]] and [waves]: docs/ocean.md).
+    /// Scenario file (TOML; keys: duration, step, kappa_region, kappa_conventional, faults, eta0, f_max, thruster_time_constant, current, l_d_scale, allocator, controller_f_max, law, sensors ("ideal" | "noisy"), sensor_seed, usbl_latency, usbl_outlier_probability, usbl_outlier_sigma, dvl_noise_per_speed (docs/ocean.md), record_every, max_substep (the plant's longest rapier step, s: 0.0025 by default, at most 0.01), observer ("none" | "kf" | "wave_filter": docs/navigation.md), and the tables [current_process], [yoerger_thrusters], [seabed], [[obstacles]] and [waves]: docs/ocean.md).
     #[arg(long)]
     scenario: Option<PathBuf>,
     /// Duration of each run (s).

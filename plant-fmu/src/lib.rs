@@ -6,9 +6,10 @@
 
 use fmi_shell::{Causality, DisplayUnit, Element, Model, ModelError, ModelInfo, ModelResult, Table, Unit, Variability, Variable, DEGREES};
 use plant_rapier::config::{PlantConfig, DEFAULT_F_MAX};
-use plant_rapier::ocean::{CurrentProcessConfig, GaussMarkov};
+use plant_rapier::ocean::{check_current_speed, CurrentProcessConfig, GaussMarkov};
 use plant_rapier::plant::{RapierPlant, MAX_SUBSTEPS_PER_CALL};
 use plant_rapier::thrusters::{Bessa, ThrusterDynamics, Yoerger};
+use plant_rapier::waves::WaveConfig;
 use std::sync::OnceLock;
 use vehicle::{Thrust, Vec3, Vec6, N_THRUSTERS};
 
@@ -97,6 +98,36 @@ pub const VR_OBSTACLE_RESTITUTION: u32 = 170;
 /// attitude, velocity, angular rate) has delivered, so that a master can tell a new reading of
 /// `eta_measured`, `nu_measured` from a held one.
 pub const VR_SENSOR_COUNT: u32 = 171;
+/// The IMU's accelerometers and the sensors' further options (docs/ocean.md), Reals in the order
+/// of [`SENSOR_OPTIONS`] from `VR_ACCELEROMETER_SIGMA` on; outputs `accelerometer[1..3]` (the
+/// specific force, m/s², body frame) and the Integer `accelerometer_count`.
+pub const VR_ACCELEROMETER_SIGMA: u32 = 176;
+pub const VR_ACCELEROMETER_BIAS_WALK: u32 = 177;
+pub const VR_ACCELEROMETER_RATE: u32 = 178;
+pub const VR_USBL_LATENCY: u32 = 179;
+pub const VR_USBL_OUTLIER_PROBABILITY: u32 = 180;
+pub const VR_USBL_OUTLIER_SIGMA: u32 = 181;
+pub const VR_DVL_NOISE_PER_SPEED: u32 = 182;
+pub const VR_ACCELEROMETER: u32 = 183;
+pub const VR_ACCELEROMETER_COUNT: u32 = 186;
+/// A Real parameter of the table: name, unit, min, max, description.
+pub type RealParameter = (&'static str, Option<&'static str>, Option<f64>, Option<f64>, &'static str);
+/// The Real sensor options from `VR_ACCELEROMETER_SIGMA` on.
+pub const SENSOR_OPTIONS: [RealParameter; 7] = [
+    ("accelerometer_sigma", Some("m/s2"), Some(0.0), None, "white noise sigma (>= 0) of the accelerometers' specific force"),
+    ("accelerometer_bias_walk", None, Some(0.0), None, "bias random walk (>= 0; m/s2 per sqrt(s)) of the accelerometers"),
+    (
+        "accelerometer_rate",
+        Some("Hz"),
+        Some(plant_rapier::sensors::MIN_SENSOR_RATE),
+        Some(plant_rapier::sensors::MAX_SENSOR_RATE),
+        "readings per second (in [0.001, 10000]) of the accelerometers",
+    ),
+    ("usbl_latency", Some("s"), Some(0.0), None, "a position fix (x, y) is held from this long after the instant it measures on; in [0, 1 / sensor_rate[1]); 0: none"),
+    ("usbl_outlier_probability", None, Some(0.0), Some(1.0), "probability (in [0, 1]) that a position fix is an outlier; 0: none"),
+    ("usbl_outlier_sigma", Some("m"), Some(0.0), None, "standard deviation (>= 0) of an outlier's extra error on x and y"),
+    ("dvl_noise_per_speed", None, Some(0.0), None, "the DVL's sigma grows by this times the speed |(u, v, w)| (>= 0; 0.003 is 0.3 %); 0: constant"),
+];
 /// How many obstacles the FMU can hold (convex hulls and more obstacles: scenario files and
 /// the library).
 pub const N_OBSTACLE_SLOTS: usize = 4;
@@ -125,6 +156,7 @@ static INFO: ModelInfo = ModelInfo {
         Unit { name: "N.m.s/rad", kg: 1, m: 2, s: -1, rad: -1, display: None },
         Unit { name: "N.m.s2/rad2", kg: 1, m: 2, s: 0, rad: -2, display: None },
         Unit { name: "rad2/s2", kg: 0, m: 0, s: -2, rad: 2, display: None },
+        Unit { name: "m/s2", kg: 0, m: 1, s: -2, rad: 0, display: None },
     ],
     default_experiment: (0.0, 300.0, 0.01),
     can_get_and_set_fmu_state: true,
@@ -447,6 +479,35 @@ fn variables() -> Vec<Variable> {
         });
         debug_assert_eq!(vr, VR_SENSOR_COUNT + g as u32);
     }
+    for (i, (name, unit, min, max, words)) in SENSOR_OPTIONS.into_iter().enumerate() {
+        let vr = t.reals(name, Parameter, Fixed, [el(Some(sp.options[i]), unit, words.into())]);
+        t.bound(vr, 1, min, max);
+        debug_assert_eq!(vr, VR_ACCELEROMETER_SIGMA + i as u32);
+    }
+    let axes = ["x (forward)", "y (starboard)", "z (down)"];
+    let vr = t.reals(
+        "accelerometer",
+        Output,
+        Continuous,
+        axes.map(|a| {
+            el(None, Some("m/s2"), format!("measured specific force R^T (dv/dt - g), body frame {a}; with sensors_model = 0, the true one over the last rapier sub-step"))
+        }),
+    );
+    debug_assert_eq!(vr, VR_ACCELEROMETER);
+    let vr = t.push(Variable {
+        name: "accelerometer_count".into(),
+        value_reference: 0,
+        causality: Output,
+        variability: Discrete,
+        initial: Some(fmi_shell::Initial::Calculated),
+        start: fmi_shell::Start::Integer(None),
+        unit: None,
+        min: None,
+        max: None,
+        description: "readings the accelerometers have delivered, the one at t = 0 included, modulo 2^31: a new value means a new reading in accelerometer; with sensors_model = 0, 1 + the rapier sub-steps taken".into(),
+        feedthrough: false,
+    });
+    debug_assert_eq!(vr, VR_ACCELEROMETER_COUNT);
     t.into_vec()
 }
 
@@ -841,43 +902,70 @@ pub struct SensorParams {
     pub sigma: [f64; 5],
     pub bias_walk: [f64; 5],
     pub rate: [f64; 5],
+    /// In the order of [`SENSOR_OPTIONS`]: the accelerometers' sigma, bias walk and rate, the
+    /// USBL's latency, outlier probability and outlier sigma, the DVL's noise per speed.
+    pub options: [f64; 7],
 }
 
 impl Default for SensorParams {
     fn default() -> Self {
         let d = plant_rapier::sensors::SensorsConfig::default();
+        let a = d.accelerometer;
         Self {
             model: 0,
             seed: 0,
             sigma: d.groups.map(|g| g.sigma),
             bias_walk: d.groups.map(|g| g.bias_walk),
             rate: d.groups.map(|g| g.rate),
+            options: [a.sigma, a.bias_walk, a.rate, d.position_latency, d.position_outlier_probability, d.position_outlier_sigma, d.velocity_noise_per_speed],
         }
     }
 }
 
 impl SensorParams {
-    const NUMBERS: usize = 2 + 15;
+    const NUMBERS: usize = 2 + 15 + 7;
 
     fn numbers(&self) -> Vec<f64> {
         let mut v = vec![f64::from(self.model), f64::from(self.seed)];
         v.extend(self.sigma);
         v.extend(self.bias_walk);
         v.extend(self.rate);
+        v.extend(self.options);
         v
     }
 
     fn from_numbers(n: &[f64]) -> Self {
         let a = |i: usize| -> [f64; 5] { std::array::from_fn(|k| n[i + k]) };
-        Self { model: n[0] as i32, seed: n[1] as i32, sigma: a(2), bias_walk: a(7), rate: a(12) }
+        Self {
+            model: n[0] as i32,
+            seed: n[1] as i32,
+            sigma: a(2),
+            bias_walk: a(7),
+            rate: a(12),
+            options: std::array::from_fn(|k| n[17 + k]),
+        }
     }
 
     fn sensor(&self, g: usize) -> plant_rapier::sensors::Sensor {
         plant_rapier::sensors::Sensor { sigma: self.sigma[g], bias_walk: self.bias_walk[g], rate: self.rate[g] }
     }
 
+    /// The plant's sensors from these parameters, whatever `model`.
+    fn config(&self) -> plant_rapier::sensors::SensorsConfig {
+        let o = &self.options;
+        plant_rapier::sensors::SensorsConfig {
+            groups: std::array::from_fn(|g| self.sensor(g)),
+            seed: u64::from(self.seed as u32),
+            accelerometer: plant_rapier::sensors::Sensor { sigma: o[0], bias_walk: o[1], rate: o[2] },
+            position_latency: o[3],
+            position_outlier_probability: o[4],
+            position_outlier_sigma: o[5],
+            velocity_noise_per_speed: o[6],
+        }
+    }
+
     fn sensors(&self) -> Option<plant_rapier::sensors::SensorsConfig> {
-        (self.model == 1).then(|| plant_rapier::sensors::SensorsConfig { groups: std::array::from_fn(|g| self.sensor(g)), seed: u64::from(self.seed as u32), ..Default::default() })
+        (self.model == 1).then(|| self.config())
     }
 
     /// Whether `value` may be set at `vr` (a sensor Real or not): the group with it in its place
@@ -893,7 +981,12 @@ impl SensorParams {
                 return p.sensor(g).validate(group).map_err(|e| ModelError::error(format!("{name}[{}] = {value} refused: {e}", g + 1)));
             }
         }
-        Ok(())
+        // An option goes through the whole configuration's check (the latency's range is the
+        // position sensor's period); the accelerometers' numbers through their group's.
+        let Some(i) = index(vr, VR_ACCELEROMETER_SIGMA, SENSOR_OPTIONS.len()) else { return Ok(()) };
+        let config = p.config();
+        let checked = if i < 3 { config.accelerometer.validate(plant_rapier::sensors::ACCELEROMETER) } else { config.validate() };
+        checked.map_err(|e| ModelError::error(format!("{} = {value} refused: {e}", SENSOR_OPTIONS[i].0)))
     }
 
     fn value_mut(&mut self, vr: u32) -> Option<&mut f64> {
@@ -902,7 +995,7 @@ impl SensorParams {
                 return Some(&mut a[i]);
             }
         }
-        None
+        index(vr, VR_ACCELEROMETER_SIGMA, SENSOR_OPTIONS.len()).map(|i| &mut self.options[i])
     }
 }
 
@@ -1030,16 +1123,31 @@ impl PlantModel {
     /// far. A master that reads eta_measured in initialization mode (libcosim does, and so hands the
     /// controller its first input) then sees what the plant reports at t = 0, not the true state.
     fn measured(&self) -> (Vec6, Vec6) {
-        if let Some(p) = &self.plant {
-            return p.measured();
+        match &self.plant {
+            Some(p) => p.measured(),
+            None => self.first_readings().map_or((self.config.eta0, self.config.nu0), |s| s.measured()),
         }
-        let (eta, nu) = (self.config.eta0, self.config.nu0);
-        // Parameters that the plant would refuse leave the true state here; leaving
-        // initialization mode reports them.
-        match self.sensor_params.sensors().map(|c| plant_rapier::sensors::Sensors::new(c, &plant_rapier::sensors::truth(&eta, &nu))) {
-            Some(Ok(sensors)) => sensors.measured(),
-            _ => (eta, nu),
+    }
+
+    /// `accelerometer[1..3]`: as [`Self::measured`], the built plant's held reading, and before
+    /// it is built the first (t = 0, of the unaccelerated vehicle at eta_start).
+    fn accelerometer(&self) -> Vec3 {
+        match &self.plant {
+            Some(p) => p.measured_specific_force(),
+            None => self.first_readings().map_or_else(|| self.unaccelerated().into(), |s| s.accelerometer().into()),
         }
+    }
+
+    fn unaccelerated(&self) -> [f64; 3] {
+        plant_rapier::sensors::unaccelerated_specific_force(&self.config.eta0, self.config.params.gravity)
+    }
+
+    /// The sensors as the plant would start them from the parameters set so far: None with ideal
+    /// sensors, and with parameters that the plant would refuse (the outputs are then the truth;
+    /// leaving initialization mode reports them).
+    fn first_readings(&self) -> Option<plant_rapier::sensors::Sensors> {
+        let truth = plant_rapier::sensors::truth(&self.config.eta0, &self.config.nu0);
+        self.sensor_params.sensors().and_then(|c| plant_rapier::sensors::Sensors::new(c, &truth, &self.unaccelerated()).ok())
     }
 
     /// `sensor_count[g + 1]`: the built plant's count of group g, modulo 2^31 (an FMI Integer
@@ -1047,6 +1155,12 @@ impl PlantModel {
     /// plant is built (the readings at t = 0 are the only ones then).
     fn sensor_count(&self, g: usize) -> i32 {
         let c = self.plant.as_ref().map_or(1, |p| p.sensor_counts()[g]);
+        (c % (1 << 31)) as i32
+    }
+
+    /// `accelerometer_count`, as [`Self::sensor_count`].
+    fn accelerometer_count(&self) -> i32 {
+        let c = self.plant.as_ref().map_or(1, RapierPlant::accelerometer_count);
         (c % (1 << 31)) as i32
     }
 
@@ -1098,6 +1212,34 @@ impl PlantModel {
 
 fn plant_error(e: plant_rapier::PlantError) -> ModelError {
     ModelError::error(format!("OdinPlant: {e}"))
+}
+
+impl PlantModel {
+    /// The checks of the Reals whose bound the plant states (so that it is stated once): the
+    /// current's speed (the input with this element set), the varying current's mean speed and
+    /// σ, the sea's height and period. Refused when set, naming the variable, with the plant's
+    /// reason and bound.
+    fn check_bounded_real(&self, vr: u32, value: f64) -> ModelResult<()> {
+        let refuse = |name: String| move |e: plant_rapier::PlantError| ModelError::error(format!("{name} = {value} refused: {e}"));
+        if let Some(i) = index(vr, VR_CURRENT, 3) {
+            let mut current = self.current;
+            current[i] = value;
+            check_current_speed("|current| (the current's speed)", current.norm()).map_err(refuse(format!("current[{}]", i + 1)))?;
+        }
+        if vr == VR_CURRENT_MEAN {
+            check_current_speed("current speed mean", value).map_err(refuse("current_mean[1]".into()))?;
+        }
+        if vr == VR_CURRENT_SIGMA {
+            check_current_speed("current speed sigma", value).map_err(refuse("current_sigma[1]".into()))?;
+        }
+        if vr == VR_WAVE_HEIGHT {
+            WaveConfig::check_significant_height(value).map_err(refuse("wave_height".into()))?;
+        }
+        if vr == VR_WAVE_HEIGHT + 1 {
+            WaveConfig::check_peak_period(value).map_err(refuse("wave_period".into()))?;
+        }
+        Ok(())
+    }
 }
 
 impl Model for PlantModel {
@@ -1176,6 +1318,8 @@ impl Model for PlantModel {
             Ok(self.fault.reported(self.time)[i])
         } else if let Some(x) = self.obstacle_params.clone().value_mut(vr) {
             Ok(*x)
+        } else if let Some(i) = index(vr, VR_ACCELEROMETER, 3) {
+            Ok(self.accelerometer()[i])
         } else {
             Err(ModelError::error(format!("no Real variable with value reference {vr}")))
         }
@@ -1298,12 +1442,7 @@ impl Model for PlantModel {
             }
         }
         self.sensor_params.check(vr, value)?;
-        let wave_positive = [(VR_WAVE_HEIGHT, "wave_height"), (VR_WAVE_HEIGHT + 1, "wave_period")];
-        if let Some((_, name)) = wave_positive.iter().find(|(v, _)| *v == vr) {
-            if value <= 0.0 {
-                return Err(ModelError::error(format!("{name} must be > 0, got {value}")));
-            }
-        }
+        self.check_bounded_real(vr, value)?;
         if vr == VR_WAVE_HEIGHT + 2 && value < 1.0 {
             return Err(ModelError::error(format!("wave_gamma must be >= 1, got {value}")));
         }
@@ -1348,6 +1487,7 @@ impl Model for PlantModel {
             VR_WAVE_SEED => Ok(self.wave_params.seed),
             VR_WAVE_COMPONENTS => Ok(self.wave_params.components),
             VR_CURRENT_SEED => Ok(self.current_params.seed),
+            VR_ACCELEROMETER_COUNT => Ok(self.accelerometer_count()),
             _ => match (index(vr, VR_OBSTACLE_SHAPE, N_OBSTACLE_SLOTS), index(vr, VR_SENSOR_COUNT, 5)) {
                 (Some(i), _) => Ok(self.obstacle_params.shape[i]),
                 (_, Some(g)) => Ok(self.sensor_count(g)),

@@ -17,32 +17,35 @@ fn variable_table_is_the_specified_one() {
     let count = |c: Causality| vars.iter().filter(|v| v.causality == c).count();
     assert_eq!(count(Causality::Input), 8 + 8 + 3);
     // η, ν, the seabed's contact flag and force, the measured η and ν, the reported health, the
-    // sensors' reading counts.
-    assert_eq!(count(Causality::Output), 12 + 1 + 3 + 12 + 8 + 5);
+    // sensors' reading counts, the accelerometers' reading and count.
+    assert_eq!(count(Causality::Output), 12 + 1 + 3 + 12 + 8 + 5 + 3 + 1);
     // 14 of the plant, 16 Reals and 2 Integers of the varying current, 4 Reals and an Integer of
     // the thrusters' dynamics, 3 Reals and an Integer of the seabed.
     // ... and 15 Reals and 2 Integers of the sensors.
     // ... and 6 Reals and 3 Integers of the waves, and the fault's time and 8 healths.
     // ... and 5 Reals of Bessa's thruster, and 4 obstacle slots (an Integer shape, 3 + 3 + 1
     // Reals each) with 2 shared Reals.
-    assert_eq!(count(Causality::Parameter), 14 + 16 + 2 + 4 + 1 + 3 + 1 + 15 + 2 + 6 + 3 + 1 + 8 + 5 + 4 * 8 + 2);
+    // ... and 7 Reals of the accelerometers and the sensors' options.
+    assert_eq!(count(Causality::Parameter), 14 + 16 + 2 + 4 + 1 + 3 + 1 + 15 + 2 + 6 + 3 + 1 + 8 + 5 + 4 * 8 + 2 + 7);
     // The variables added after reported_health come after it, in one run to the end.
     assert_eq!(VR_THRUSTER_INERTIA, VR_REPORTED_HEALTH + 8);
     assert_eq!(VR_SENSOR_COUNT, VR_OBSTACLE_RESTITUTION + 1);
-    assert_eq!(vars.last().unwrap().value_reference, VR_SENSOR_COUNT + 4);
+    assert_eq!(VR_ACCELEROMETER_SIGMA, VR_SENSOR_COUNT + 5);
+    assert_eq!(vars.last().unwrap().value_reference, VR_ACCELEROMETER_COUNT);
     for v in vars {
         let not_real =
             ["current_model", "current_seed", "thruster_model", "seabed_model", "contact", "sensors_model", "sensors_seed", "wave_model", "wave_seed", "wave_components"]
                 .contains(&v.name.as_str())
                 || v.name.starts_with("obstacle_shape[")
-                || v.name.starts_with("sensor_count[");
+                || v.name.starts_with("sensor_count[")
+                || v.name == "accelerometer_count";
         assert!(matches!(v.start, Start::Real(_)) != not_real, "{}", v.name);
         match v.causality {
             Causality::Output if v.name == "contact" => {
                 assert!(!v.feedthrough && v.initial == Some(Initial::Calculated) && v.start == Start::Boolean(None));
                 assert_eq!(v.variability, Variability::Discrete);
             }
-            Causality::Output if v.name.starts_with("sensor_count[") => {
+            Causality::Output if v.name.starts_with("sensor_count[") || v.name == "accelerometer_count" => {
                 assert!(!v.feedthrough && v.initial == Some(Initial::Calculated) && v.start == Start::Integer(None), "{}", v.name);
                 assert_eq!(v.variability, Variability::Discrete);
             }
@@ -340,11 +343,13 @@ fn sensor_count_steps_on_each_new_reading_and_continues_from_a_serialized_state(
 
 #[test]
 fn a_sensor_rate_outside_its_range_is_refused_naming_the_variable_group_and_range() {
-    for (vr, value, name, group) in [
-        (VR_SENSOR_RATE + 4, 5e-324, "sensor_rate[5]", "angular_rate"),
-        (VR_SENSOR_RATE, 1e300, "sensor_rate[1]", "position"),
-        (VR_SENSOR_RATE + 2, 0.0, "sensor_rate[3]", "attitude"),
-        (VR_SENSOR_SIGMA + 1, -0.5, "sensor_sigma[2]", "depth"),
+    // The plant library writes its numbers short (at most 17 significant digits: 5e-324, not 324
+    // decimals): `short` is how the value reads in its message.
+    for (vr, value, short, name, group) in [
+        (VR_SENSOR_RATE + 4, 5e-324, "5e-324", "sensor_rate[5]", "angular_rate"),
+        (VR_SENSOR_RATE, 1e300, "1e300", "sensor_rate[1]", "position"),
+        (VR_SENSOR_RATE + 2, 0.0, "0", "sensor_rate[3]", "attitude"),
+        (VR_SENSOR_SIGMA + 1, -0.5, "-0.5", "sensor_sigma[2]", "depth"),
     ] {
         let e = PlantModel::new().check_real(vr, value).unwrap_err().message;
         assert!(e.contains(name) && e.contains(group) && e.contains(&value.to_string()), "{e}");
@@ -357,7 +362,7 @@ fn a_sensor_rate_outside_its_range_is_refused_naming_the_variable_group_and_rang
         m.set_integer(VR_SENSORS_MODEL, 1).unwrap();
         m.set_real(vr, value).unwrap();
         let e = m.exit_initialization(0.0).unwrap_err().message;
-        assert!(e.contains(group) && e.contains(&value.to_string()), "{e}");
+        assert!(e.contains(group) && e.contains(&format!("= {short} is out of range")), "{e}");
     }
     for rate in [1e-3, 1e4] {
         PlantModel::new().check_real(VR_SENSOR_RATE, rate).unwrap();
@@ -748,4 +753,118 @@ fn bad_obstacles_are_refused_naming_the_variable() {
     m.set_real(VR_OBSTACLE_YAW, std::f64::consts::FRAC_PI_2).unwrap();
     let e = m.exit_initialization(0.0).unwrap_err();
     assert!(e.message.contains("obstacle 1 (obstacle_shape[1])"), "{}", e.message);
+}
+
+/// The plant FMU with noisy sensors and the sensor options set, and the library plant with the
+/// same configuration written out here: the FMU maps each option onto the library's field.
+#[test]
+fn the_sensor_options_and_accelerometers_of_the_fmu_are_the_librarys() {
+    use plant_rapier::sensors::{Sensor, SensorsConfig};
+    let options = [
+        (VR_ACCELEROMETER_SIGMA, 0.05),
+        (VR_ACCELEROMETER_BIAS_WALK, 0.002),
+        (VR_ACCELEROMETER_RATE, 331.0),
+        (VR_USBL_LATENCY, 0.3),
+        (VR_USBL_OUTLIER_PROBABILITY, 0.4),
+        (VR_USBL_OUTLIER_SIGMA, 2.0),
+        (VR_DVL_NOISE_PER_SPEED, 0.01),
+    ];
+    let mut m = PlantModel::new();
+    m.set_integer(VR_SENSORS_MODEL, 1).unwrap();
+    m.set_integer(VR_SENSORS_SEED, 4).unwrap();
+    for (vr, x) in options {
+        m.check_real(vr, x).unwrap();
+        m.set_real(vr, x).unwrap();
+        assert_eq!(m.get_real(vr).unwrap(), x);
+    }
+    let sensors = SensorsConfig {
+        seed: 4,
+        accelerometer: Sensor { sigma: 0.05, bias_walk: 0.002, rate: 331.0 },
+        position_latency: 0.3,
+        position_outlier_probability: 0.4,
+        position_outlier_sigma: 2.0,
+        velocity_noise_per_speed: 0.01,
+        ..SensorsConfig::default()
+    };
+    let mut plant = RapierPlant::new(PlantConfig { sensors: Some(sensors), ..Default::default() }).unwrap();
+    let accelerometer = |m: &mut PlantModel| (VR_ACCELEROMETER..VR_ACCELEROMETER + 3).map(|vr| m.get_real(vr).unwrap()).collect::<Vec<_>>();
+    let measured = |m: &mut PlantModel| (VR_ETA_MEASURED..VR_ETA_MEASURED + 12).map(|vr| m.get_real(vr).unwrap()).collect::<Vec<_>>();
+    // In initialization mode: the first readings, those of the built plant.
+    assert_eq!(accelerometer(&mut m), plant.measured_specific_force().as_slice());
+    m.exit_initialization(0.0).unwrap();
+    let thrust = Thrust::from([6.0, -2.0, 4.0, 1.0, 3.0, -1.0, 2.0, 0.5]);
+    plant.set_thrust_command(&thrust);
+    for (i, f) in thrust.iter().enumerate() {
+        m.set_real(VR_F_TH + i as u32, *f).unwrap();
+    }
+    for k in 0..300 {
+        m.do_step(k as f64 * 0.01, 0.01).unwrap();
+        plant.step(0.01);
+        let (eta, nu) = plant.measured();
+        assert_eq!(measured(&mut m), eta.iter().chain(nu.iter()).copied().collect::<Vec<_>>(), "step {k}");
+        assert_eq!(accelerometer(&mut m), plant.measured_specific_force().as_slice(), "step {k}");
+        assert_eq!(m.get_integer(VR_ACCELEROMETER_COUNT).unwrap() as u64, plant.accelerometer_count());
+    }
+    // 331 Hz for 3 s: floor(993) + 1 readings.
+    assert_eq!(plant.accelerometer_count(), 994);
+    // They continue from a serialized state, options included.
+    let mut copy = PlantModel::deserialize(&m.serialize().unwrap()).unwrap();
+    assert_eq!(copy.get_real(VR_USBL_OUTLIER_SIGMA).unwrap(), 2.0);
+    for k in 300..400 {
+        m.do_step(k as f64 * 0.01, 0.01).unwrap();
+        copy.do_step(k as f64 * 0.01, 0.01).unwrap();
+        assert_eq!((accelerometer(&mut m), measured(&mut m)), (accelerometer(&mut copy), measured(&mut copy)));
+    }
+    assert!(m.set_real(VR_ACCELEROMETER, 1.0).is_err(), "an output");
+}
+
+#[test]
+fn ideal_accelerometers_in_the_fmu_read_the_true_specific_force() {
+    let mut m = PlantModel::new();
+    let d = PlantConfig::default();
+    assert_eq!((d.eta0[3], d.eta0[4]), (0.0, 0.0), "the default start is level");
+    let g = d.params.gravity;
+    // Level and unaccelerated at t = 0: [0, 0, -g].
+    let a = (VR_ACCELEROMETER..VR_ACCELEROMETER + 3).map(|vr| m.get_real(vr).unwrap()).collect::<Vec<_>>();
+    assert!(a[0].abs() < 1e-12 && a[1].abs() < 1e-12 && (a[2] + g).abs() < 1e-12, "{a:?}");
+    m.exit_initialization(0.0).unwrap();
+    m.set_real(VR_F_TH, 5.0).unwrap();
+    let mut plant = RapierPlant::new(d).unwrap();
+    plant.set_thrust_command(&Thrust::from([5.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]));
+    for k in 0..100 {
+        m.do_step(k as f64 * 0.01, 0.01).unwrap();
+        plant.step(0.01);
+        for i in 0..3 {
+            assert_eq!(m.get_real(VR_ACCELEROMETER + i).unwrap(), plant.specific_force()[i as usize]);
+        }
+    }
+    assert_eq!(m.get_integer(VR_ACCELEROMETER_COUNT).unwrap(), 401, "1 + the sub-steps taken");
+}
+
+#[test]
+fn bad_sensor_options_are_refused_naming_the_variable() {
+    let m = PlantModel::new();
+    for (vr, value, name) in [
+        (VR_USBL_LATENCY, 1.0, "usbl_latency"),
+        (VR_USBL_LATENCY, -0.1, "usbl_latency"),
+        (VR_USBL_OUTLIER_PROBABILITY, 1.5, "usbl_outlier_probability"),
+        (VR_USBL_OUTLIER_SIGMA, f64::NAN, "usbl_outlier_sigma"),
+        (VR_DVL_NOISE_PER_SPEED, -0.01, "dvl_noise_per_speed"),
+        (VR_ACCELEROMETER_SIGMA, -1.0, "accelerometer_sigma"),
+        (VR_ACCELEROMETER_BIAS_WALK, f64::INFINITY, "accelerometer_bias_walk"),
+        (VR_ACCELEROMETER_RATE, 0.0, "accelerometer_rate"),
+    ] {
+        let e = m.check_real(vr, value).unwrap_err().message;
+        assert!(e.contains(name) && e.contains(&value.to_string()), "{e}");
+        // Set anyway, the plant refuses to be built.
+        let mut bad = PlantModel::new();
+        bad.set_integer(VR_SENSORS_MODEL, 1).unwrap();
+        bad.set_real(vr, value).unwrap();
+        assert!(bad.exit_initialization(0.0).is_err(), "{name} = {value}");
+    }
+    // The latency's bound is the position sensor's period: 0.3 s is fine at 1 Hz, not at 5 Hz.
+    m.check_real(VR_USBL_LATENCY, 0.3).unwrap();
+    let mut fast = PlantModel::new();
+    fast.set_real(VR_SENSOR_RATE, 5.0).unwrap();
+    assert!(fast.check_real(VR_USBL_LATENCY, 0.3).unwrap_err().message.contains("usbl_latency"));
 }

@@ -1,5 +1,6 @@
 //! What a plant is built from, and the checks that turn a bad configuration into an error.
 
+use crate::plant::MAX_POSITION;
 use std::fmt;
 use vehicle::{OdinParams, Vec3, Vec6};
 
@@ -146,9 +147,30 @@ pub enum PlantError {
     OutOfRange { what: &'static str, value: f64, expected: &'static str },
     /// The state left its physical bounds (or is not finite) in a step: the integration blew up.
     Diverged { what: &'static str, value: f64, bound: f64, time: f64 },
+    /// A step could not be integrated at `time`: a force, a torque or a thruster state the plant
+    /// computed is not finite, or rapier found the body's motion not finite. `what` says which,
+    /// with the inputs that led there.
+    StepFailed { what: String, time: f64 },
     /// A number that must be finite and in a range is not, for a key built at run time
     /// (`obstacles[2].half_extents`, `seabed.heights.heights[7]`): printed like `OutOfRange`.
     Invalid { what: String, value: f64, expected: &'static str },
+}
+
+/// A number for a message: `{}`'s shortest round-trip digits where they are few, `{:e}`'s (the
+/// same digits, at most 17 significant) for magnitudes from 1e16 on and below 1e-5, where `{}`
+/// writes every digit of the decimal expansion (301 of them for 1e300, 324 for 5e-324).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Num(pub f64);
+
+impl fmt::Display for Num {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let a = self.0.abs();
+        if a == 0.0 || !a.is_finite() || (1e-5..1e16).contains(&a) {
+            write!(f, "{}", self.0)
+        } else {
+            write!(f, "{:e}", self.0)
+        }
+    }
 }
 
 impl fmt::Display for PlantError {
@@ -156,15 +178,21 @@ impl fmt::Display for PlantError {
         match self {
             PlantError::NotFinite(what) => write!(f, "{what} is not finite"),
             PlantError::OutOfRange { what, value, expected } => {
-                write!(f, "{what} = {value} is out of range: expected {expected}")
+                write!(f, "{what} = {} is out of range: expected {expected}", Num(*value))
             }
             PlantError::Invalid { what, value, expected } => {
-                write!(f, "{what} = {value} is out of range: expected {expected}")
+                write!(f, "{what} = {} is out of range: expected {expected}", Num(*value))
             }
             PlantError::Diverged { what, value, bound, time } => write!(
                 f,
-                "the state diverged at t = {time}: {what} = {value} is beyond its physical bound ±{bound} (the integration blew up; the step is refused and the state is no longer valid)"
+                "the state diverged at t = {}: {what} = {} is beyond its physical bound ±{} (the integration blew up; the step is refused and the plant is left as it was before it)",
+                Num(*time),
+                Num(*value),
+                Num(*bound)
             ),
+            PlantError::StepFailed { what, time } => {
+                write!(f, "the step failed at t = {}: {what} (the step is refused and the plant is left as it was before it)", Num(*time))
+            }
         }
     }
 }
@@ -228,6 +256,7 @@ impl PlantConfig {
         if self.current_ned.iter().any(|x| !x.is_finite()) {
             return Err(PlantError::NotFinite("current_ned"));
         }
+        crate::ocean::check_current_speed("|current_ned| (the current's speed)", self.current_ned.norm())?;
         // ZYX Euler angles are singular at θ = ±90°: ν(0) cannot be given there.
         if self.eta0[4].cos().abs() < 1e-6 {
             return Err(PlantError::OutOfRange { what: "eta0[5] (pitch)", value: self.eta0[4], expected: "away from ±π/2" });
@@ -269,17 +298,7 @@ impl PlantConfig {
         for (k, o) in self.obstacles.iter().enumerate() {
             self.validate_obstacle(k, o)?;
         }
-        if let crate::thrusters::ThrusterDynamics::Yoerger(y) = &self.thruster_dynamics {
-            positive("thruster alpha", y.alpha)?;
-            positive("thruster k_forward", y.k_forward)?;
-            positive("thruster k_reverse", y.k_reverse)?;
-            if finite("thruster dead_zone", y.dead_zone)? < 0.0 {
-                return Err(PlantError::OutOfRange { what: "thruster dead_zone", value: y.dead_zone, expected: ">= 0" });
-            }
-        }
-        if let crate::thrusters::ThrusterDynamics::Bessa(b) = &self.thruster_dynamics {
-            b.validate()?;
-        }
+        self.thruster_dynamics.validate(self.f_max)?;
         // The added mass folded in at the origin moves the centre of mass up; the inertia about
         // it must stay positive (it does for any sane vehicle, not for any numbers).
         let m_total = p.mass + p.added_mass();
@@ -302,6 +321,18 @@ fn positive_at(what: impl Fn() -> String, x: f64) -> Result<(), PlantError> {
     } else {
         Err(invalid(what(), x, "finite and > 0"))
     }
+}
+
+/// What an obstacle's size (half extent, radius, half height, a hull point's coordinate) must be.
+const OBSTACLE_SIZE_RANGE: &str = "in (0, 1e7] m: an obstacle fits the plant's bounds (plant_rapier::plant::MAX_POSITION)";
+
+/// An obstacle's size: finite, > 0 and at most the plant's position bound, else an error naming `what`.
+fn size_at(what: impl Fn() -> String, x: f64) -> Result<(), PlantError> {
+    positive_at(&what, x)?;
+    if x > MAX_POSITION {
+        return Err(invalid(what(), x, OBSTACLE_SIZE_RANGE));
+    }
+    Ok(())
 }
 
 /// The friction and restitution of a contact material.
@@ -352,6 +383,7 @@ impl PlantConfig {
                 return Err(invalid(format!("{key}.{name}"), n as f64, ">= 2"));
             }
         }
+        crate::terrain::check_height_samples(key, h.rows, h.cols)?;
         if h.heights.len() != h.rows * h.cols {
             return Err(invalid(format!("{key}.heights (its length)"), h.heights.len() as f64, "rows × cols values"));
         }
@@ -393,28 +425,38 @@ impl PlantConfig {
             if !c.is_finite() {
                 return Err(invalid(format!("{key}.center[{i}]"), *c, "finite"));
             }
+            // Past the plant's position bound the contact query is computed with the hull's
+            // position lost to rounding (1e300 - 1.5 = 1e300) and reports an overlap.
+            if c.abs() > MAX_POSITION {
+                return Err(invalid(format!("{key}.center[{i}] (the obstacle's position)"), *c, "within ±1e7 m: the plant's bounds (plant_rapier::plant::MAX_POSITION)"));
+            }
         }
         material(&key, o.friction, o.restitution)?;
         match &o.shape {
             ObstacleShape::Cuboid { half_extents, yaw } => {
                 for (i, &x) in half_extents.iter().enumerate() {
-                    positive_at(|| format!("{key}.half_extents[{i}]"), x)?;
+                    size_at(|| format!("{key}.half_extents[{i}]"), x)?;
                 }
                 if !yaw.is_finite() {
                     return Err(invalid(format!("{key}.yaw"), *yaw, "finite"));
                 }
             }
             ObstacleShape::Cylinder { radius, half_height } => {
-                positive_at(|| format!("{key}.radius"), *radius)?;
-                positive_at(|| format!("{key}.half_height"), *half_height)?;
+                size_at(|| format!("{key}.radius"), *radius)?;
+                size_at(|| format!("{key}.half_height"), *half_height)?;
             }
             ObstacleShape::ConvexHull { points } => {
                 if points.len() < 4 {
                     return Err(invalid(format!("{key}.points (their number)"), points.len() as f64, ">= 4 points, not coplanar"));
                 }
+                crate::terrain::check_hull_points(&format!("{key}.points"), points.len())?;
                 for (i, p) in points.iter().enumerate() {
                     if p.iter().any(|x| !x.is_finite()) {
                         return Err(invalid(format!("{key}.points[{i}]"), p.iter().copied().find(|x| !x.is_finite()).unwrap_or(f64::NAN), "finite"));
+                    }
+                    // Coordinates past this overflow the flatness check's cross products (1e300²).
+                    if let Some(x) = p.iter().copied().find(|x| x.abs() > MAX_POSITION) {
+                        return Err(invalid(format!("{key}.points[{i}] (the hull's size: a coordinate relative to the centre)"), x, OBSTACLE_SIZE_RANGE));
                     }
                 }
                 let thickness = hull_thickness(points);
@@ -459,6 +501,30 @@ fn hull_thickness(points: &[Vec3]) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// `expected` is a literal: it must give the bound the check uses.
+    #[test]
+    fn the_obstacle_bounds_messages_give_the_plants_position_bound() {
+        assert_eq!(MAX_POSITION, 1e7);
+        assert!(OBSTACLE_SIZE_RANGE.contains("1e7"));
+    }
+
+    /// Digits as `{}` writes them where they are few; `{:e}` (shortest round trip, read back
+    /// exactly) for the huge and the tiny, where `{}` writes hundreds of digits.
+    #[test]
+    fn numbers_in_messages_have_at_most_17_significant_digits() {
+        for (x, text) in
+            [(0.01, "0.01"), (1.5, "1.5"), (-2.0, "-2"), (0.0, "0"), (1e300, "1e300"), (5e-324, "5e-324"), (-1.7976931348623157e308, "-1.7976931348623157e308"), (f64::NAN, "NaN")]
+        {
+            assert_eq!(Num(x).to_string(), text);
+        }
+        for x in [1e15, 1.2345678901234567e16, 3e-5, 9.999999e-6, 123456.789, 1.0 / 3.0, f64::MIN_POSITIVE, f64::MAX] {
+            let t = Num(x).to_string();
+            let digits = t.split(['e', 'E']).next().unwrap().chars().filter(|c| c.is_ascii_digit()).collect::<String>();
+            assert!(digits.trim_start_matches('0').len() <= 17, "{x}: {t}");
+            assert_eq!(t.parse::<f64>().unwrap(), x, "{t} reads back");
+        }
+    }
 
     #[test]
     fn default_is_valid_and_bad_numbers_are_refused() {

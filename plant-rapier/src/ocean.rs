@@ -20,6 +20,24 @@ use vehicle::Vec3;
 
 use crate::PlantError;
 
+/// The fastest water the plant accepts (m/s): a constant current's speed, and a varying one's
+/// mean speed and its σ. It is the state's own bound on |u|, |v|, |w|
+/// ([`crate::plant::MAX_SPEED`]): water faster than that drags the vehicle past it, so no run
+/// in it can finish, and below it the drag d |ν_r|² stays far from overflow (a current of 1e100
+/// m/s used to reach rapier as a force whose integration is not finite, and rapier froze the
+/// body while the step said OK).
+pub const MAX_CURRENT_SPEED: f64 = crate::plant::MAX_SPEED;
+
+/// `speed` (m/s) at most [`MAX_CURRENT_SPEED`] in magnitude, else an error naming `what`.
+// `!(x <= bound)` on purpose: NaN fails the check too.
+#[allow(clippy::neg_cmp_op_on_partial_ord)]
+pub fn check_current_speed(what: &'static str, speed: f64) -> Result<(), PlantError> {
+    if !(speed.abs() <= MAX_CURRENT_SPEED) {
+        return Err(PlantError::OutOfRange { what, value: speed, expected: "finite and at most 1000 m/s (MAX_CURRENT_SPEED, the state's speed bound) in magnitude" });
+    }
+    Ok(())
+}
+
 /// One Gauss–Markov process: mean, stationary σ, time constant T (s) and its limits.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct GaussMarkov {
@@ -82,6 +100,8 @@ pub struct CurrentProcessConfig {
 impl CurrentProcessConfig {
     pub fn validate(&self) -> Result<(), PlantError> {
         self.speed.validate("current speed")?;
+        check_current_speed("current speed mean", self.speed.mean)?;
+        check_current_speed("current speed sigma", self.speed.sigma)?;
         if self.speed.min < 0.0 {
             return Err(PlantError::OutOfRange { what: "current speed min", value: self.speed.min, expected: ">= 0" });
         }

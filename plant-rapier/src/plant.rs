@@ -9,7 +9,7 @@
 use crate::config::{PlantConfig, PlantError};
 use crate::frames::{euler_continuous, nu_from_rapier, quaternion_from_euler, rapier_from_nu};
 use crate::ocean::{CurrentProcess, CURRENT_SNAPSHOT_LEN};
-use crate::sensors::{truth, Sensors, SENSORS_SNAPSHOT_LEN};
+use crate::sensors::{specific_force, truth, unaccelerated_specific_force, Sensors, SENSORS_SNAPSHOT_LEN};
 use crate::terrain;
 use crate::thrusters::ThrusterBank;
 use crate::waves::Waves;
@@ -64,6 +64,9 @@ pub struct RapierPlant {
     time: f64,
     /// Sub-steps taken since the start: with ideal sensors, every one is a new reading.
     substeps: u64,
+    /// The true specific force at the body origin over the last sub-step (m/s², body frame,
+    /// [`specific_force`]); before the first, the unaccelerated vehicle's −R(Θ₀)ᵀ gⁿ.
+    specific_force: Vec3,
     /// η and ν at `time`; the Euler angles continued without jumps (θ may leave ±90°), see [`crate::frames::euler_continuous`].
     eta: Vec6,
     nu: Vec6,
@@ -151,6 +154,7 @@ impl RapierPlant {
         let translation = Vec3::new(config.eta0[0], config.eta0[1], config.eta0[2]);
         let pose = Pose::from_parts(translation.into(), q.into());
         let (world, body, hull) = build_world(&config, pose, v_com.into(), omega.into());
+        let f0 = unaccelerated_specific_force(&config.eta0, config.params.gravity);
         Ok(Self {
             odin: Odin::new(config.params),
             world,
@@ -164,12 +168,13 @@ impl RapierPlant {
             current_process: config.current_process.map(CurrentProcess::new).transpose()?,
             contact_force: Vec3::zeros(),
             sensors: match config.sensors {
-                Some(c) => Some(Sensors::new(c, &truth(&config.eta0, &config.nu0))?),
+                Some(c) => Some(Sensors::new(c, &truth(&config.eta0, &config.nu0), &f0)?),
                 None => None,
             },
             waves: config.waves.map(Waves::new).transpose()?,
             time: 0.0,
             substeps: 0,
+            specific_force: f0.into(),
             eta: config.eta0,
             nu: config.nu0,
             config,
@@ -215,6 +220,7 @@ impl RapierPlant {
         if current_ned.iter().any(|x| !x.is_finite()) {
             return Err(PlantError::NotFinite("current"));
         }
+        crate::ocean::check_current_speed("|current| (the current's speed)", current_ned.norm())?;
         self.current = *current_ned;
         Ok(())
     }
@@ -248,20 +254,86 @@ impl RapierPlant {
             // The wave field is expanded afresh about each step's start (a step from a snapshot repeats bit for bit).
             w.start_step();
         }
-        for k in 0..n {
-            let start = self.sensors.is_some().then(|| (self.time, truth(&self.eta, &self.nu)));
-            self.substep(h);
-            self.time = t0 + (k + 1) as f64 * h;
-            self.substeps += 1;
-            if let (Some(s), Some((t_start, start))) = (&mut self.sensors, start) {
-                // Readings at their own instants inside the sub-step, from the state interpolated
-                // between its start and end.
-                s.update(t_start, &start, self.time, &truth(&self.eta, &self.nu));
-            }
-            self.check_state()?;
+        // A refused step changes nothing: what the sub-steps change is put back on an error.
+        let start = self.step_start();
+        if let Err(e) = self.substeps_from(t0, n, h) {
+            self.restore(start);
+            return Err(e);
         }
         self.time = t0 + dt;
         Ok(())
+    }
+
+    /// The n sub-steps of h of a step from t0, each checked ([`Self::substep`], [`Self::check_state`]).
+    fn substeps_from(&mut self, t0: f64, n: usize, h: f64) -> Result<(), PlantError> {
+        for k in 0..n {
+            let start = self.sensors.is_some().then(|| (self.time, truth(&self.eta, &self.nu)));
+            let before = (self.rotation_matrix(), self.nu);
+            self.substep(h)?;
+            self.time = t0 + (k + 1) as f64 * h;
+            self.substeps += 1;
+            self.specific_force = self.specific_force_since(&before, h);
+            if let (Some(s), Some((t_start, start))) = (&mut self.sensors, start) {
+                // Readings at their own instants inside the sub-step, from the state interpolated
+                // between its start and end (the accelerometers from the sub-step's mean).
+                s.update(t_start, &start, self.time, &truth(&self.eta, &self.nu));
+                s.update_accelerometer(self.time, &self.specific_force.into());
+            }
+            self.check_state()?;
+        }
+        Ok(())
+    }
+
+    /// What a step changes, as it is now: rapier's pose and velocities, the thrusters, the
+    /// varying current, the sensors, the contact force, the clock, η, ν and the specific force.
+    /// The wave field needs nothing: it is expanded afresh at every step's start.
+    fn step_start(&self) -> StepStart {
+        let rb = &self.world.bodies[self.body];
+        StepStart {
+            body: (*rb.position(), rb.linvel(), rb.angvel()),
+            thrusters: self.thrusters.clone(),
+            current_process: self.current_process.clone(),
+            sensors: self.sensors.clone(),
+            contact_force: self.contact_force,
+            time: self.time,
+            substeps: self.substeps,
+            specific_force: self.specific_force,
+            eta: self.eta,
+            nu: self.nu,
+        }
+    }
+
+    /// Puts back what [`Self::step_start`] saved, in a fresh rapier world (as [`Clone`] builds
+    /// one): rapier disables a body whose motion turned non-finite, and the pose and velocities
+    /// are all the state a lone body has.
+    fn restore(&mut self, s: StepStart) {
+        let (pose, linvel, angvel) = s.body;
+        (self.world, self.body, self.hull) = self.world_at(pose, linvel, angvel);
+        self.thrusters = s.thrusters;
+        self.current_process = s.current_process;
+        self.sensors = s.sensors;
+        self.contact_force = s.contact_force;
+        self.time = s.time;
+        self.substeps = s.substeps;
+        self.specific_force = s.specific_force;
+        self.eta = s.eta;
+        self.nu = s.nu;
+    }
+
+    /// A fresh rapier world of this plant's configuration and integration parameters with the
+    /// body at `pose` moving with `linvel`, `angvel`.
+    fn world_at(&self, pose: Pose, linvel: Vector, angvel: Vector) -> (PhysicsWorld, RigidBodyHandle, Option<ColliderHandle>) {
+        let (mut world, body, hull) = build_world(&self.config, pose, linvel, angvel);
+        world.integration_parameters = self.world.integration_parameters;
+        (world, body, hull)
+    }
+
+    /// The specific force over the sub-step of `h` just taken, which started with the rotation
+    /// and velocity `before` ([`specific_force`]).
+    fn specific_force_since(&self, before: &(Mat3, Vec6), h: f64) -> Vec3 {
+        let linear = |nu: &Vec6| Vec3::new(nu[0], nu[1], nu[2]);
+        let (r0, nu0) = before;
+        specific_force(r0, &linear(nu0), &self.rotation_matrix(), &linear(&self.nu), h, self.config.params.gravity).into()
     }
 
     /// The state after a sub-step: finite and within [`MAX_POSITION`], [`MAX_SPEED`],
@@ -282,7 +354,37 @@ impl RapierPlant {
         Ok(())
     }
 
-    fn substep(&mut self, h: f64) {
+    /// One rapier step of h. The forces and torques are checked finite before rapier sees them,
+    /// and rapier's verdict on the body after it: rapier disables a body whose motion turns
+    /// non-finite and zeroes its velocity, which would freeze the plant under a step that says OK.
+    fn substep(&mut self, h: f64) -> Result<(), PlantError> {
+        let (force, torque) = self.loads(h)?;
+        let rb = &mut self.world.bodies[self.body];
+        rb.reset_forces(false);
+        rb.reset_torques(false);
+        rb.add_force(force.into(), true);
+        rb.add_torque(torque.into(), true);
+        let touching = self.switch_hull_collider();
+        self.world.step();
+        if !self.world.quarantine().is_empty() {
+            return Err(self.failed(format!("rapier found the body's motion not finite under the force {:?} N and torque {:?} N m", force.as_slice(), torque.as_slice())));
+        }
+        if self.config.has_colliders() {
+            self.contact_force = if touching { self.hull_contact_force(h) } else { Vec3::zeros() };
+        }
+        self.read_state();
+        Ok(())
+    }
+
+    fn failed(&self, what: String) -> PlantError {
+        PlantError::StepFailed { what, time: self.time }
+    }
+
+    /// The sub-step's force and torque on the body (world frame, at the centre of mass), with
+    /// the thrusters advanced by h; an error names the first that is not finite of the
+    /// thrusters' state, their thrust, the water's velocity, the wave force and the total, with
+    /// the water's velocity and ν that led there.
+    fn loads(&mut self, h: f64) -> Result<(Vec3, Vec3), PlantError> {
         let thrust = self.thrusters.advance(h);
         let r = self.rotation_matrix();
         let (eta, nu) = (self.eta, self.nu);
@@ -322,17 +424,18 @@ impl RapierPlant {
         force += weight + buoyancy + wave_force;
         torque += (r * (r_g - self.r_c)).cross(&weight) + (r * (-self.r_c)).cross(&(buoyancy + wave_force));
 
-        let rb = &mut self.world.bodies[self.body];
-        rb.reset_forces(false);
-        rb.reset_torques(false);
-        rb.add_force(force.into(), true);
-        rb.add_torque(torque.into(), true);
-        let touching = self.switch_hull_collider();
-        self.world.step();
-        if self.config.has_colliders() {
-            self.contact_force = if touching { self.hull_contact_force(h) } else { Vec3::zeros() };
+        let finite = |x: &[f64]| x.iter().all(|v| v.is_finite());
+        let checks: [(&str, bool); 5] = [
+            ("the thrusters' state (rotor speeds or lagged force)", finite(self.thrusters.motor().as_slice())),
+            ("the thrust", finite(thrust.as_slice())),
+            ("the water's velocity (current and waves)", finite(current.as_slice())),
+            ("the wave force", finite(wave_force.as_slice())),
+            ("the hydrodynamic force or torque", finite(force.as_slice()) && finite(torque.as_slice())),
+        ];
+        if let Some((what, _)) = checks.iter().find(|(_, ok)| !ok) {
+            return Err(self.failed(format!("{what} is not finite (water velocity {:?} m/s, nu {:?})", current.as_slice(), nu.as_slice())));
         }
-        self.read_state();
+        Ok((force, torque))
     }
 
     /// Switches the hull's collider on for a sub-step that starts within [`terrain::CONTACT_REACH`]
@@ -396,6 +499,24 @@ impl RapierPlant {
         self.sensors.as_ref().map_or([self.substeps + 1; 5], Sensors::counts)
     }
 
+    /// The true specific force at the body origin over the last sub-step (m/s², body frame:
+    /// R(Θ)ᵀ (dvⁿ/dt − gⁿ), [`specific_force`]); before the first, the unaccelerated −R(Θ₀)ᵀ gⁿ.
+    pub fn specific_force(&self) -> Vec3 {
+        self.specific_force
+    }
+
+    /// What the accelerometers report (m/s², body frame): the held noisy reading with sensors,
+    /// the true specific force without.
+    pub fn measured_specific_force(&self) -> Vec3 {
+        self.sensors.as_ref().map_or(self.specific_force, |s| s.accelerometer().into())
+    }
+
+    /// How many readings the accelerometers have delivered, the one at t = 0 included; without
+    /// sensors, as [`Self::sensor_counts`], 1 + the sub-steps taken.
+    pub fn accelerometer_count(&self) -> u64 {
+        self.sensors.as_ref().map_or(self.substeps + 1, Sensors::accelerometer_count)
+    }
+
     /// The normal force of everything the hull touches (the seabed, its height field, the
     /// obstacles) over the last sub-step (N, earth frame, NED, the sum over every contact; no
     /// friction), and whether it touches anything.
@@ -456,8 +577,23 @@ impl RapierPlant {
     }
 }
 
+/// What a step changes, saved at its start ([`RapierPlant::step_start`]).
+struct StepStart {
+    /// Rapier's pose, linear and angular velocity of the body.
+    body: (Pose, Vector, Vector),
+    thrusters: ThrusterBank,
+    current_process: Option<CurrentProcess>,
+    sensors: Option<Sensors>,
+    contact_force: Vec3,
+    time: f64,
+    substeps: u64,
+    specific_force: Vec3,
+    eta: Vec6,
+    nu: Vec6,
+}
+
 /// Length of [`RapierPlant::snapshot`].
-pub const SNAPSHOT_LEN: usize = 3 + 4 + 3 + 3 + 8 * 3 + 3 + 1 + 6 + 6 + 1;
+pub const SNAPSHOT_LEN: usize = 3 + 4 + 3 + 3 + 8 * 3 + 3 + 1 + 6 + 6 + 1 + 3;
 
 /// The length of a snapshot of a plant built from `config`: SNAPSHOT_LEN, plus the varying
 /// current's state, plus the contact force with a seabed or obstacles.
@@ -471,8 +607,8 @@ pub fn snapshot_len(config: &PlantConfig) -> usize {
 impl RapierPlant {
     /// The whole dynamic state as numbers: rapier's pose (translation, quaternion x y z w) and
     /// velocities, the thrusters' command, health and lag state, the current, the time, the
-    /// cached η, ν (whose unwrapped angles the pose alone does not give back) and the sub-steps
-    /// taken.
+    /// cached η, ν (whose unwrapped angles the pose alone does not give back), the sub-steps
+    /// taken and the last sub-step's specific force (which the state after it does not give back).
     pub fn snapshot(&self) -> Vec<f64> {
         let rb = &self.world.bodies[self.body];
         let pose = rb.position();
@@ -490,6 +626,7 @@ impl RapierPlant {
         out.extend(self.nu.iter());
         // Far below 2^53: an f64 holds the count exactly.
         out.push(self.substeps as f64);
+        out.extend(self.specific_force.iter());
         if let Some(p) = &self.current_process {
             out.extend(p.snapshot());
         }
@@ -536,6 +673,7 @@ impl RapierPlant {
             return Err(PlantError::OutOfRange { what: "snapshot sub-step count", value: s[53], expected: "an integer in [0, 2^53]" });
         }
         plant.substeps = s[53] as u64;
+        plant.specific_force = Vec3::new(s[54], s[55], s[56]);
         let mut at = SNAPSHOT_LEN;
         if let Some(c) = config.current_process {
             plant.current_process = Some(CurrentProcess::from_snapshot(c, &s[at..at + CURRENT_SNAPSHOT_LEN])?);
@@ -557,8 +695,7 @@ impl RapierPlant {
 impl Clone for RapierPlant {
     fn clone(&self) -> Self {
         let rb = &self.world.bodies[self.body];
-        let (mut world, body, hull) = build_world(&self.config, *rb.position(), rb.linvel(), rb.angvel());
-        world.integration_parameters = self.world.integration_parameters;
+        let (world, body, hull) = self.world_at(*rb.position(), rb.linvel(), rb.angvel());
         Self {
             config: self.config.clone(),
             odin: self.odin.clone(),
@@ -576,6 +713,7 @@ impl Clone for RapierPlant {
             waves: self.waves.clone(),
             time: self.time,
             substeps: self.substeps,
+            specific_force: self.specific_force,
             eta: self.eta,
             nu: self.nu,
         }

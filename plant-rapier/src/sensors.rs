@@ -1,9 +1,10 @@
 //! What the vehicle's sensors report, beside the true state (docs/ocean.md): a USBL-like
-//! position fix (x, y), a depth sensor (z), an IMU (attitude φ, θ, ψ and rates p, q, r) and a
-//! DVL (body velocity u, v, w). Each group has white noise σ, a bias that walks (σ_b per √s) and its
-//! own sample rate; between samples the last reading is held (sample and hold). The noise comes
-//! from one ChaCha8 stream seeded by `seed`, whose position is part of the state, so a snapshot
-//! continues the same readings.
+//! position fix (x, y), a depth sensor (z), an IMU (attitude φ, θ, ψ, rates p, q, r and the
+//! accelerometers' specific force) and a DVL (body velocity u, v, w). Each group has white noise
+//! σ, a bias that walks (σ_b per √s) and its own sample rate; between samples the last reading is
+//! held (sample and hold). The noise of the five groups of [η, ν] comes from stream 0 of a ChaCha8
+//! generator seeded by `seed`, the accelerometers' from stream 1 of the same seed; the streams'
+//! positions are part of the state, so a snapshot continues the same readings.
 //!
 //! Reading n of a group (n = 0, 1, …) is taken at its own instant n / rate, whatever the plant's
 //! sub-step: [`Sensors::update`] takes every reading due in a sub-step (t₀, t₁], several when the
@@ -18,7 +19,7 @@
 use rand_chacha::rand_core::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, StandardNormal, StandardUniform};
-use vehicle::Vec6;
+use vehicle::{Mat3, Vec3, Vec6};
 
 use crate::PlantError;
 
@@ -48,6 +49,15 @@ pub const MAX_SENSOR_RATE: f64 = 1e4;
 /// The five groups: which entries of [η, ν] (0..12) each measures.
 pub const GROUPS: [(&str, &[usize]); 5] = [("position", &[0, 1]), ("depth", &[2]), ("attitude", &[3, 4, 5]), ("velocity", &[6, 7, 8]), ("angular_rate", &[9, 10, 11])];
 
+/// The IMU's accelerometers, a group of their own rather than three more entries of the angular
+/// rate group: they measure no entry of [η, ν] (the specific force is the velocity's derivative
+/// less gravity, [`specific_force`]), have their own unit, σ, bias walk and rate, and draw from
+/// their own stream, so that the five groups' readings for a seed stay the same bit for bit
+/// (the harbour scenario's noisy readings did not change when they came).
+pub const ACCELEROMETER: &str = "accelerometer";
+/// The ChaCha stream of the accelerometers' noise (the five groups draw from stream 0).
+const ACCELEROMETER_STREAM: u64 = 1;
+
 /// Index of the position group in [`GROUPS`] (the USBL fix, whose outliers and latency
 /// [`SensorsConfig`] can set).
 const POSITION: usize = 0;
@@ -74,12 +84,17 @@ pub struct SensorsConfig {
     /// n / rate + latency on; in [0, 1 / rate) so that a fix arrives before the next is taken.
     /// The first fix (t = 0) is there from the start. 0, the default: no delay.
     pub position_latency: f64,
+    /// The IMU's accelerometers: σ (m/s²), bias walk (m/s² per √s) and rate of the specific
+    /// force readings ([`Sensors::accelerometer`]).
+    pub accelerometer: Sensor,
 }
 
 impl Default for SensorsConfig {
     /// Figures of the kind marine simulators use (HoloOcean's DVL σ ≈ 0.026 m/s at 20 Hz and IMU
     /// σ ≈ 0.0012 rad/s at 200 Hz with a bias random walk): a USBL fix of 0.1 m at 1 Hz, a
-    /// depth sensor of 0.01 m at 10 Hz, attitude to 0.005 rad at 100 Hz.
+    /// depth sensor of 0.01 m at 10 Hz, attitude to 0.005 rad at 100 Hz, and accelerometers of a
+    /// MEMS IMU read with the rates at 200 Hz (HoloOcean's IMU rate), σ = 0.02 m/s² and a bias
+    /// that walks by 1e-3 m/s² per √s (a few mm/s² over a 300 s run).
     fn default() -> Self {
         Self {
             groups: [
@@ -94,6 +109,7 @@ impl Default for SensorsConfig {
             position_outlier_probability: 0.0,
             position_outlier_sigma: 0.0,
             position_latency: 0.0,
+            accelerometer: Sensor { sigma: 0.02, bias_walk: 1e-3, rate: 200.0 },
         }
     }
 }
@@ -101,6 +117,28 @@ impl Default for SensorsConfig {
 /// [η, ν] as the sensors' truth: the 12 values in the order of [`GROUPS`]' entries.
 pub fn truth(eta: &Vec6, nu: &Vec6) -> [f64; 12] {
     std::array::from_fn(|i| if i < 6 { eta[i] } else { nu[i - 6] })
+}
+
+/// What the accelerometers read at pose `eta` without acceleration: −R(Θ)ᵀ gⁿ (m/s², body
+/// frame), the plant's specific force at t = 0, before a sub-step has given it an acceleration.
+pub fn unaccelerated_specific_force(eta: &Vec6, gravity: f64) -> [f64; 3] {
+    let r = *crate::frames::quaternion_from_euler(eta[3], eta[4], eta[5]).to_rotation_matrix().matrix();
+    specific_force(&r, &Vec3::zeros(), &r, &Vec3::zeros(), 1.0, gravity)
+}
+
+/// The accelerometers' truth over a sub-step of `h` s: the specific force f_b = R(Θ)ᵀ (dvⁿ/dt −
+/// gⁿ) at the body origin (m/s², body frame), gⁿ = [0, 0, `gravity`] (NED, down), from the
+/// sub-step's start (R0, v0) and end (R1, v1): R the body-to-earth rotation, v the body velocity
+/// [u, v, w]. dvⁿ/dt is the difference of the origin's earth-frame velocity Rv over the sub-step,
+/// the mean acceleration rapier's integration gave it, contacts included (a sum of the forces set
+/// before the step would miss the contact impulses and the origin's rotational terms); a real
+/// accelerometer also averages over its sample (it integrates the specific force into a velocity
+/// increment). The projection is the mean of the two ends' Rᵀ, off by O((ω h)²) from the midpoint's.
+/// With R0 = R1 and v0 = v1 (any h > 0): −Rᵀ gⁿ, what a vehicle at rest reads ([0, 0, −g] level).
+pub fn specific_force(r0: &Mat3, v0: &Vec3, r1: &Mat3, v1: &Vec3, h: f64, gravity: f64) -> [f64; 3] {
+    let a = (r1 * v1 - r0 * v0) / h;
+    let f = 0.5 * (r0 + r1).transpose() * (a - Vec3::new(0.0, 0.0, gravity));
+    [f.x, f.y, f.z]
 }
 
 impl Sensor {
@@ -127,6 +165,7 @@ impl SensorsConfig {
         for (s, (name, _)) in self.groups.iter().zip(GROUPS) {
             s.validate(name)?;
         }
+        self.accelerometer.validate(ACCELEROMETER)?;
         let bad = |what: &'static str, value: f64, expected: &'static str| Err(PlantError::OutOfRange { what, value, expected });
         let k = self.velocity_noise_per_speed;
         if !(k.is_finite() && k >= 0.0) {
@@ -148,7 +187,7 @@ impl SensorsConfig {
 }
 
 /// The sensors' state: the held readings, the biases, how many readings each group has taken,
-/// the position fix on its way (with a latency), the stream.
+/// the position fix on its way (with a latency), the stream, and the accelerometers'.
 #[derive(Clone, Debug)]
 pub struct Sensors {
     config: SensorsConfig,
@@ -160,34 +199,100 @@ pub struct Sensors {
     /// With a position latency: the fix taken at count[0] / rate, held from then + latency on.
     pending: Option<[f64; 2]>,
     rng: ChaCha8Rng,
+    accel: Accelerometer,
+}
+
+/// The accelerometers' state, as a group's: held reading, bias, count (reading n at n / rate)
+/// and their own stream.
+#[derive(Clone, Debug)]
+struct Accelerometer {
+    reading: [f64; 3],
+    bias: [f64; 3],
+    count: u64,
+    rng: ChaCha8Rng,
+}
+
+impl Accelerometer {
+    fn new(seed: u64) -> Self {
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        rng.set_stream(ACCELEROMETER_STREAM);
+        Self { reading: [0.0; 3], bias: [0.0; 3], count: 0, rng }
+    }
+
+    /// Takes and holds the next reading of the specific force `f`.
+    fn read(&mut self, sensor: &Sensor, f: &[f64; 3]) {
+        let step = sensor.bias_walk * (1.0 / sensor.rate).sqrt();
+        for ((x, bias), truth) in self.reading.iter_mut().zip(&mut self.bias).zip(f) {
+            *x = noisy(&mut self.rng, bias, step, sensor.sigma, *truth);
+        }
+        self.count += 1;
+    }
+}
+
+/// One entry's reading: its bias walks by `step` n₁, then truth + bias + σ n₂ (n₁, n₂ standard
+/// normal, drawn in this order).
+fn noisy(rng: &mut ChaCha8Rng, bias: &mut f64, step: f64, sigma: f64, truth: f64) -> f64 {
+    let walk: f64 = StandardNormal.sample(rng);
+    let noise: f64 = StandardNormal.sample(rng);
+    *bias += step * walk;
+    truth + *bias + sigma * noise
+}
+
+/// The end of the readings due by t1: a reading a rounding error after t1 (t1 summed from
+/// steps, n / rate divided) is taken now rather than a sub-step late; relative slack of 1e-9,
+/// as the plant's sub-step count.
+fn due_by(t1: f64) -> f64 {
+    t1 + 1e-9 * t1.abs().max(1.0)
 }
 
 /// Numbers in a snapshot: readings, biases, the readings' counts, whether a position fix is on
-/// its way and its x, y, the stream's word position.
-pub const SENSORS_SNAPSHOT_LEN: usize = 12 + 12 + 5 + 3 + 1;
+/// its way and its x, y, the stream's word position; then the accelerometers' reading, bias,
+/// count and word position.
+pub const SENSORS_SNAPSHOT_LEN: usize = 12 + 12 + 5 + 3 + 1 + (3 + 3 + 1 + 1);
 
 /// The largest integer an f64 holds exactly with all below it (counts and word positions).
 const EXACT_INTEGERS: f64 = 9_007_199_254_740_992.0;
 
 impl Sensors {
-    /// The first readings are taken at t = 0 from `truth`.
-    pub fn new(config: SensorsConfig, truth: &[f64; 12]) -> Result<Self, PlantError> {
+    /// The first readings are taken at t = 0 from `truth` and the specific force `f0` there.
+    pub fn new(config: SensorsConfig, truth: &[f64; 12], f0: &[f64; 3]) -> Result<Self, PlantError> {
         config.validate()?;
-        let mut s = Self { config, reading: *truth, bias: [0.0; 12], count: [0; 5], pending: None, rng: ChaCha8Rng::seed_from_u64(config.seed) };
+        let rng = ChaCha8Rng::seed_from_u64(config.seed);
+        let mut s = Self { config, reading: *truth, bias: [0.0; 12], count: [0; 5], pending: None, rng, accel: Accelerometer::new(config.seed) };
         for g in 0..GROUPS.len() {
             let x = s.read(g, truth);
             s.deliver(g, &x);
         }
+        s.accel.read(&config.accelerometer, f0);
         Ok(s)
+    }
+
+    /// Takes every accelerometer reading due in (t0, t1] (each at its own instant n / rate) from
+    /// `f`, the specific force over that sub-step ([`specific_force`]: one mean value per
+    /// sub-step, the accelerometers' truth is not interpolated).
+    pub fn update_accelerometer(&mut self, t1: f64, f: &[f64; 3]) {
+        let (end, period) = (due_by(t1), 1.0 / self.config.accelerometer.rate);
+        while self.accel.count as f64 * period <= end {
+            self.accel.read(&self.config.accelerometer, f);
+        }
+    }
+
+    /// The accelerometers' held reading of the specific force (m/s², body frame).
+    pub fn accelerometer(&self) -> [f64; 3] {
+        self.accel.reading
+    }
+
+    /// How many readings the accelerometers have delivered, the first at t = 0 included (apart
+    /// from [`Self::counts`], whose five groups are those of [η, ν]).
+    pub fn accelerometer_count(&self) -> u64 {
+        self.accel.count
     }
 
     /// Takes every reading due in (t0, t1], each at its own instant n / rate, from the truth
     /// interpolated linearly between `truth0` at t0 and `truth1` at t1 (a sub-step's start and
     /// end states); the held reading is the latest.
     pub fn update(&mut self, t0: f64, truth0: &[f64; 12], t1: f64, truth1: &[f64; 12]) {
-        // A reading a rounding error after t1 (t1 summed from steps, n / rate divided) is taken
-        // now rather than a sub-step late: relative slack of 1e-9, as the plant's sub-step count.
-        let end = t1 + 1e-9 * t1.abs().max(1.0);
+        let end = due_by(t1);
         let at = |t: f64| -> [f64; 12] {
             let s = if t1 > t0 { ((t - t0) / (t1 - t0)).clamp(0.0, 1.0) } else { 1.0 };
             std::array::from_fn(|i| truth0[i] + s * (truth1[i] - truth0[i]))
@@ -230,10 +335,7 @@ impl Sensors {
         let step = sensor.bias_walk * (1.0 / sensor.rate).sqrt();
         let mut x = [0.0; 3];
         for (k, &i) in entries.iter().enumerate() {
-            let walk: f64 = StandardNormal.sample(&mut self.rng);
-            let noise: f64 = StandardNormal.sample(&mut self.rng);
-            self.bias[i] += step * walk;
-            x[k] = truth[i] + self.bias[i] + sigma * noise;
+            x[k] = noisy(&mut self.rng, &mut self.bias[i], step, sigma, truth[i]);
         }
         // Drawn only where outliers are on, so that without them the stream is the same.
         if g == POSITION && self.config.position_outlier_probability > 0.0 {
@@ -276,6 +378,9 @@ impl Sensors {
         let [px, py] = self.pending.unwrap_or([0.0; 2]);
         v.extend([f64::from(u8::from(self.pending.is_some())), px, py]);
         v.push(self.rng.get_word_pos() as f64);
+        let a = &self.accel;
+        v.extend(a.reading.iter().chain(&a.bias));
+        v.extend([a.count as f64, a.rng.get_word_pos() as f64]);
         v
     }
 
@@ -302,8 +407,13 @@ impl Sensors {
         };
         let mut rng = ChaCha8Rng::seed_from_u64(config.seed);
         rng.set_word_pos(integer("sensors snapshot word position", s[32])? as u128);
+        let mut accel = Accelerometer::new(config.seed);
+        accel.reading = std::array::from_fn(|i| s[33 + i]);
+        accel.bias = std::array::from_fn(|i| s[36 + i]);
+        accel.count = integer("sensors snapshot accelerometer count", s[39])? as u64;
+        accel.rng.set_word_pos(integer("sensors snapshot accelerometer word position", s[40])? as u128);
         let arr = |a: usize| -> [f64; 12] { std::array::from_fn(|i| s[a + i]) };
-        Ok(Self { config, reading: arr(0), bias: arr(12), count, pending, rng })
+        Ok(Self { config, reading: arr(0), bias: arr(12), count, pending, rng, accel })
     }
 }
 
@@ -361,7 +471,7 @@ mod tests {
     #[test]
     fn every_reading_is_taken_at_its_own_instant_from_the_interpolated_truth() {
         // No noise: the held reading is the truth at the latest instant n / rate, exactly.
-        let mut s = Sensors::new(config([0.0; 5], 1), &truth(0.0)).unwrap();
+        let mut s = Sensors::new(config([0.0; 5], 1), &truth(0.0), &[0.0; 3]).unwrap();
         let mut most_in_a_substep = [0; 5];
         let mut before = s.counts();
         drive(&mut s, H, 2150, |t1, s| {
@@ -396,7 +506,7 @@ mod tests {
     #[test]
     fn the_noise_has_each_groups_sigma_and_is_white_and_independent_across_entries() {
         let sigma = [0.1, 0.01, 0.005, 0.026, 0.0012];
-        let mut s = Sensors::new(config(sigma, 7), &truth(0.0)).unwrap();
+        let mut s = Sensors::new(config(sigma, 7), &truth(0.0), &[0.0; 3]).unwrap();
         // Per entry: the residual of every reading seen (the held one after each sub-step).
         let mut residuals: Vec<Vec<f64>> = vec![Vec::new(); 12];
         // Per entry, after each sub-step: the residual of the reading held then.
@@ -442,7 +552,7 @@ mod tests {
     #[test]
     fn readings_are_held_between_samples() {
         let config = SensorsConfig { groups: [Sensor { sigma: 0.2, bias_walk: 0.0, rate: 5.0 }; 5], seed: 3, ..SensorsConfig::default() };
-        let mut s = Sensors::new(config, &truth(0.0)).unwrap();
+        let mut s = Sensors::new(config, &truth(0.0), &[0.0; 3]).unwrap();
         let (mut changes, mut last) = (0, s.measured());
         let mut last_count = s.counts();
         drive(&mut s, 0.01, 100_000, |_, s| {
@@ -464,7 +574,7 @@ mod tests {
         let mut finals = Vec::new();
         for seed in 0..50 {
             let config = SensorsConfig { groups: [Sensor { sigma: 0.0, bias_walk: 0.01, rate: 1.0 }; 5], seed, ..SensorsConfig::default() };
-            let mut s = Sensors::new(config, &[0.0; 12]).unwrap();
+            let mut s = Sensors::new(config, &[0.0; 12], &[0.0; 3]).unwrap();
             for k in 0..400 {
                 s.update(k as f64, &[0.0; 12], (k + 1) as f64, &[0.0; 12]);
             }
@@ -485,10 +595,12 @@ mod tests {
             ..SensorsConfig::default()
         };
         for config in [SensorsConfig::default(), latency] {
-            let mut a = Sensors::new(config, &truth(0.0)).unwrap();
+            let mut a = Sensors::new(config, &truth(0.0), &[0.0; 3]).unwrap();
             let step = |s: &mut Sensors, k: usize| {
                 let (t0, t1) = (k as f64 * 0.0025, (k + 1) as f64 * 0.0025);
                 s.update(t0, &truth(t0), t1, &truth(t1));
+                let f = truth(t1);
+                s.update_accelerometer(t1, &[f[0], f[1], f[2]]);
             };
             // 1.25 s: a position fix on its way with the latency.
             for k in 0..500 {
@@ -500,21 +612,36 @@ mod tests {
                 step(&mut a, k);
                 step(&mut b, k);
                 assert_eq!((a.measured(), a.counts()), (b.measured(), b.counts()));
+                assert_eq!((a.accelerometer(), a.accelerometer_count()), (b.accelerometer(), b.accelerometer_count()));
             }
             let mut bad = a.snapshot();
             bad[26] = 2.5;
             assert!(Sensors::from_snapshot(config, &bad).unwrap_err().to_string().contains("count"));
+            let mut bad = a.snapshot();
+            bad[39] = -1.0;
+            assert!(Sensors::from_snapshot(config, &bad).unwrap_err().to_string().contains("accelerometer count"));
             assert!(Sensors::from_snapshot(config, &bad[1..]).is_err());
         }
     }
 
     #[test]
     fn rates_outside_the_range_are_refused_naming_the_group_value_and_range() {
-        for (g, rate) in [(3, 0.0), (4, 5e-324), (0, 1e300), (1, f64::NAN), (2, 9.99e-4), (2, 10_000.5), (0, f64::INFINITY)] {
+        // The value as the message should print it: at most 17 significant digits, never the
+        // 324-digit decimal of 5e-324.
+        let cases = [
+            (3, 0.0, "= 0 "),
+            (4, 5e-324, "= 5e-324 "),
+            (0, 1e300, "= 1e300 "),
+            (1, f64::NAN, "= NaN "),
+            (2, 9.99e-4, "= 0.000999 "),
+            (2, 10_000.5, "= 10000.5 "),
+            (0, f64::INFINITY, "= inf "),
+        ];
+        for (g, rate, shown) in cases {
             let mut bad = SensorsConfig::default();
             bad.groups[g].rate = rate;
-            let e = Sensors::new(bad, &[0.0; 12]).unwrap_err().to_string();
-            assert!(e.contains(&format!("{} sensor rate", GROUPS[g].0)) && e.contains(&rate.to_string()) && e.contains("[0.001, 10000] Hz"), "{e}");
+            let e = Sensors::new(bad, &[0.0; 12], &[0.0; 3]).unwrap_err().to_string();
+            assert!(e.contains(&format!("{} sensor rate", GROUPS[g].0)) && e.contains(shown) && e.contains("[0.001, 10000] Hz"), "{e}");
         }
         for rate in [MIN_SENSOR_RATE, MAX_SENSOR_RATE] {
             let mut ok = SensorsConfig::default();
@@ -524,6 +651,11 @@ mod tests {
         let mut bad = SensorsConfig::default();
         bad.groups[1].sigma = -1.0;
         assert!(bad.validate().unwrap_err().to_string().contains("depth sensor sigma"));
+        for (sigma, walk, rate, what) in [(-0.1, 0.0, 200.0, "sigma"), (0.0, f64::NAN, 200.0, "bias walk"), (0.0, 0.0, 2e4, "rate")] {
+            let bad = SensorsConfig { accelerometer: Sensor { sigma, bias_walk: walk, rate }, ..SensorsConfig::default() };
+            let e = bad.validate().unwrap_err().to_string();
+            assert!(e.contains(&format!("accelerometer sensor {what}")), "{e}");
+        }
         for (config, key) in [
             (SensorsConfig { position_latency: 1.0, ..SensorsConfig::default() }, "position_latency"),
             (SensorsConfig { position_outlier_probability: 1.5, ..SensorsConfig::default() }, "position_outlier_probability"),
@@ -540,7 +672,7 @@ mod tests {
         let config = SensorsConfig { velocity_noise_per_speed: per_speed, ..SensorsConfig::default() };
         let mut v = [0.0; 12];
         (v[6], v[8]) = (3.0, 4.0);
-        let mut s = Sensors::new(config, &v).unwrap();
+        let mut s = Sensors::new(config, &v, &[0.0; 3]).unwrap();
         let mut out = Vec::new();
         for k in 0..10_000 {
             s.update(k as f64 * 0.05, &v, (k + 1) as f64 * 0.05, &v);
@@ -564,7 +696,7 @@ mod tests {
     fn position_outliers_come_with_their_probability_and_off_they_draw_nothing() {
         let run = |p: f64, sigma: f64| {
             let config = SensorsConfig { position_outlier_probability: p, position_outlier_sigma: sigma, ..SensorsConfig::default() };
-            let mut s = Sensors::new(config, &[0.0; 12]).unwrap();
+            let mut s = Sensors::new(config, &[0.0; 12], &[0.0; 3]).unwrap();
             let mut fixes = Vec::new();
             for k in 0..20_000 {
                 s.update(k as f64, &[0.0; 12], (k + 1) as f64, &[0.0; 12]);
@@ -585,7 +717,7 @@ mod tests {
         // 1 Hz, latency 0.4 s, no noise: fix n measures x at t = n and is held from n + 0.4 on.
         let groups = std::array::from_fn(|g| Sensor { sigma: 0.0, bias_walk: 0.0, rate: if g == 0 { 1.0 } else { 10.0 } });
         let config = SensorsConfig { groups, position_latency: 0.4, ..SensorsConfig::default() };
-        let mut s = Sensors::new(config, &truth(0.0)).unwrap();
+        let mut s = Sensors::new(config, &truth(0.0), &[0.0; 3]).unwrap();
         drive(&mut s, H, 1000, |t1, s| {
             // The latest fix to have arrived by t1.
             let n = if t1 < 0.4 { 0.0 } else { (t1 - 0.4).floor() };
@@ -595,5 +727,136 @@ mod tests {
             // The other groups have no latency.
             assert!((reading(s, 2) - interpolated((t1 * 10.0 + 1e-9).floor() / 10.0, H)[2]).abs() < 1e-9, "t = {t1}");
         });
+    }
+
+    /// Fossen's J₁(Θ) (body to NED, zyx), written out here apart from the plant's frames.
+    fn rotation(phi: f64, theta: f64, psi: f64) -> Mat3 {
+        let (sf, cf, st, ct, sp, cp) = (phi.sin(), phi.cos(), theta.sin(), theta.cos(), psi.sin(), psi.cos());
+        Mat3::new(cp * ct, -sp * cf + cp * st * sf, sp * sf + cp * cf * st, sp * ct, cp * cf + sf * st * sp, -cp * sf + st * sp * cf, -st, ct * sf, ct * cf)
+    }
+
+    #[test]
+    fn at_rest_the_accelerometers_read_gravity_turned_into_the_body_frame() {
+        let g = 9.81;
+        assert_eq!(specific_force(&Mat3::identity(), &Vec3::zeros(), &Mat3::identity(), &Vec3::zeros(), 0.0025, g), [0.0, 0.0, -g]);
+        // −Rᵀ [0, 0, g] = −g [−sin θ, cos θ sin φ, cos θ cos φ], whatever the heading.
+        for (phi, theta, psi) in [(0.3, -0.2, 1.0), (-1.1, 0.7, -2.5), (2.9, 1.2, 0.4)] {
+            let r = rotation(phi, theta, psi);
+            let v = Vec3::new(0.4, -0.1, 0.2);
+            let f = specific_force(&r, &v, &r, &v, 0.0025, g);
+            let want = [g * theta.sin(), -g * theta.cos() * phi.sin(), -g * theta.cos() * phi.cos()];
+            for i in 0..3 {
+                assert!((f[i] - want[i]).abs() < 1e-12, "{phi} {theta} {psi}: {f:?} vs {want:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn on_a_known_accelerating_motion_the_specific_force_is_the_derivative_less_gravity() {
+        // vⁿ(t) = [sin 2t, t², cos t] m/s while the vehicle turns (φ, θ, ψ) = (0.3 sin t, 0.2 t,
+        // 0.5 t): f_b(t) = R(t)ᵀ (dvⁿ/dt − gⁿ) with dvⁿ/dt = [2 cos 2t, 2t, −sin t] in closed
+        // form. Over a sub-step of h the helper's mean is that at the midpoint to O(h²).
+        let g = 9.81;
+        let angles = |t: f64| (0.3 * t.sin(), 0.2 * t, 0.5 * t);
+        let r = |t: f64| {
+            let (a, b, c) = angles(t);
+            rotation(a, b, c)
+        };
+        let v_n = |t: f64| Vec3::new((2.0 * t).sin(), t * t, t.cos());
+        let a_n = |t: f64| Vec3::new(2.0 * (2.0 * t).cos(), 2.0 * t, -t.sin());
+        for h in [0.01, 0.0025] {
+            let mut worst: f64 = 0.0;
+            for k in 0..200 {
+                let (t0, t1) = (k as f64 * 0.013, k as f64 * 0.013 + h);
+                // The body velocity each end: Rᵀ vⁿ.
+                let (r0, r1) = (r(t0), r(t1));
+                let f = specific_force(&r0, &(r0.transpose() * v_n(t0)), &r1, &(r1.transpose() * v_n(t1)), h, g);
+                let tm = 0.5 * (t0 + t1);
+                let want = r(tm).transpose() * (a_n(tm) - Vec3::new(0.0, 0.0, g));
+                worst = worst.max((Vec3::from(f) - want).norm());
+            }
+            // The second derivatives here are of order 10 m/s³ (with g turned at 0.5 rad/s):
+            // h² · 10 is 1e-3 at h = 0.01, 6e-5 at the plant's 2.5 ms.
+            assert!(worst < 10.0 * h * h, "h = {h}: worst {worst}");
+        }
+    }
+
+    /// The accelerometers reading a constant specific force `f` every 2.5 ms for `seconds`:
+    /// every reading's error (reading − f), per axis.
+    fn accelerometer_errors(accelerometer: Sensor, seed: u64, seconds: f64, f: [f64; 3]) -> (Sensors, Vec<[f64; 3]>) {
+        let config = SensorsConfig { accelerometer, seed, ..SensorsConfig::default() };
+        let mut s = Sensors::new(config, &[0.0; 12], &f).unwrap();
+        let mut out = vec![std::array::from_fn(|i| s.accelerometer()[i] - f[i])];
+        for k in 0..(seconds / 0.0025).round() as usize {
+            let (t0, t1) = (k as f64 * 0.0025, (k + 1) as f64 * 0.0025);
+            s.update(t0, &[0.0; 12], t1, &[0.0; 12]);
+            let before = s.accelerometer_count();
+            s.update_accelerometer(t1, &f);
+            if s.accelerometer_count() != before {
+                out.push(std::array::from_fn(|i| s.accelerometer()[i] - f[i]));
+            }
+        }
+        (s, out)
+    }
+
+    #[test]
+    fn the_accelerometers_noise_has_its_sigma_is_white_and_reads_at_its_rate() {
+        let f = [0.3, -0.2, -9.81];
+        // 500 Hz against 2.5 ms sub-steps: one or two readings in each (the held one is seen).
+        let (s, e) = accelerometer_errors(Sensor { sigma: 0.02, bias_walk: 0.0, rate: 500.0 }, 4, 100.0, f);
+        // Reading n at n / rate: by 100 s, 50 001 of them; a new one after every sub-step.
+        assert_eq!(s.accelerometer_count(), 50_001);
+        assert_eq!(e.len(), 40_001);
+        for axis in 0..3 {
+            let x: Vec<f64> = e.iter().map(|r| r[axis]).collect();
+            let n = x.len() as f64;
+            let mean = x.iter().sum::<f64>() / n;
+            let sd = (x.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / n).sqrt();
+            assert!(mean.abs() < 4.0 * 0.02 / n.sqrt() && (sd / 0.02 - 1.0).abs() < 0.03, "axis {axis}: mean {mean}, sd {sd}");
+            let lag1 = correlation(&x[1..], &x[..x.len() - 1]);
+            assert!(lag1.abs() < 0.03, "axis {axis}: lag-1 correlation {lag1}");
+        }
+        let column = |a: usize| e.iter().map(|r| r[a]).collect::<Vec<_>>();
+        assert!(correlation(&column(0), &column(2)).abs() < 0.03);
+    }
+
+    #[test]
+    fn the_accelerometers_bias_walks_as_a_random_walk() {
+        // No white noise, 1 Hz, σ_b = 0.01 m/s² per √s: after 400 s the bias has variance 0.04
+        // (m/s²)², across the 3 axes of 60 seeds.
+        let mut finals: Vec<f64> = Vec::new();
+        for seed in 0..60 {
+            let (_, e) = accelerometer_errors(Sensor { sigma: 0.0, bias_walk: 0.01, rate: 1.0 }, seed, 400.0, [0.0, 0.0, -9.81]);
+            assert_eq!(e.len(), 401);
+            finals.extend(e.last().unwrap());
+        }
+        let var = finals.iter().map(|b| b * b).sum::<f64>() / finals.len() as f64;
+        assert!((var / 0.04 - 1.0).abs() < 0.2, "bias variance {var} vs 0.04");
+    }
+
+    #[test]
+    fn the_accelerometers_draw_nothing_from_the_other_groups_stream() {
+        // Whatever the accelerometers' numbers, the five groups read the same, bit for bit.
+        let run = |accelerometer: Sensor| {
+            let config = SensorsConfig { accelerometer, seed: 9, ..SensorsConfig::default() };
+            let mut s = Sensors::new(config, &truth(0.0), &[1.0, 2.0, 3.0]).unwrap();
+            let mut seen = Vec::new();
+            for k in 0..2000 {
+                let (t0, t1) = (k as f64 * H, (k + 1) as f64 * H);
+                s.update(t0, &truth(t0), t1, &truth(t1));
+                s.update_accelerometer(t1, &[0.0, 0.0, -9.81]);
+                seen.push((s.measured(), s.counts()));
+            }
+            seen
+        };
+        let a = run(Sensor { sigma: 0.02, bias_walk: 1e-3, rate: 200.0 });
+        let b = run(Sensor { sigma: 3.0, bias_walk: 0.5, rate: 9000.0 });
+        assert_eq!(a, b);
+        // ... and their own readings come from a stream that is not the groups' (stream 0).
+        let (_, e) = accelerometer_errors(Sensor { sigma: 1.0, bias_walk: 0.0, rate: 200.0 }, 9, 0.0, [0.0; 3]);
+        let mut zero = ChaCha8Rng::seed_from_u64(9);
+        let _walk: f64 = StandardNormal.sample(&mut zero);
+        let first_noise: f64 = StandardNormal.sample(&mut zero);
+        assert_ne!(e[0][0], first_noise);
     }
 }

@@ -4,7 +4,7 @@
 //! apart: the rapier colliders of [`crate::RapierPlant`], the start-pose checks of
 //! [`crate::PlantConfig::validate`], and the triangle meshes of [`meshes`] for a renderer.
 
-use crate::config::{Obstacle, ObstacleShape, PlantConfig, SeabedHeights};
+use crate::config::{Obstacle, ObstacleShape, PlantConfig, PlantError, SeabedHeights};
 use rapier3d_f64::math::{Pose, Rotation, Vector};
 use rapier3d_f64::parry::shape::{Ball, Cuboid, Cylinder, HeightField, SharedShape};
 use rapier3d_f64::parry::utils::Array2;
@@ -15,6 +15,43 @@ pub const SEABED_DRAW_SIZE: f64 = 40.0;
 
 /// Segments around a cylinder's mesh (only the drawing: the collider is an exact cylinder).
 pub const CYLINDER_SUBDIVISIONS: u32 = 32;
+
+/// The most samples (rows × cols) a seabed height field may have: 512 × 512, a 256 m square at
+/// 0.5 m, far more than a harbour basin around ODIN's 3 m path needs. Every sample becomes two
+/// triangles of the collider and of the drawn mesh: 512² takes 450 MB to render, 1024² 1.3 GB,
+/// and 4500² aborted instead of being refused (docs/limits.md).
+pub const MAX_HEIGHT_SAMPLES: usize = 512 * 512;
+
+/// The most points a convex-hull obstacle may have: a surveyed rock or a hull section has tens to
+/// hundreds; validation's flatness check is quadratic in them (40,000 took 34 s), 10,000 a fraction
+/// of a second (docs/limits.md).
+pub const MAX_HULL_POINTS: usize = 10_000;
+
+/// Refuses a height field of `rows` × `cols` samples above [`MAX_HEIGHT_SAMPLES`], naming `key`;
+/// checked before the samples are looked at (their product may not even fit a `usize`).
+pub(crate) fn check_height_samples(key: &str, rows: usize, cols: usize) -> Result<(), PlantError> {
+    let n = rows.saturating_mul(cols);
+    if n > MAX_HEIGHT_SAMPLES {
+        return Err(PlantError::Invalid {
+            what: format!("{key} (rows × cols = {rows} × {cols}: its samples)"),
+            value: n as f64,
+            expected: "at most 262144 samples (512 × 512, plant_rapier::terrain::MAX_HEIGHT_SAMPLES; docs/limits.md)",
+        });
+    }
+    Ok(())
+}
+
+/// Refuses a convex hull of more than [`MAX_HULL_POINTS`] points, naming `key`.
+pub(crate) fn check_hull_points(key: &str, n: usize) -> Result<(), PlantError> {
+    if n > MAX_HULL_POINTS {
+        return Err(PlantError::Invalid {
+            what: format!("{key} (their number)"),
+            value: n as f64,
+            expected: "at most 10000 points (plant_rapier::terrain::MAX_HULL_POINTS; docs/limits.md)",
+        });
+    }
+    Ok(())
+}
 
 /// What a [`TerrainMesh`] is.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -309,6 +346,62 @@ mod tests {
             assert!(on_grid, "height field vertex {v:?} off the grid");
         }
         assert!((area(&m[1]) - 8.0 * 1.25f64.sqrt()).abs() < 1e-9);
+    }
+
+    /// A flat field of `rows` × `cols` samples 1 m below a 20 m deep seabed, 100 m square.
+    fn field(rows: usize, cols: usize) -> PlantConfig {
+        let heights = SeabedHeights { rows, cols, heights: vec![-1.0; rows * cols], size_x: 100.0, size_y: 100.0, center_xy: [0.0, 0.0] };
+        PlantConfig { seabed: Some(Seabed { depth: 20.0, friction: 0.5, restitution: 0.0, heights: Some(heights) }), ..Default::default() }
+    }
+
+    /// The limits' messages give the limits' values (they are literals: `expected` is static).
+    #[test]
+    fn the_limits_messages_give_their_values() {
+        let e = check_height_samples("k", MAX_HEIGHT_SAMPLES + 1, 1).unwrap_err().to_string();
+        assert!(e.contains(&format!("at most {MAX_HEIGHT_SAMPLES} samples")) && e.contains(&format!("= {}", MAX_HEIGHT_SAMPLES + 1)), "{e}");
+        let e = check_hull_points("k", MAX_HULL_POINTS + 1).unwrap_err().to_string();
+        assert!(e.contains(&format!("at most {MAX_HULL_POINTS} points")), "{e}");
+        assert!(check_height_samples("k", MAX_HEIGHT_SAMPLES, 1).is_ok() && check_hull_points("k", MAX_HULL_POINTS).is_ok());
+    }
+
+    /// A height field above the limit is refused naming its key, before its samples are read (a
+    /// count whose product overflows, with no samples at all, too); one at the limit is taken.
+    #[test]
+    fn a_height_field_above_the_limit_is_refused() {
+        assert_eq!(512 * 512, MAX_HEIGHT_SAMPLES);
+        field(512, 512).validate().expect("512 × 512 is within the limit");
+        let e = field(513, 512).validate().unwrap_err().to_string();
+        assert!(e.starts_with("seabed.heights (rows × cols = 513 × 512") && e.contains("262656") && e.contains("at most 262144"), "{e}");
+        let mut huge = field(2, 2);
+        if let Some(h) = huge.seabed.as_mut().and_then(|b| b.heights.as_mut()) {
+            (h.rows, h.cols, h.heights) = (usize::MAX / 2, 3, Vec::new());
+        }
+        let e = huge.validate().unwrap_err().to_string();
+        assert!(e.starts_with("seabed.heights (rows × cols") && e.contains("at most 262144"), "{e}");
+    }
+
+    /// `n` points on a sphere of 1 m about (5, 0, 0): a convex hull that clears the start pose.
+    fn sphere_hull(n: usize) -> PlantConfig {
+        let golden = std::f64::consts::PI * (3.0 - 5f64.sqrt());
+        let points = (0..n)
+            .map(|k| {
+                let z = 1.0 - 2.0 * (k as f64 + 0.5) / n as f64;
+                let (r, a) = ((1.0 - z * z).sqrt(), golden * k as f64);
+                Vec3::new(r * a.cos(), r * a.sin(), z)
+            })
+            .collect();
+        PlantConfig { obstacles: vec![obstacle(ObstacleShape::ConvexHull { points }, Vec3::new(5.0, 0.0, 0.0))], ..Default::default() }
+    }
+
+    /// A hull of more points than the limit is refused naming its key, at once (40,000 took 34 s to
+    /// validate); one at the limit is taken.
+    #[test]
+    fn a_hull_above_the_limit_is_refused() {
+        let start = std::time::Instant::now();
+        let e = sphere_hull(MAX_HULL_POINTS + 1).validate().unwrap_err().to_string();
+        assert!(e.starts_with("obstacles[0].points (their number) = 10001") && e.contains("at most 10000 points"), "{e}");
+        assert!(start.elapsed().as_secs_f64() < 1.0, "refusing took {:?}", start.elapsed());
+        sphere_hull(MAX_HULL_POINTS).validate().expect("10,000 points are within the limit");
     }
 
     #[test]

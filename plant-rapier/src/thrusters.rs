@@ -61,18 +61,47 @@ impl Yoerger {
 
     /// Ω after h with the command's (Ω|Ω|, |Ω|) of [`Self::steady_for`] held: RK4 on steps short
     /// against the fastest time constant at this command (1 / (2 α |Ω|) at the larger of the two
-    /// speeds), at most 1/10 of it.
+    /// speeds), at most 1/10 of it; a rotor too stiff for that in [`MAX_RK4_STEPS`] by
+    /// [`HeldRotor::settle`] (with q = α and the drive r = α F / k).
     fn advance_to(&self, omega: f64, (steady, steady_speed): (f64, f64), h: f64) -> f64 {
         let fastest = 2.0 * self.alpha * omega.abs().max(steady_speed);
-        rk4_held(omega, h, fastest, |w| self.rate(w, steady))
+        rk4_held(omega, h, fastest, |w| self.rate(w, steady)).unwrap_or_else(|| self.held((steady, steady_speed)).settle(omega, h))
+    }
+
+    /// The checks [`crate::PlantConfig::validate`] makes, naming each parameter.
+    pub fn validate(&self) -> Result<(), PlantError> {
+        check("thruster alpha", self.alpha, self.alpha > 0.0, "> 0")?;
+        check("thruster k_forward", self.k_forward, self.k_forward > 0.0, "> 0")?;
+        check("thruster k_reverse", self.k_reverse, self.k_reverse > 0.0, "> 0")?;
+        check("thruster dead_zone", self.dead_zone, self.dead_zone >= 0.0, ">= 0")
+    }
+
+    /// The rotor in [`HeldRotor`]'s form for the command's (Ω|Ω|, |Ω|) of [`Self::steady_for`].
+    fn held(&self, (steady, speed): (f64, f64)) -> HeldRotor {
+        HeldRotor { p: 0.0, q: self.alpha, r: self.alpha * steady, target: steady.signum() * speed }
     }
 }
 
+/// The most RK4 steps a rotor takes in one half sub-step (ten per fastest time constant): a
+/// rotor that would need more is stiff and goes to [`HeldRotor::settle`], whose cost does not
+/// grow with the stiffness. 50 steps × 43 ns × 8 rotors × 2 halves × 400 sub-steps is 28 ms of
+/// CPU per simulated second at the worst (release build, measured per RK4 step); every rotor
+/// the closed-form tests use takes 1 to 3.
+pub const MAX_RK4_STEPS: usize = 50;
+
 /// A rotor speed after h under a held drive: classical RK4 of Ω̇ = `rate`(Ω) on equal steps at
-/// most a tenth of 1 / `fastest` (the fastest linearised rate over the interval), at least one and
-/// at most 10 000 of them. Yoerger's and Bessa's rotors both integrate so.
-fn rk4_held(omega: f64, h: f64, fastest: f64, rate: impl Fn(f64) -> f64) -> f64 {
-    let n = ((h * fastest * 10.0).ceil() as usize).clamp(1, 10_000);
+/// most a tenth of 1 / `fastest` (the fastest linearised rate over the interval), at least one.
+/// None where that takes more than [`MAX_RK4_STEPS`]: explicit RK4 is then the wrong tool
+/// (it is unstable for steps beyond 2.8 / rate, and ten per time constant would cost without
+/// bound). Yoerger's and Bessa's rotors both integrate so.
+// `!(n <= MAX)` on purpose: a NaN rate is not a count either.
+#[allow(clippy::neg_cmp_op_on_partial_ord)]
+fn rk4_held(omega: f64, h: f64, fastest: f64, rate: impl Fn(f64) -> f64) -> Option<f64> {
+    let n = (h * fastest * 10.0).ceil();
+    if !(n <= MAX_RK4_STEPS as f64) {
+        return None;
+    }
+    let n = (n as usize).max(1);
     let dt = h / n as f64;
     let mut w = omega;
     for _ in 0..n {
@@ -82,7 +111,116 @@ fn rk4_held(omega: f64, h: f64, fastest: f64, rate: impl Fn(f64) -> f64) -> f64 
         let k4 = rate(w + dt * k3);
         w += dt / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
     }
-    w
+    Some(w)
+}
+
+/// RK4's step in a stiff rotor's reversal, in local time constants: the non-stiff path's tenth
+/// (its error, about 1e-7 of the speed, is what the closed-form tests measure on both).
+const REVERSAL_STEP: f64 = 0.1;
+
+/// Both rotors in one form, Ω̇ = r − p Ω − q Ω|Ω| with p, q ≥ 0 (not both 0) and the drive r
+/// held: Bessa's p = K_v1 / J, q = K_v2 / J, r = drive / J; Yoerger's p = 0, q = α, r = α F / k.
+/// The right-hand side falls strictly with Ω, so its one root, `target` (the steady speed
+/// Ω_F), is approached monotonically and never crossed.
+#[derive(Clone, Copy, Debug)]
+struct HeldRotor {
+    p: f64,
+    q: f64,
+    r: f64,
+    target: f64,
+}
+
+impl HeldRotor {
+    fn rate(&self, w: f64) -> f64 {
+        self.r - self.p * w - self.q * w * w.abs()
+    }
+
+    /// The linearised rate p + 2 q |Ω| at the larger of |Ω| and |Ω_F| (1/s).
+    fn fastest(&self, w: f64) -> f64 {
+        self.p + 2.0 * self.q * w.abs().max(self.target.abs())
+    }
+
+    /// Ω after h, in a time that does not grow with the stiffness, for a rotor of any stiffness.
+    ///
+    /// On the side of Ω_F (Ω Ω_F ≥ 0, or Ω_F = 0) Ω|Ω| = σ Ω² with σ the sign of that side, and
+    /// the deviation e = Ω − Ω_F obeys, exactly (r = p Ω_F + σ q Ω_F²):
+    ///
+    ///   ė = −λ e − β e²,   λ = p + 2 q |Ω_F|,   β = σ q,
+    ///
+    /// Bernoulli's equation, whose solution is e(t) = e₀ e^{−λt} / (1 + β e₀ (1 − e^{−λt}) / λ):
+    /// no step size, nothing to be stable or unstable, exact up to rounding however small the
+    /// time constant (e^{−λt} underflows to 0 and the rotor sits at Ω_F), and for λ = 0 (Yoerger's
+    /// rotor commanded 0) the algebraic decay e₀ / (1 + β e₀ t). From rest it is Yoerger's
+    /// √s tanh(α √s t). The denominator stays ≥ 1/2: β e₀ < 0 only when Ω lies between 0 and
+    /// Ω_F, where |e₀| ≤ |Ω_F| and q |Ω_F| (1 − e^{−λt}) / λ ≤ 1/2.
+    ///
+    /// Turning against Ω_F's sign (a reversal) the drag and the drive both slow the rotor, and
+    /// it reaches 0 after a time that RK4 on steps of [`REVERSAL_STEP`] times the local time
+    /// constant 1 / (p + 2 q max(|Ω|, |Ω_F|)) resolves. Each such step lowers ln |Ω̇| by about
+    /// [`REVERSAL_STEP`] while |Ω| > |Ω_F|, and the last stretch (|Ω| ≤ |Ω_F|, where |Ω̇| ≥ |r|)
+    /// takes at most 2 / [`REVERSAL_STEP`]; so the count is bounded by
+    /// (ln(|Ω̇(Ω₀)| / |r|) + 2) / [`REVERSAL_STEP`], a few tens for any real reversal (14 000 for
+    /// the most extreme finite numbers) and paid once per reversal, not per sub-step. Past 0 the
+    /// rest of h is the exact solution above.
+    fn settle(&self, omega: f64, h: f64) -> f64 {
+        let mut w = omega;
+        let mut left = h;
+        while left > 0.0 && w * self.target < 0.0 {
+            // min: a NaN rate takes the whole rest at once (the plant then refuses the step).
+            let dt = left.min(REVERSAL_STEP / self.fastest(w));
+            let k1 = self.rate(w);
+            let k2 = self.rate(w + 0.5 * dt * k1);
+            let k3 = self.rate(w + 0.5 * dt * k2);
+            let k4 = self.rate(w + dt * k3);
+            w += dt / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+            left -= dt;
+        }
+        if left > 0.0 {
+            w = self.target + self.deviation_after(w - self.target, if self.target != 0.0 { self.target } else { w }, left);
+        }
+        w
+    }
+
+    /// Bernoulli's e(t) of [`Self::settle`] from e₀ on the side of the sign of `side`.
+    fn deviation_after(&self, e0: f64, side: f64, t: f64) -> f64 {
+        let lambda = self.p + 2.0 * self.q * self.target.abs();
+        let beta = side.signum() * self.q;
+        let x = lambda * t;
+        // (1 − e^{−λt}) / λ = t φ(λt), φ(x) = (1 − e^{−x}) / x → 1 as x → 0, by expm1 so that a
+        // slow rotor loses no digits.
+        let phi = if x > 0.0 { -(-x).exp_m1() / x } else { 1.0 };
+        e0 * (-x).exp() / (1.0 + beta * e0 * t * phi)
+    }
+}
+
+/// A rotor's parameters and the saturation together: at the command ±`f_max` its steady speed,
+/// drive and fastest rate (and their product with 4 |Ω_F|, the largest term the integration of a
+/// reversal forms) must be finite, else no step with them can be integrated (e.g. k_forward
+/// 5e-324, or K_v2 / J beyond 1e308 / Ω_F²). The error names the parameters.
+fn full_thrust_is_finite(what: &'static str, f_max: f64, held: impl Fn(f64) -> HeldRotor) -> Result<(), PlantError> {
+    for f in [f_max, -f_max] {
+        let rotor = held(f);
+        let scale = 4.0 * rotor.fastest(rotor.target) * rotor.target.abs();
+        if !(rotor.target.is_finite() && rotor.r.is_finite() && scale.is_finite()) {
+            return Err(PlantError::OutOfRange {
+                what,
+                value: f,
+                expected: "a rotor whose steady speed, drive and rate at this command (the saturation +-f_max) are finite",
+            });
+        }
+    }
+    Ok(())
+}
+
+/// A parameter's check: finite, and `ok`, else an error naming it.
+fn check(what: &'static str, x: f64, ok: bool, expected: &'static str) -> Result<(), PlantError> {
+    if !x.is_finite() {
+        Err(PlantError::NotFinite(what))
+    } else if ok {
+        Ok(())
+    } else {
+        Err(PlantError::OutOfRange { what, value: x, expected })
+    }
 }
 
 /// Bessa, Dutra and Kreuzer's thruster ("Model 2" of *Dynamic positioning of underwater robotic
@@ -164,20 +302,16 @@ impl Bessa {
     /// two speeds.
     fn advance_to(&self, omega: f64, (target, drive): (f64, f64), h: f64) -> f64 {
         let fastest = (self.k_v1 + 2.0 * self.k_v2 * omega.abs().max(target.abs())) / self.inertia;
-        rk4_held(omega, h, fastest, |w| self.rate(w, drive))
+        rk4_held(omega, h, fastest, |w| self.rate(w, drive)).unwrap_or_else(|| self.held(target, drive).settle(omega, h))
+    }
+
+    /// The rotor in [`HeldRotor`]'s form for the command's (Ω_F, drive).
+    fn held(&self, target: f64, drive: f64) -> HeldRotor {
+        HeldRotor { p: self.k_v1 / self.inertia, q: self.k_v2 / self.inertia, r: drive / self.inertia, target }
     }
 
     /// The checks [`crate::PlantConfig::validate`] makes, naming each parameter.
     pub fn validate(&self) -> Result<(), PlantError> {
-        let check = |what: &'static str, x: f64, ok: bool, expected: &'static str| {
-            if !x.is_finite() {
-                Err(PlantError::NotFinite(what))
-            } else if ok {
-                Ok(())
-            } else {
-                Err(PlantError::OutOfRange { what, value: x, expected })
-            }
-        };
         check("thruster inertia (Bessa's J_msp)", self.inertia, self.inertia > 0.0, "> 0")?;
         check("thruster k_v1 (Bessa's K_v1)", self.k_v1, self.k_v1 >= 0.0, ">= 0")?;
         check("thruster k_v2 (Bessa's K_v2)", self.k_v2, self.k_v2 >= 0.0, ">= 0")?;
@@ -200,6 +334,27 @@ pub enum ThrusterDynamics {
     Yoerger(Yoerger),
     /// Bessa's motor and propeller.
     Bessa(Bessa),
+}
+
+impl ThrusterDynamics {
+    /// The model's parameters (each by name), and with the saturation `f_max` whether the rotor
+    /// can be integrated at full thrust ([`full_thrust_is_finite`]).
+    pub fn validate(&self, f_max: f64) -> Result<(), PlantError> {
+        match self {
+            ThrusterDynamics::Lag => Ok(()),
+            ThrusterDynamics::Yoerger(y) => {
+                y.validate()?;
+                full_thrust_is_finite("thruster alpha, k_forward, k_reverse (Yoerger's rotor at the command)", f_max, |f| y.held(y.steady_for(f)))
+            }
+            ThrusterDynamics::Bessa(b) => {
+                b.validate()?;
+                full_thrust_is_finite("thruster inertia, k_v1, k_v2, k_forward, k_reverse, delta_forward, delta_reverse (Bessa's rotor at the command)", f_max, |f| {
+                    let (target, drive) = b.drive_for(f);
+                    b.held(target, drive)
+                })
+            }
+        }
+    }
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -536,6 +691,144 @@ mod tests {
             let e = bad.validate().unwrap_err().to_string();
             assert!(e.contains(&format!("thruster {name} ")), "{name}: {e}");
             let config = crate::PlantConfig { thruster_dynamics: ThrusterDynamics::Bessa(bad), ..Default::default() };
+            assert_eq!(config.validate().unwrap_err().to_string(), e);
+        }
+    }
+
+    /// Classical RK4 of Ω̇ = `rate`(Ω) over `t` on `n` equal steps: the test's own reference.
+    fn reference(w0: f64, t: f64, n: usize, rate: impl Fn(f64) -> f64) -> f64 {
+        let dt = t / n as f64;
+        (0..n).fold(w0, |w, _| {
+            let k1 = rate(w);
+            let k2 = rate(w + 0.5 * dt * k1);
+            let k3 = rate(w + 0.5 * dt * k2);
+            let k4 = rate(w + dt * k3);
+            w + dt / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4)
+        })
+    }
+
+    #[test]
+    fn a_stiff_yoerger_rotor_follows_its_closed_form_from_rest() {
+        // α = 40 at Ω_F = 100 rad/s: 1 / (2 α Ω_F) = 0.125 ms, ten of them a half sub-step of
+        // 1.25 ms, 100 RK4 steps: the stiff path. Ω(t) = s tanh(α s t), s = √(F/k), as above.
+        let y = Yoerger { alpha: 25.0, k_forward: 1e-3, k_reverse: 5e-4, dead_zone: 0.0 };
+        let (f, h) = (10.0, 0.0025);
+        let s = (f / y.k_forward).sqrt();
+        let tanh = |t: f64| s * (y.alpha * s * t).tanh();
+        assert!((0.5 * h * 2.0 * y.alpha * s * 10.0).ceil() > MAX_RK4_STEPS as f64, "not the stiff path");
+        // The stiff path's solution itself, at times from far inside the transient to past it.
+        let rotor = y.held(y.steady_for(f));
+        for t in [1e-6, 1e-5, 1e-4, 1e-3, 1e-2] {
+            assert!((rotor.settle(0.0, t) - tanh(t)).abs() < 1e-13 * s, "t = {t}: {} vs {}", rotor.settle(0.0, t), tanh(t));
+        }
+        // Through the bank: the mean is Simpson's of the thrust at 0, h/2 and h (T = k Ω²).
+        let mut b = ThrusterBank::with_dynamics(100.0, 0.0, ThrusterDynamics::Yoerger(y));
+        b.set_command(&Thrust::repeat(f));
+        let mean = b.advance(h)[0];
+        let thrust = |t: f64| y.k_forward * tanh(t).powi(2);
+        assert!((mean - (thrust(0.0) + 4.0 * thrust(0.5 * h) + thrust(h)) / 6.0).abs() < 1e-12 * f, "{mean}");
+        assert!((b.motor()[0] - tanh(h)).abs() < 1e-13 * s);
+        // Reversed to −25 N from 1e11 rad/s (k_forward 1e-20, 100 N): against Ω|Ω| = −c,
+        // c = 25 / k_reverse, the rotor slows as Ω(t) = √c tan(atan(Ω₀ / √c) − α √c t) until 0.
+        let y = Yoerger { alpha: 0.05, k_forward: 1e-20, ..y };
+        let mut b = ThrusterBank::with_dynamics(100.0, 0.0, ThrusterDynamics::Yoerger(y));
+        b.restore(Thrust::repeat(-25.0), Thrust::repeat(1.0), Thrust::repeat((100.0 / y.k_forward).sqrt()));
+        let c: f64 = 25.0 / y.k_reverse;
+        let (w0, mut t, mut worst) = (b.motor()[0], 0.0, 0.0f64);
+        for _ in 0..40 {
+            b.advance(h);
+            t += h;
+            let exact = c.sqrt() * ((w0 / c.sqrt()).atan() - y.alpha * c.sqrt() * t).tan();
+            worst = worst.max((b.motor()[0] / exact - 1.0).abs());
+        }
+        eprintln!("reversal from 1e11 rad/s: worst relative error {worst:e}");
+        assert!(worst < 1e-6, "relative error {worst}");
+    }
+
+    #[test]
+    fn a_stiff_bessa_rotor_against_a_fine_reference_through_reversals() {
+        // J = 5e-5: the fastest time constant at 400 rad/s is 0.11 ms, 80-odd RK4 steps a half
+        // sub-step (the stiff path); the reference takes 1 µs steps of J Ω̇ = drive − drag.
+        let b = Bessa { inertia: 5e-5, ..BESSA };
+        let mut bank = ThrusterBank::with_dynamics(100.0, 0.0, ThrusterDynamics::Bessa(b));
+        let mut w = 0.0;
+        let mut worst: f64 = 0.0;
+        for (f, steps) in [(30.0, 20), (-20.0, 20), (2.0, 20), (-0.05, 20), (0.0, 20)] {
+            bank.set_command(&Thrust::repeat(f));
+            let drive = b.drag(b.speed_for(f));
+            for _ in 0..steps {
+                bank.advance(0.0025);
+                w = reference(w, 0.0025, 2500, |x| (drive - b.k_v1 * x - b.k_v2 * x * x.abs()) / b.inertia);
+                worst = worst.max((bank.motor()[0] - w).abs() / 200.0);
+            }
+            // After 50 ms (hundreds of time constants) the rotor delivers its command.
+            assert!((bank.delivered()[0] - f).abs() < 1e-9, "{f} N: {}", bank.delivered()[0]);
+        }
+        eprintln!("stiff Bessa against the reference: worst relative error {worst:e}");
+        // The 2 N and 0.05 N commands are slow enough for the non-stiff RK4 path (ten steps a
+        // time constant), whose error this is.
+        assert!(worst < 1e-6, "relative error {worst}");
+    }
+
+    #[test]
+    fn the_stiffest_rotors_deliver_their_steady_state_at_once() {
+        // From rest, forward and in reverse: after one sub-step of 2.5 ms the speed is the steady
+        // one of the command, Ω_F = √(δ_r + F / k_r) (Bessa) or √(F / k) (Yoerger), and the thrust
+        // the command. Before, RK4 was capped at 10 000 steps and gave 0, NaN or a wrong speed.
+        let yoerger = |alpha: f64, k_forward: f64| ThrusterDynamics::Yoerger(Yoerger { alpha, k_forward, k_reverse: 5e-4, dead_zone: 0.0 });
+        let bessa = |b: Bessa| ThrusterDynamics::Bessa(b);
+        for (name, d) in [
+            ("Bessa J 1e-12", bessa(Bessa { inertia: 1e-12, ..BESSA })),
+            ("Bessa J 1e-8", bessa(Bessa { inertia: 1e-8, ..BESSA })),
+            ("Bessa K_v1 1e300", bessa(Bessa { k_v1: 1e300, ..BESSA })),
+            ("Bessa K_v2 1e300", bessa(Bessa { k_v2: 1e300, ..BESSA })),
+            ("Yoerger alpha 1e5", yoerger(1e5, 1e-3)),
+            ("Yoerger alpha 1e100", yoerger(1e100, 1e-3)),
+            ("Yoerger k_forward 1e-20", yoerger(0.05, 1e-20)),
+        ] {
+            assert_eq!(d.validate(100.0), Ok(()), "{name}");
+            // k_forward 1e-20 makes the forward rotor stiff only: in reverse it takes 0.1 s.
+            let commands: &[f64] = if name.contains("k_forward") { &[40.0] } else { &[40.0, -25.0] };
+            for &f in commands {
+                let mut bank = ThrusterBank::with_dynamics(100.0, 0.0, d);
+                bank.set_command(&Thrust::repeat(f));
+                bank.advance(0.0025);
+                let steady = match d {
+                    ThrusterDynamics::Bessa(b) => {
+                        if f > 0.0 {
+                            (b.delta_forward + f / b.k_forward).sqrt()
+                        } else {
+                            -(-b.delta_reverse - f / b.k_reverse).sqrt()
+                        }
+                    }
+                    ThrusterDynamics::Yoerger(y) => {
+                        if f > 0.0 {
+                            (f / y.k_forward).sqrt()
+                        } else {
+                            -(-f / y.k_reverse).sqrt()
+                        }
+                    }
+                    ThrusterDynamics::Lag => unreachable!(),
+                };
+                assert!((bank.motor()[0] / steady - 1.0).abs() < 1e-9, "{name}, {f} N: speed {} vs {steady}", bank.motor()[0]);
+                assert!((bank.delivered()[0] / f - 1.0).abs() < 1e-9, "{name}, {f} N: thrust {}", bank.delivered()[0]);
+            }
+        }
+    }
+
+    #[test]
+    fn a_rotor_that_cannot_be_integrated_at_full_thrust_is_refused_by_name() {
+        for (d, name) in [
+            // Ω_F = √(100 / 5e-324) is infinite.
+            (ThrusterDynamics::Yoerger(Yoerger { alpha: 0.05, k_forward: 5e-324, k_reverse: 5e-4, dead_zone: 0.0 }), "thruster alpha, k_forward"),
+            // α Ω_F² = 1e306 × 1e5 overflows.
+            (ThrusterDynamics::Yoerger(Yoerger { alpha: 1e306, k_forward: 1e-3, k_reverse: 5e-4, dead_zone: 0.0 }), "thruster alpha, k_forward"),
+            // K_v2 / J = 1e300 / 1e-12 overflows.
+            (ThrusterDynamics::Bessa(Bessa { inertia: 1e-12, k_v2: 1e300, ..BESSA }), "thruster inertia, k_v1, k_v2"),
+        ] {
+            let e = d.validate(100.0).unwrap_err().to_string();
+            assert!(e.contains(name) && e.contains("+-f_max"), "{e}");
+            let config = crate::PlantConfig { thruster_dynamics: d, ..Default::default() };
             assert_eq!(config.validate().unwrap_err().to_string(), e);
         }
     }

@@ -46,15 +46,38 @@ pub struct WaveConfig {
     pub seed: u64,
 }
 
+/// The highest sea the plant accepts, Hs (m): five times the largest significant height measured
+/// (19 m, North Atlantic). Beyond about 1e154 m, Hs² overflows and the whole field is not finite.
+pub const MAX_SIGNIFICANT_HEIGHT: f64 = 100.0;
+
+/// The peak periods the plant accepts, Tp (s): from 0.1 s (a 1.6 cm wave, where capillary waves,
+/// not gravity waves, begin) to 100 s (over three times the longest swell). Outside, the field is
+/// not even finite: 2π / 5e-324 is infinite, and at Tp = 1e300 the JONSWAP shape's ω⁻⁵ overflows.
+pub const PEAK_PERIOD_RANGE: (f64, f64) = (0.1, 100.0);
+
 impl WaveConfig {
+    /// Hs in (0, [`MAX_SIGNIFICANT_HEIGHT`]], else an error naming it (also what the plant FMU
+    /// checks when `wave_height` is set).
+    pub fn check_significant_height(hs: f64) -> Result<(), PlantError> {
+        if !(hs > 0.0 && hs <= MAX_SIGNIFICANT_HEIGHT) {
+            return Err(PlantError::OutOfRange { what: "wave significant height", value: hs, expected: "> 0 and at most 100 m (MAX_SIGNIFICANT_HEIGHT)" });
+        }
+        Ok(())
+    }
+
+    /// Tp in [`PEAK_PERIOD_RANGE`], else an error naming it (also the plant FMU's `wave_period` check).
+    pub fn check_peak_period(tp: f64) -> Result<(), PlantError> {
+        let (lo, hi) = PEAK_PERIOD_RANGE;
+        if !(tp >= lo && tp <= hi) {
+            return Err(PlantError::OutOfRange { what: "wave peak period", value: tp, expected: "in [0.1, 100] s (PEAK_PERIOD_RANGE)" });
+        }
+        Ok(())
+    }
+
     pub fn validate(&self) -> Result<(), PlantError> {
         let out = |what: &'static str, value: f64, expected: &'static str| Err(PlantError::OutOfRange { what, value, expected });
-        if !(self.significant_height.is_finite() && self.significant_height > 0.0) {
-            return out("wave significant height", self.significant_height, "finite and > 0");
-        }
-        if !(self.peak_period.is_finite() && self.peak_period > 0.0) {
-            return out("wave peak period", self.peak_period, "finite and > 0");
-        }
+        Self::check_significant_height(self.significant_height)?;
+        Self::check_peak_period(self.peak_period)?;
         if !(self.gamma.is_finite() && self.gamma >= 1.0) {
             return out("wave gamma", self.gamma, "finite and >= 1");
         }

@@ -1,5 +1,5 @@
 """python -m odin_campaign FILE --out DIR [--scheduler tcp://host:port] [--workers N] [--resume [--skip-failed]]
-    [--engine native|fmpy] [--runs-per-task N]
+    [--engine native|fmpy] [--runs-per-task N] [--shard I/N]
 
 Each task runs a few runs of the plan (native engine) or one (fmpy), keyed by its first run's id.
 A worker that dies takes its tasks with it; the scheduler reruns them elsewhere (distributed's
@@ -188,6 +188,9 @@ def main(argv=None):
     ap.add_argument("--runs-per-task", type=int, default=None, metavar="N",
                     help="native engine: N runs per task (default: up to about %d simulated steps per task, "
                          "fewer towards the end of the campaign, down to about %d)" % (TASK_STEPS, TAIL_STEPS))
+    ap.add_argument("--shard", metavar="I/N",
+                    help="run only the I-th of N slices of the plan (I from 1 to N) into OUT/shard-I-of-N, as "
+                         "`odin-sim campaign FILE --shard I/N` does; `odin-sim campaign merge` joins the folders")
     ap.add_argument("--quiet", action="store_true")
     a = ap.parse_args(argv)
     if a.skip_failed and not a.resume:
@@ -197,10 +200,13 @@ def main(argv=None):
     if a.runs_per_task is not None and a.engine != "native":
         ap.error("--runs-per-task is for --engine native (fmpy runs one run per task)")
     try:
-        plan = plans.load(a.file)
+        shard = plans.parse_shard(a.shard) if a.shard else None
+        plan = plans.load(a.file, shard)
     except plans.PlanError as e:
         print(f"error: {e}", file=sys.stderr)
         return 1
+    if shard:
+        a.out = plans.shard_folder(a.out, shard)
     # The native engine steps the rapier plant in process (the one OdinPlant.fmu holds): it needs
     # the controller FMU only.
     for p in (a.plant, a.controller) if a.engine == "fmpy" else (a.controller,):

@@ -9,6 +9,7 @@ import math
 import os
 import pathlib
 
+from . import plan as plans
 from .schema import RESULTS_END_COLUMNS, RESULTS_OCEAN_COLUMNS, RESULTS_RUN_COLUMNS
 
 RESULTS, PLAN, LOCK = "results.csv", "plan.json", "campaign.lock"
@@ -119,7 +120,7 @@ class Writer:
             if old.get("fingerprint") != plan["fingerprint"]:
                 raise ValueError(f"{out} holds the results of another campaign")
         else:
-            atomic_write(plan_path, json.dumps(plan, indent=2) + "\n")
+            atomic_write(plan_path, plans.to_json(plan))
         self.done, self.kept_failed, self.retried = set(), 0, 0
         if exists:
             _cut_torn_line(path)

@@ -7,6 +7,8 @@ use crate::scene::{check_solids, Renderer, SceneOptions, Solid};
 use crate::{RenderError, Trajectory};
 use std::path::{Path, PathBuf};
 
+pub use crate::folder::{kappa_of_recorded, recorded_runs};
+
 /// The scene image size, WIDTH x HEIGHT, when none is asked for.
 pub const DEFAULT_SIZE: (u32, u32) = (1920, 1080);
 /// The camera's yaw (degrees from north towards east) when none is asked for.
@@ -29,7 +31,7 @@ pub struct Options {
     pub snapshot: Vec<f64>,
     /// Times (s) at which the region sphere is drawn; empty: 22.5, 47.5, 72.5, 97.5 %.
     pub region_times: Vec<f64>,
-    /// Animation frames (PNG sequence) spanning the run; 0: none.
+    /// Animation frames (PNG sequence) spanning the run, at most one per sample; 0: none.
     pub frames: usize,
     /// Draw the 2D figures.
     pub plots: bool,
@@ -89,73 +91,6 @@ pub enum Drawn {
     NoAdapter = 3,
 }
 
-/// κ_r of a run recorded in `csv` (`<case>_<controller>.csv`, the stem `stem`), for runs read back
-/// from files: the entry of `summary.json` next to it whose `case`_`controller` is the stem (any
-/// object with `case`, `controller` and a numeric `kappa_r`), else 0.25 (0.001 when the stem
-/// contains "conventional"). The master's runs in memory carry their own.
-pub fn kappa_of_recorded(csv: &Path, stem: &str) -> f64 {
-    if let Some(k) = kappa_from_summary(&csv.with_file_name("summary.json"), stem) {
-        return k;
-    }
-    if stem.contains("conventional") {
-        0.001
-    } else {
-        0.25
-    }
-}
-
-fn kappa_from_summary(summary: &Path, stem: &str) -> Option<f64> {
-    let text = std::fs::read_to_string(summary).ok()?;
-    let json: serde_json::Value = serde_json::from_str(&text).ok()?;
-    fn walk(v: &serde_json::Value, stem: &str) -> Option<f64> {
-        match v {
-            serde_json::Value::Object(m) => {
-                if let (Some(c), Some(k), Some(r)) = (m.get("case"), m.get("controller"), m.get("kappa_r")) {
-                    if let (Some(c), Some(k), Some(r)) = (c.as_str(), k.as_str(), r.as_f64()) {
-                        if format!("{c}_{k}") == stem {
-                            return Some(r);
-                        }
-                    }
-                }
-                m.values().find_map(|x| walk(x, stem))
-            }
-            serde_json::Value::Array(a) => a.iter().find_map(|x| walk(x, stem)),
-            _ => None,
-        }
-    }
-    walk(&json, stem)
-}
-
-/// The run CSVs of an output folder of the master, in its summary.json's order (the `csv` of each
-/// entry); without a summary.json, every `*.csv` in it, by name.
-pub fn recorded_runs(dir: &Path) -> Result<Vec<PathBuf>, RenderError> {
-    let listed = std::fs::read_to_string(dir.join("summary.json"))
-        .ok()
-        .and_then(|text| serde_json::from_str::<serde_json::Value>(&text).ok())
-        .and_then(|json| {
-            let names: Vec<PathBuf> = json.as_array()?.iter().filter_map(|r| r.get("csv")?.as_str()).map(|name| dir.join(name)).collect();
-            (!names.is_empty()).then_some(names)
-        });
-    if let Some(names) = listed {
-        return Ok(names);
-    }
-    let entries = std::fs::read_dir(dir).map_err(|e| RenderError::input(Some(dir), format!("cannot list: {e}")))?;
-    let files: Vec<PathBuf> = entries.filter_map(|e| e.ok().map(|e| e.path())).filter(|p| p.is_file()).collect();
-    let has = |p: &PathBuf, ext: &str| p.extension().is_some_and(|x| x == ext);
-    let mut csvs: Vec<PathBuf> = files.iter().filter(|p| has(p, "csv")).cloned().collect();
-    csvs.sort();
-    if csvs.is_empty() {
-        if files.iter().any(|p| has(p, "parquet")) {
-            return Err(RenderError::input(
-                Some(dir),
-                "no run CSV in this folder, only Parquet files (odin-sim run --format parquet): render reads CSVs; `odin-sim run --format parquet` draws its images itself, or write the runs as CSV",
-            ));
-        }
-        return Err(RenderError::input(Some(dir), "no run CSV in this folder"));
-    }
-    Ok(csvs)
-}
-
 /// Draws the runs one after the other, as they come: the figures (unless `opts.plots` is off), then
 /// the scene and the frames. A run that is an error (its input) is reported and ends the drawing
 /// ([`Drawn::BadInput`]); a failed figure or scene is reported and the next one is drawn. Without a
@@ -175,7 +110,7 @@ pub fn draw(runs: impl IntoIterator<Item = Result<Run, RenderError>>, opts: &Opt
     let mut status = Drawn::All;
     let mut renderer: Option<Result<Renderer, ()>> = None;
     for run in runs {
-        let run = match run {
+        let run = match run.and_then(|r| check_frames(opts.frames, r)) {
             Ok(r) => r,
             Err(e) => {
                 report(Event::Error(&e));
@@ -208,6 +143,16 @@ pub fn draw(runs: impl IntoIterator<Item = Result<Run, RenderError>>, opts: &Opt
         }
     }
     status
+}
+
+/// `run`, if it has a sample for every animation frame asked for: frames between samples would
+/// repeat one another, and without the bound `--frames 1000000000` wrote PNGs until killed.
+fn check_frames(frames: usize, run: Run) -> Result<Run, RenderError> {
+    let n = run.trajectory.len();
+    if frames > n {
+        return Err(RenderError::input(None, format!("{}: --frames {frames} is more than the run's {n} samples (at most one frame per sample: --frames {n})", run.stem)));
+    }
+    Ok(run)
 }
 
 fn scenes(r: &mut Renderer, run: &Run, opts: &Options, report: &mut impl FnMut(Event)) -> Result<(), RenderError> {

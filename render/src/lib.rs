@@ -13,6 +13,7 @@
 
 pub mod draw;
 mod error;
+mod folder;
 pub mod frame;
 pub mod plots;
 pub mod scene;

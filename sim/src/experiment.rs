@@ -7,6 +7,7 @@ use crate::record::write_every;
 pub use crate::record::RecordFormat;
 use anyhow::{bail, Context, Result};
 use navigation::ObserverKind;
+use plant_rapier::config::Num;
 use plant_rapier::PlantConfig;
 use rayon::prelude::*;
 use run_record::Metrics;
@@ -68,6 +69,20 @@ pub struct ScenarioFile {
     pub sensors: String,
     #[serde(skip_serializing_if = "is_zero")]
     pub sensor_seed: u64,
+    /// With noisy sensors (docs/ocean.md): a USBL fix is held from this long (s) after the
+    /// instant it measures on, in [0, 1 s) (the fix comes at 1 Hz). 0, the default: no delay.
+    #[serde(skip_serializing_if = "is_zero_f64")]
+    pub usbl_latency: f64,
+    /// Probability in [0, 1] that a USBL fix is an outlier (a wrong acoustic path). 0: none.
+    #[serde(skip_serializing_if = "is_zero_f64")]
+    pub usbl_outlier_probability: f64,
+    /// Standard deviation (m, >= 0) of an outlier's extra error on x and y.
+    #[serde(skip_serializing_if = "is_zero_f64")]
+    pub usbl_outlier_sigma: f64,
+    /// The DVL's σ grows by this times the speed |(u, v, w)| (dimensionless, >= 0; Stonefish's
+    /// DVL: 0.003). 0, the default: a constant σ.
+    #[serde(skip_serializing_if = "is_zero_f64")]
+    pub dvl_noise_per_speed: f64,
     /// Linear waves from a JONSWAP spectrum (docs/ocean.md): a `[waves]` table. Absent: a flat sea.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub waves: Option<WavesFile>,
@@ -170,6 +185,10 @@ fn is_ideal(s: &str) -> bool {
 
 fn is_zero(x: &u64) -> bool {
     *x == 0
+}
+
+fn is_zero_f64(x: &f64) -> bool {
+    *x == 0.0
 }
 
 /// `[seabed]` of a scenario file.
@@ -390,6 +409,10 @@ impl Default for ScenarioFile {
             obstacles: Vec::new(),
             sensors: "ideal".into(),
             sensor_seed: 0,
+            usbl_latency: 0.0,
+            usbl_outlier_probability: 0.0,
+            usbl_outlier_sigma: 0.0,
+            dvl_noise_per_speed: 0.0,
             waves: None,
             record_every: 1,
             max_substep: plant_rapier::DEFAULT_MAX_SUBSTEP,
@@ -399,9 +422,25 @@ impl Default for ScenarioFile {
     }
 }
 
+/// The largest scenario file read (bytes, docs/limits.md). The TOML parser holds about 35 bytes
+/// per byte of text: a 45 MB file (a 3000 × 3000 height field) took 1.6 GB before validation could
+/// refuse it, a larger one aborted. 8 MiB holds a height field at its own limit
+/// (`plant_rapier::terrain::MAX_HEIGHT_SAMPLES`, 512 × 512 written with 17 digits: 5.8 MB).
+pub const MAX_SCENARIO_BYTES: u64 = 8 << 20;
+
 impl ScenarioFile {
     pub fn load(path: &Path) -> Result<Self> {
-        let text = std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
+        use std::io::Read;
+        let mut text = String::new();
+        std::fs::File::open(path)
+            .and_then(|f| f.take(MAX_SCENARIO_BYTES + 1).read_to_string(&mut text))
+            .with_context(|| format!("cannot read {}", path.display()))?;
+        if text.len() as u64 > MAX_SCENARIO_BYTES {
+            bail!(
+                "{} is more than {MAX_SCENARIO_BYTES} bytes, the most a scenario file may have (docs/limits.md; a seabed height field of up to 512 × 512 samples fits)",
+                path.display()
+            );
+        }
         let s: Self = toml::from_str(&text).with_context(|| format!("{} is not a valid scenario file", path.display()))?;
         s.fault_list()?;
         Ok(s)
@@ -416,32 +455,76 @@ impl ScenarioFile {
         self.runs_with(Coupling::Sequential, ReferenceMode::Inputs)
     }
 
+    /// The plant's sensors: none when ideal, else the defaults of docs/ocean.md with the seed and
+    /// the options. An option is checked alone by the library (the others at their defaults are
+    /// valid), so that the error names its key.
+    fn sensors_config(&self) -> Result<Option<plant_rapier::sensors::SensorsConfig>> {
+        type Set = fn(&mut plant_rapier::sensors::SensorsConfig, f64);
+        let options: [(&str, f64, Set); 4] = [
+            ("usbl_latency", self.usbl_latency, |c, x| c.position_latency = x),
+            ("usbl_outlier_probability", self.usbl_outlier_probability, |c, x| c.position_outlier_probability = x),
+            ("usbl_outlier_sigma", self.usbl_outlier_sigma, |c, x| c.position_outlier_sigma = x),
+            ("dvl_noise_per_speed", self.dvl_noise_per_speed, |c, x| c.velocity_noise_per_speed = x),
+        ];
+        match self.sensors.as_str() {
+            "ideal" => {
+                if let Some((key, x, _)) = options.iter().find(|(_, x, _)| *x != 0.0) {
+                    bail!("key `{key}`: {} needs sensors = \"noisy\" (ideal sensors report the true state)", Num(*x));
+                }
+                return Ok(None);
+            }
+            "noisy" => {}
+            other => bail!("sensors must be \"ideal\" or \"noisy\", got {other:?}"),
+        }
+        let mut config = plant_rapier::sensors::SensorsConfig { seed: self.sensor_seed, ..Default::default() };
+        for (key, x, set) in options {
+            let mut alone = plant_rapier::sensors::SensorsConfig::default();
+            set(&mut alone, x);
+            alone.validate().with_context(|| format!("key `{key}`"))?;
+            set(&mut config, x);
+        }
+        Ok(Some(config))
+    }
+
+    /// `max_substep` in [step / 1e5, MAX_SUBSTEP_LIMIT]: the plant cuts a step into at most
+    /// `MAX_SUBSTEPS_PER_CALL` sub-steps, so a finer one would pass here and fail the first step
+    /// (as "dt = 0.01 is out of range"). Needs a valid `step`.
+    fn check_max_substep(&self) -> Result<()> {
+        // A duration and step the run cannot take are refused at their own keys (step_count's
+        // message, where the run starts): the range below would be meaningless for them.
+        if crate::master::step_count(self.duration, self.step).is_err() {
+            return Ok(());
+        }
+        let finest = self.step / plant_rapier::plant::MAX_SUBSTEPS_PER_CALL;
+        if !(self.max_substep >= finest && self.max_substep <= MAX_SUBSTEP_LIMIT) {
+            bail!(
+                "key `max_substep`: {} s is not a sub-step in [{}, {MAX_SUBSTEP_LIMIT}] s (the default {} s; coarser sub-steps are not checked against the RK4 reference, docs/plant.md; finer ones would cut the step {} s into more than {} sub-steps)",
+                Num(self.max_substep),
+                Num(finest),
+                plant_rapier::DEFAULT_MAX_SUBSTEP,
+                Num(self.step),
+                plant_rapier::plant::MAX_SUBSTEPS_PER_CALL
+            );
+        }
+        Ok(())
+    }
+
     /// The four runs with a chosen call order and reference source (to compare with engines).
     pub fn runs_with(&self, coupling: Coupling, reference: ReferenceMode) -> Result<Vec<RunSpec>> {
-        let sensors = match self.sensors.as_str() {
-            "ideal" => None,
-            "noisy" => Some(plant_rapier::sensors::SensorsConfig { seed: self.sensor_seed, ..plant_rapier::sensors::SensorsConfig::default() }),
-            other => bail!("sensors must be \"ideal\" or \"noisy\", got {other:?}"),
-        };
+        let sensors = self.sensors_config()?;
         if self.record_every == 0 {
             bail!("key `record_every`: 0 is not a sample interval (1 writes every sample, N every N-th)");
-        }
-        if !(self.max_substep > 0.0 && self.max_substep <= MAX_SUBSTEP_LIMIT) {
-            bail!(
-                "key `max_substep`: {} s is not a sub-step in (0, {MAX_SUBSTEP_LIMIT}] s (the default {} s; coarser sub-steps are not checked against the RK4 reference, docs/plant.md)",
-                self.max_substep,
-                plant_rapier::DEFAULT_MAX_SUBSTEP
-            );
         }
         if !(0..=1).contains(&self.law) {
             bail!("law must be 0 (the paper's law) or 1 (the robust region law), got {}", self.law);
         }
         if !(self.l_d_scale > 0.0 && self.l_d_scale.is_finite()) {
-            bail!("l_d_scale must be positive, got {}", self.l_d_scale);
+            bail!("l_d_scale must be positive, got {}", Num(self.l_d_scale));
         }
         if !(self.step > 0.0 && self.step.is_finite() && self.duration > 0.0 && self.duration.is_finite()) {
-            bail!("duration and step must be positive (got {} and {})", self.duration, self.step);
+            bail!("duration and step must be positive (got {} and {})", Num(self.duration), Num(self.step));
         }
+        self.check_max_substep()?;
         let plant = PlantConfig {
             eta0: self.eta0.into(),
             f_max: self.f_max,
@@ -761,6 +844,28 @@ fn paper_tracking_line(region: &RunSummary, paper: &RunResult) -> String {
 mod tests {
     use super::*;
 
+    /// The finest `max_substep` the key check takes is one the plant steps with: at step / 1e5
+    /// a step of the plant succeeds (counted by the plant, not by this check), just below it the
+    /// key is refused naming `max_substep` and its range, and so is 1e-9 (which used to pass here
+    /// and fail the first step as "dt = 0.01 is out of range"); numbers stay short.
+    #[test]
+    fn max_substep_is_refused_where_the_plant_would_refuse_the_step() {
+        for step in [0.01, 0.02] {
+            let with = |h: f64| ScenarioFile { duration: 1.0, step, faults: Vec::new(), max_substep: h, ..ScenarioFile::default() };
+            let finest = step / plant_rapier::plant::MAX_SUBSTEPS_PER_CALL;
+            let runs = with(finest).runs().unwrap();
+            let mut plant = plant_rapier::RapierPlant::new(runs[0].plant.clone()).unwrap();
+            assert_eq!(plant.try_step(step), Ok(()), "the finest accepted sub-step");
+            let too_fine = PlantConfig { max_substep: finest * (1.0 - 1e-6), ..runs[0].plant.clone() };
+            assert!(plant_rapier::RapierPlant::new(too_fine).unwrap().try_step(step).is_err(), "the plant refuses just below");
+            for bad in [finest * (1.0 - 1e-6), 1e-9, 5e-324] {
+                let e = with(bad).runs().unwrap_err().to_string();
+                assert!(e.starts_with("key `max_substep`") && e.contains(&format!("[{}, 0.01] s", Num(finest))), "{bad}: {e}");
+                assert!(!e.contains("0.0000000"), "{e}");
+            }
+        }
+    }
+
     #[test]
     fn a_current_process_table_reaches_the_plant_and_its_keys_are_checked() {
         let text = "[current_process]\nseed = 7\ndepth_gradient = 0.1\n\
@@ -827,6 +932,37 @@ mod tests {
         let typo: ScenarioFile = toml::from_str("sensors = \"noisey\"\n").unwrap();
         let e = format!("{:#}", typo.runs().unwrap_err());
         assert!(e.contains("sensors") && e.contains("noisey"), "{e}");
+    }
+
+    #[test]
+    fn the_sensor_option_keys_reach_the_plant_and_a_bad_value_or_typo_is_named() {
+        // Off by default: the library's defaults.
+        let plain: ScenarioFile = toml::from_str("sensors = \"noisy\"\n").unwrap();
+        assert_eq!(plain.runs().unwrap()[0].plant.sensors, Some(plant_rapier::sensors::SensorsConfig::default()));
+        let text = "sensors = \"noisy\"\nusbl_latency = 0.4\nusbl_outlier_probability = 0.05\nusbl_outlier_sigma = 3.0\ndvl_noise_per_speed = 0.003\n";
+        let s: ScenarioFile = toml::from_str(text).unwrap();
+        let c = s.runs().unwrap()[0].plant.sensors.expect("noisy sensors");
+        assert_eq!((c.position_latency, c.position_outlier_probability, c.position_outlier_sigma, c.velocity_noise_per_speed), (0.4, 0.05, 3.0, 0.003));
+        for (line, key) in [
+            ("usbl_latency = 1.0", "usbl_latency"),
+            ("usbl_latency = -0.2", "usbl_latency"),
+            ("usbl_outlier_probability = 1.5", "usbl_outlier_probability"),
+            ("usbl_outlier_sigma = -1.0", "usbl_outlier_sigma"),
+            ("dvl_noise_per_speed = -0.1", "dvl_noise_per_speed"),
+        ] {
+            let bad: ScenarioFile = toml::from_str(&format!("sensors = \"noisy\"\n{line}\n")).unwrap();
+            let e = format!("{:#}", bad.runs().unwrap_err());
+            let value: f64 = line.rsplit(' ').next().unwrap().parse().unwrap();
+            assert!(e.contains(&format!("key `{key}`")) && e.contains(&value.to_string()), "{line}: {e}");
+            // With ideal sensors the option would do nothing: refused, naming the key.
+            let ideal: ScenarioFile = toml::from_str(&format!("{line}\n")).unwrap();
+            let e = format!("{:#}", ideal.runs().unwrap_err());
+            assert!(e.contains(&format!("key `{key}`")) && e.contains("noisy"), "{line}: {e}");
+        }
+        let typo = toml::from_str::<ScenarioFile>("sensors = \"noisy\"\nusbl_latncy = 0.2\n").unwrap_err().to_string();
+        assert!(typo.contains("usbl_latncy"), "{typo}");
+        // The defaults are not written back (a default scenario's manifest is unchanged).
+        assert!(!toml::to_string(&plain).unwrap().contains("usbl"));
     }
 
     #[test]

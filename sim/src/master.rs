@@ -6,6 +6,7 @@ use crate::navigate::{self, Navigator};
 use crate::record::Sample;
 use anyhow::{Context, Result};
 use navigation::ObserverKind;
+use plant_rapier::config::Num;
 use plant_rapier::{PlantConfig, RapierPlant};
 use scenario::{cases::health_at, Allocator, Case, ControllerKind, Fault, ScenarioPath};
 use std::sync::Arc;
@@ -73,6 +74,10 @@ pub struct RunSpec {
 pub struct RunResult {
     pub spec: RunSpec,
     pub samples: Vec<Sample>,
+    /// With an observer, the sensors' pose readings at each sample (what the observer was given,
+    /// where `Sample::eta_measured` holds the estimate the controller was given); empty without
+    /// one, where the two are the same.
+    pub readings: Vec<[f64; 6]>,
     pub wall_time_s: f64,
     pub log: Vec<LogRecord>,
 }
@@ -229,21 +234,24 @@ pub const MAX_SAMPLES: usize = 1_000_000;
 #[allow(clippy::neg_cmp_op_on_partial_ord)]
 pub fn step_count(duration: f64, step: f64) -> std::result::Result<usize, (&'static str, String)> {
     if !(step.is_finite() && step > 0.0) {
-        return Err(("step", format!("{step} is not a positive step")));
+        return Err(("step", format!("{} is not a positive step", Num(step))));
     }
     if !(duration.is_finite() && duration > 0.0) {
-        return Err(("duration", format!("{duration} is not a positive time")));
+        return Err(("duration", format!("{} is not a positive time", Num(duration))));
     }
     if duration < step {
-        return Err(("duration", format!("{duration} s is shorter than one step ({step} s)")));
+        return Err(("duration", format!("{} s is shorter than one step ({} s)", Num(duration), Num(step))));
     }
     let ratio = duration / step;
     if !(ratio < MAX_SAMPLES as f64) {
-        return Err(("duration", format!("{duration} s at {step} s is {ratio:.3e} samples, more than the {MAX_SAMPLES} a run may keep in memory (about 0.5 GB)")));
+        return Err(("duration", format!("{} s at {} s is {ratio:.3e} samples, more than the {MAX_SAMPLES} a run may keep in memory (about 0.5 GB)", Num(duration), Num(step))));
     }
     let n = ratio.round();
     if (ratio - n).abs() > 1e-9 * n {
-        return Err(("duration", format!("{duration} s is not a whole number of steps of {step} s ({ratio} steps): the run would end at {} s", n * step)));
+        return Err((
+            "duration",
+            format!("{} s is not a whole number of steps of {} s ({} steps): the run would end at {} s", Num(duration), Num(step), Num(ratio), Num(n * step)),
+        ));
     }
     Ok(n as usize)
 }
@@ -251,7 +259,7 @@ pub fn step_count(duration: f64, step: f64) -> std::result::Result<usize, (&'sta
 /// A fault after the end of the run never happens: refused, with the campaign file's message.
 pub fn check_fault_times(faults: &[Fault], duration: f64) -> std::result::Result<(), (&'static str, String)> {
     match faults.iter().find(|f| f.time > duration) {
-        Some(f) => Err(("faults", format!("{} s is after the end of the run ({duration} s)", f.time))),
+        Some(f) => Err(("faults", format!("{} s is after the end of the run ({} s)", Num(f.time), Num(duration)))),
         None => Ok(()),
     }
 }
@@ -318,6 +326,7 @@ pub fn run(fmu: Arc<Fmu>, spec: &RunSpec, mut progress: impl FnMut(usize, usize)
     ctrl.slave.exit_initialization_mode()?;
 
     let mut samples = Vec::with_capacity(steps + 1);
+    let mut readings = Vec::with_capacity(if nav.is_some() { steps + 1 } else { 0 });
     let mut applied = ctrl.read()?; // Jacobi: the command exchanged after initialization.
     for k in 0..=steps {
         let t = time(k);
@@ -329,6 +338,9 @@ pub fn run(fmu: Arc<Fmu>, spec: &RunSpec, mut progress: impl FnMut(usize, usize)
             Coupling::Jacobi => applied.clone(),
         };
         samples.push(sample(t, &plant, &given, &command, &health));
+        if nav.is_some() {
+            readings.push(plant.measured().0.into());
+        }
         if k == steps {
             break;
         }
@@ -351,5 +363,5 @@ pub fn run(fmu: Arc<Fmu>, spec: &RunSpec, mut progress: impl FnMut(usize, usize)
     progress(steps, steps);
     ctrl.slave.terminate()?;
     let log = ctrl.slave.take_log();
-    Ok(RunResult { spec: spec.clone(), samples, wall_time_s: started.elapsed().as_secs_f64(), log })
+    Ok(RunResult { spec: spec.clone(), samples, readings, wall_time_s: started.elapsed().as_secs_f64(), log })
 }

@@ -204,8 +204,11 @@ mod tests {
                 out[i].push(e.eta[i]);
             }
         }
-        // After the first 60 s (the filter's start and the low-pass's edge).
-        let rms = |a: &[f64], b: &[f64]| (a[6000..].iter().zip(&b[6000..]).map(|(x, y)| (x - y).powi(2)).sum::<f64>() / (a.len() - 6000) as f64).sqrt();
+        // From 60 s to 280 s: past the filter's start and the low-pass's edges at both ends (its
+        // backward pass starts at rest on the last sample: over the last 10 s that alone put
+        // 19 cm between the east truth and its low-pass).
+        let (from, to) = (6000, 28_000);
+        let rms = |a: &[f64], b: &[f64]| (a[from..to].iter().zip(&b[from..to]).map(|(x, y)| (x - y).powi(2)).sum::<f64>() / (to - from) as f64).sqrt();
         for i in 0..3 {
             let truth_lf = low_pass(&truth[i], 0.3, 0.01);
             let (e_lf, e_out, e_whole, waves) = (rms(&lf[i], &truth_lf), rms(&out[i], &truth_lf), rms(&whole[i], &truth[i]), rms(&truth[i], &truth_lf));
@@ -213,7 +216,7 @@ mod tests {
             // The whole motion (LF + wave) is estimated to well under one USBL fix's 0.1 m.
             assert!(e_whole < 0.03, "axis {i}: LF + wave {e_whole} m from the truth");
             // The LF estimate and the pose handed over stay within 6 cm of the truth's LF part.
-            // The 3 cm target is not met yet (3.8, 4.9, 4.8 cm): docs/navigation.md, "Accuracy".
+            // The 3 cm target is not met on two axes (3.9, 2.7, 4.8 cm): docs/navigation.md, "Accuracy".
             assert!(e_lf < 0.06 && e_out < 0.06, "axis {i}: LF error {e_lf} m, handed over {e_out} m");
         }
     }

@@ -238,9 +238,8 @@ fn in_the_harbour_the_wave_filter_lets_region_control_ride_the_sea() {
 }
 
 /// In calm water with ideal sensors the observer has no sea to filter: law 1's saving against
-/// the paper's tracking (law 0, κ_r = 0.001) stays at least 10 % and moves by less than two
-/// points (measured: 10.1 % without, 11.7 % with it; the target of one point is not met, in the
-/// direction of a larger saving: docs/navigation.md).
+/// the paper's tracking (law 0, κ_r = 0.001) stays at least 10 % and moves by less than one
+/// point (measured: 10.12 % without, 10.28 % with it: docs/navigation.md, "a consistent output").
 #[test]
 fn in_calm_water_the_observer_keeps_law_1s_saving() {
     let only = |s: ScenarioFile, c: ControllerKind| {
@@ -253,5 +252,5 @@ fn in_calm_water_the_observer_keeps_law_1s_saving() {
     let filtered = only(ScenarioFile { observer: navigation::ObserverKind::WaveFilter, ..law1 }, ControllerKind::Region);
     let (s_plain, s_filtered) = (1.0 - plain / paper_tracking, 1.0 - filtered / paper_tracking);
     eprintln!("calm: paper's tracking {paper_tracking:.2}, law 1 {plain:.2} ({:.2} %), with the wave filter {filtered:.2} ({:.2} %)", 100.0 * s_plain, 100.0 * s_filtered);
-    assert!(s_filtered >= 0.10 && (s_plain - s_filtered).abs() < 0.02, "saving {s_plain} without, {s_filtered} with the observer");
+    assert!(s_filtered >= 0.10 && (s_plain - s_filtered).abs() < 0.01, "saving {s_plain} without, {s_filtered} with the observer");
 }

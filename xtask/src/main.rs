@@ -1,6 +1,6 @@
 //! `cargo xtask fmu [--debug] [--platforms LIST] [--out DIR]` and `cargo xtask header [--debug]`:
 //! turn the FMU packages of the workspace into `target/fmu/<ModelName>.fmu` and
-//! `target/fmu/include/<id>.h`.
+//! `target/fmu/include/<id>.h`; `cargo xtask ssp` rewrites the SSP package from the packaged FMUs.
 
 mod build;
 mod docs;
@@ -41,7 +41,9 @@ const USAGE: &str = "usage: cargo xtask fmu [--debug] [--platforms host|all|LIST
            libraries are always release builds (scripts/release.sh installs the toolchains and
            builds --platforms all); --debug builds the host in the test profile (its libraries
            ship only without --platforms; its description binaries write modelDescription.xml)
-       cargo xtask header [--debug]  build, generate target/fmu/include/*.h";
+       cargo xtask header [--debug]  build, generate target/fmu/include/*.h
+       cargo xtask ssp [--out DIR]   write the SSP package and ssp/ from the FMUs already packaged
+           in target/fmu (or DIR), as `fmu` does last";
 
 fn run(args: &[String]) -> Result<()> {
     let (command, flags) = args.split_first().ok_or_else(|| USAGE.to_string())?;
@@ -74,6 +76,7 @@ fn run(args: &[String]) -> Result<()> {
             header::headers(&paths, &ready)?;
             ssp::write(&paths)
         }
+        "ssp" => ssp::write(&paths),
         "header" => {
             let ready = build::build_ready(&paths, release)?;
             header::headers(&paths, &ready)

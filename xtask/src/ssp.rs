@@ -1,10 +1,12 @@
-//! `target/fmu/OdinClosedLoop.ssp`: the closed loop (plant + controller, FMI 2.0) as an SSP 1.0
-//! package, written after the FMUs are packaged, and its XML as checked-in copies in `ssp/`.
+//! `target/fmu/OdinClosedLoop.ssp`: the closed loop (plant + controller, and with the navigation
+//! observer between them; FMI 2.0) as an SSP 1.0 package, written after the FMUs are packaged, and
+//! its XML as checked-in copies in `ssp/`.
 //!
 //! Nothing here lists variables: the connectors, their types and units, the parameters and their
 //! types are read from the `modelDescription.xml` each packaged FMU ships. What is written by hand
-//! is the wiring ([`structure::STRUCTURES`]: which array of one FMU feeds which of the other, in
-//! the default loop and in the loop through the plant's noisy sensors) and the
+//! is the wiring ([`structure::STRUCTURES`]: which array of one FMU feeds which of another, in
+//! the default loop, in the loop through the plant's noisy sensors and in the loop through the
+//! observer in a sea) and the
 //! runs ([`structure::parameter_sets`]: the paper's cases and the law / allocator choices), each
 //! checked against the descriptions (an unknown variable, a wrong causality or type, a value out of
 //! range is an error naming it).

@@ -9,6 +9,13 @@
 //! of the elements would be worse than none (docs/fmi.md, "FMI 3.0 arrays"). Elements described
 //! one by one (thruster i) stay one array too; its description numbers theirs.
 //!
+//! Bounds: FMI 3.0 gives a variable one `min` and one `max` too. Elements with different bounds
+//! (`current_min`: the speed's >= 0, the directions' unbounded) stay one array as well, declared
+//! without bounds, its description listing each element's; the adapter still checks every
+//! element against its own bounds (the table's), as the FMI 2.0 face does. An array split at a
+//! differing bound would be a 1-element array plus scalars named `base[k]`, which no importer can
+//! set as the vector it is.
+//!
 //! FMI 3.0 also wants exactly one independent variable: a table without one gets `time`
 //! (unit s) with the value reference after the table's last, or where the model names it
 //! ([`crate::Model::fmi3_time_value_reference`]).
@@ -34,6 +41,9 @@ pub struct Fmi3Variable {
     pub unit: Option<&'static str>,
     /// The element units, when they differ (listed in the description).
     pub mixed_units: Option<Vec<String>>,
+    /// Whether the elements' `[min, max]` differ: the array is then declared without bounds and
+    /// its description lists them.
+    pub mixed_bounds: bool,
     pub var_type: VarType,
 }
 
@@ -84,15 +94,10 @@ fn start_shape(s: &Start) -> (u8, bool) {
     }
 }
 
-/// Elements of one array must agree on everything an FMI 3.0 variable has once.
+/// Elements of one array must agree on everything an FMI 3.0 variable has once, except unit
+/// and bounds (see the module's words).
 fn same_kind(a: &Variable, b: &Variable) -> bool {
-    a.causality == b.causality
-        && a.variability == b.variability
-        && a.initial == b.initial
-        && a.min == b.min
-        && a.max == b.max
-        && a.feedthrough == b.feedthrough
-        && start_shape(&a.start) == start_shape(&b.start)
+    a.causality == b.causality && a.variability == b.variability && a.initial == b.initial && a.feedthrough == b.feedthrough && start_shape(&a.start) == start_shape(&b.start)
 }
 
 impl View {
@@ -130,6 +135,7 @@ impl View {
                 is_array,
                 unit: if common { units[0] } else { None },
                 mixed_units: (!common).then(|| units.iter().map(|u| u.unwrap_or("1").to_string()).collect()),
+                mixed_bounds: elements.iter().any(|e| (e.min, e.max) != (v.min, v.max)),
                 var_type: v.var_type(),
             });
             i += len;
@@ -264,10 +270,21 @@ mod tests {
 
     #[test]
     fn a_gap_or_a_different_kind_ends_a_run() {
-        let table = vec![var("a[1]", 0, None), var("a[2]", 1, None), Variable { min: Some(0.0), ..var("a[3]", 2, None) }, var("x[1]", 3, None), var("y[2]", 4, None)];
+        let fixed = |name: &str, vr: u32| Variable { causality: Causality::Parameter, variability: Variability::Fixed, ..var(name, vr, None) };
+        let table = vec![var("a[1]", 0, None), var("a[2]", 1, None), fixed("a[3]", 2), var("x[1]", 3, None), var("y[2]", 4, None)];
         let view = View::build(&table);
         let names: Vec<(&str, usize)> = view.variables.iter().map(|v| (v.name.as_str(), v.len)).collect();
         assert_eq!(names, [("a", 2), ("a[3]", 1), ("x", 1), ("y[2]", 1)]);
+    }
+
+    #[test]
+    fn elements_with_different_bounds_stay_one_array_marked_as_such() {
+        // The plant's current_min: the speed's bounded below by 0, the directions' unbounded.
+        let table = vec![Variable { min: Some(0.0), ..var("lo[1]", 0, None) }, var("lo[2]", 1, None), var("lo[3]", 2, None), var("b[1]", 3, None), var("b[2]", 4, None)];
+        let view = View::build(&table);
+        let got: Vec<(&str, usize, bool)> = view.variables.iter().map(|v| (v.name.as_str(), v.len, v.mixed_bounds)).collect();
+        assert_eq!(got, [("lo", 3, true), ("b", 2, false)]);
+        assert_eq!((view.target(1), view.target(2)), (Some(Target::Element(0, 1)), Some(Target::Element(0, 2))));
     }
 
     #[test]

@@ -4,15 +4,24 @@
 //! Format (little endian): 8-byte magic (one per FMI version, so that a state of the FMI 2.0
 //! FMU is refused by the FMI 3.0 one even where the model is the same), format version (u32),
 //! model identifier and GUID (each u32 length + UTF-8), time, start time (f64), stop time
-//! (u8 flag + f64), state (u8), then the model's own bytes (u64 length + `M::serialize()`).
-//! The header lets deserialization refuse bytes of another model, build or format instead of
-//! misreading them.
+//! (u8 flag + f64), state (u8), the model's own bytes (u64 length + `M::serialize()`), then the
+//! CRC32 (IEEE, `crc32fast`; u32) of every byte before it. The header lets deserialization refuse
+//! bytes of another model, build or format instead of misreading them; the checksum refuses a
+//! state changed on its way back (a flipped bit that still decodes to a valid number would
+//! otherwise be restored silently: the CRC catches every single-bit and every burst error up to
+//! 32 bits). The checksum is checked right after magic and format version, before anything else
+//! is read, so a damaged state is named as such and not as whatever field the damage hit.
 
 use super::machine::{Core, MachineState};
 use super::refusal::{CallResult, Refusal};
 use crate::Model;
 
-pub const FORMAT_VERSION: u32 = 1;
+/// 2: the CRC32 at the end. Version 1 (no checksum) is refused with a message saying so.
+pub const FORMAT_VERSION: u32 = 2;
+
+/// Magic (8) + format version (4): what is read before the checksum is checked.
+const PREAMBLE: usize = 12;
+const CRC_LEN: usize = 4;
 
 /// [`MachineState::SNAPSHOT_TAG`] of the FMI 2.0 and the FMI 3.0 adapter.
 pub(crate) const TAG_FMI2: u64 = 0x4f44_494e_5354_4132; // "ODINSTA2"
@@ -91,7 +100,26 @@ pub fn serialize<M: Model, S: MachineState>(core: &Core<M, S>, header: Header) -
     out.push(core.state.to_byte());
     out.extend_from_slice(&(model.len() as u64).to_le_bytes());
     out.extend_from_slice(&model);
+    let crc = crc32fast::hash(&out);
+    out.extend_from_slice(&crc.to_le_bytes());
     Ok(out)
+}
+
+/// The bytes between the preamble and the checksum, once the checksum matches.
+fn checked_body(bytes: &[u8]) -> CallResult<&[u8]> {
+    if bytes.len() < PREAMBLE + CRC_LEN {
+        return Err(Refusal::error(format!("serialized FMU state is truncated ({} bytes, not even a header and a checksum)", bytes.len())));
+    }
+    let (covered, stored) = bytes.split_at(bytes.len() - CRC_LEN);
+    let stored = u32::from_le_bytes(stored.try_into().expect("split at CRC_LEN"));
+    let computed = crc32fast::hash(covered);
+    if stored != computed {
+        return Err(Refusal::error(format!(
+            "serialized FMU state: checksum mismatch (CRC32 of its first {} bytes is {computed:#010x}, its last 4 bytes say {stored:#010x}): the bytes were changed or truncated after fmi-shell wrote them; nothing was restored",
+            covered.len()
+        )));
+    }
+    Ok(&covered[PREAMBLE..])
 }
 
 struct Reader<'a> {
@@ -134,9 +162,15 @@ pub fn deserialize<M: Model, S: MachineState>(bytes: &[u8], header: Header) -> C
         return Err(Refusal::error("these bytes are not an FMU state serialized by fmi-shell (wrong magic)"));
     }
     let version = u32::from_le_bytes(r.array("format version")?);
+    if version == 1 {
+        return Err(Refusal::error(format!(
+            "serialized FMU state has format version 1, written before states carried a checksum; this FMU reads version {FORMAT_VERSION} only (serialize the state again with this FMU)"
+        )));
+    }
     if version != FORMAT_VERSION {
         return Err(Refusal::error(format!("serialized FMU state has format version {version}, this FMU reads version {FORMAT_VERSION}")));
     }
+    let mut r = Reader { bytes: checked_body(bytes)? };
     let id = r.string("model identifier")?;
     if id != header.model_identifier {
         return Err(Refusal::error(format!("serialized FMU state is of model {id}, not {}", header.model_identifier)));

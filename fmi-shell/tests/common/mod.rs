@@ -280,3 +280,50 @@ impl Drop for Harness {
         unsafe { f::free_instance::<Toy>(self.c) }
     }
 }
+
+/// CRC-32 (IEEE 802.3, reflected polynomial 0xEDB88320) bit by bit: a second implementation of
+/// what `crc32fast` computes for a serialized FMU state's last four bytes.
+pub fn crc32_reference(bytes: &[u8]) -> u32 {
+    let mut crc = !0u32;
+    for &b in bytes {
+        crc ^= u32::from(b);
+        for _ in 0..8 {
+            crc = if crc & 1 == 1 { (crc >> 1) ^ 0xEDB8_8320 } else { crc >> 1 };
+        }
+    }
+    !crc
+}
+
+/// A serialized state whose bytes were edited on purpose, with its checksum made right again, so
+/// that the check behind the checksum is what refuses it.
+pub fn reseal(bytes: &mut [u8]) {
+    let n = bytes.len() - 4;
+    let crc = crc32_reference(&bytes[..n]);
+    bytes[n..].copy_from_slice(&crc.to_le_bytes());
+}
+
+/// `state` as the previous format (version 1) wrote it: no checksum.
+pub fn as_version_1(state: &[u8]) -> Vec<u8> {
+    let mut old = state[..state.len() - 4].to_vec();
+    old[8..12].copy_from_slice(&1u32.to_le_bytes());
+    old
+}
+
+/// Every single-bit flip of `state` (a copy each), with the bit's index.
+pub fn bit_flips(state: &[u8]) -> impl Iterator<Item = (usize, Vec<u8>)> + '_ {
+    (0..8 * state.len()).map(move |bit| {
+        let mut b = state.to_vec();
+        b[bit / 8] ^= 1 << (bit % 8);
+        (bit, b)
+    })
+}
+
+/// What refusing a flipped bit of a serialized state must say: the magic and the format version
+/// are read before the checksum, every other byte is covered by it.
+pub fn names_the_damage(bit: usize, message: &str) -> bool {
+    match bit / 8 {
+        0..=7 => message.contains("magic") || message.contains("interface"),
+        8..=11 => message.contains("format version"),
+        _ => message.contains("serialized FMU state: checksum mismatch"),
+    }
+}

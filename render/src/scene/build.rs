@@ -37,6 +37,31 @@ const OBSTACLE_FRAME_M: f64 = 3.0;
 /// How far above a seabed solid the grid is drawn (m), so the lines do not fight its depth.
 const GRID_ABOVE_SEABED_M: f64 = 0.01;
 
+/// The finest grid spacing (m): what every run narrower than [`MAX_GRID_LINES`] × 0.5 m gets.
+const GRID_SPACING_M: f64 = 0.5;
+
+/// At most this many grid lines along each axis (a few per 1920 px column of the widest image
+/// would merge anyway). Without it a path spanning 10^7 m asked for 4 · 10^7 lines (2.7 GB of
+/// vertices): the scene's memory now depends on the image and the sample count, not the extent.
+pub(crate) const MAX_GRID_LINES: usize = 400;
+
+/// The grid spacing over an extent of `span` m: 0.5 m doubled until at most [`MAX_GRID_LINES`]
+/// intervals fit (powers of two keep the lines on the 0.5 m lattice the grid is snapped to).
+fn grid_spacing(span: f64) -> f64 {
+    let mut spacing = GRID_SPACING_M;
+    while span / spacing > MAX_GRID_LINES as f64 {
+        spacing *= 2.0;
+    }
+    spacing
+}
+
+/// The grid lines' positions over `range`, `spacing` apart from its start; the last is clamped to
+/// the range's end (a no-op at 0.5 m, where the range is a whole number of intervals).
+fn grid_lines(range: (f64, f64), spacing: f64) -> impl Iterator<Item = f64> {
+    let n = ((range.1 - range.0) / spacing).ceil() as i64;
+    (0..=n).map(move |i| (range.0 + spacing * i as f64).min(range.1))
+}
+
 /// Horizontal extent and floor depth of the seabed grid: the run's box plus a margin,
 /// snapped to the 0.5 m grid. With a seabed solid under the whole run (its shallowest point
 /// over the grid deeper than every sample) the grid lies on it instead.
@@ -132,15 +157,12 @@ pub(crate) fn frame(traj: &Trajectory, opts: &SceneOptions, cam: &Camera) -> (Gl
     // The caller's solids, opaque like the rest (an empty list adds nothing).
     solid::add_solids(&mut opaque, &opts.solids);
 
-    // Seabed grid every 0.5 m.
-    let n_x = ((s.x.1 - s.x.0) / 0.5).round() as i64;
-    let n_y = ((s.y.1 - s.y.0) / 0.5).round() as i64;
-    for i in 0..=n_x {
-        let x = s.x.0 + 0.5 * i as f64;
+    // Seabed grid every 0.5 m (coarser on a run wider than MAX_GRID_LINES / 2 m).
+    let spacing = grid_spacing((s.x.1 - s.x.0).max(s.y.1 - s.y.0));
+    for x in grid_lines(s.x, spacing) {
         lines.line(r3([x, s.y.0, s.floor]), r3([x, s.y.1, s.floor]), pal::GRID);
     }
-    for j in 0..=n_y {
-        let y = s.y.0 + 0.5 * j as f64;
+    for y in grid_lines(s.y, spacing) {
         lines.line(r3([s.x.0, y, s.floor]), r3([s.x.1, y, s.floor]), pal::GRID);
     }
 
@@ -255,3 +277,56 @@ const GLYPH_N: &[[f64; 2]] = &[[0.0, 0.0], [0.0, 1.0], [0.0, 1.0], [0.7, 0.0], [
 const GLYPH_E: &[[f64; 2]] = &[[0.0, 0.0], [0.0, 1.0], [0.0, 1.0], [0.6, 1.0], [0.0, 0.5], [0.5, 0.5], [0.0, 0.0], [0.6, 0.0]];
 const GLYPH_D: &[[f64; 2]] =
     &[[0.0, 0.0], [0.0, 1.0], [0.0, 1.0], [0.4, 1.0], [0.4, 1.0], [0.65, 0.75], [0.65, 0.75], [0.65, 0.25], [0.65, 0.25], [0.4, 0.0], [0.4, 0.0], [0.0, 0.0]];
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A run of `n` samples along the diagonal from the origin to (`span`, `span`) m.
+    fn diagonal(n: usize, span: f64) -> Trajectory {
+        let mut traj = Trajectory::default();
+        for k in 0..n {
+            let s = span * k as f64 / (n - 1) as f64;
+            let eta = [s, s, 1.0, 0.0, 0.0, 0.0];
+            traj.t.push(k as f64 * 0.1);
+            traj.eta.push(eta);
+            traj.eta_d.push(eta);
+            traj.thrust.push([1.0; 8]);
+            traj.inside_region.push(true);
+            traj.theta_hat.push([0.0; 8]);
+            traj.healthy.push([true; 8]);
+        }
+        traj
+    }
+
+    fn lines_of(traj: &Trajectory) -> Mesh {
+        let opts = SceneOptions { width: 64, height: 48, snapshot_times: vec![0.0], ..SceneOptions::default() };
+        frame(traj, &opts, &camera_for(traj, &opts)).1.lines
+    }
+
+    /// A path spanning 10^7 m (inside the plant's own bound) asked for 2 · 10^7 grid lines per axis;
+    /// now at most MAX_GRID_LINES + 1 per axis, two vertices each, whatever the extent.
+    #[test]
+    fn the_grid_is_bounded_whatever_the_extent() {
+        for span in [1e3, 1e5, 1e7, 1e12] {
+            let n = lines_of(&diagonal(401, span)).vertices.len();
+            assert!(n <= 2 * 2 * (MAX_GRID_LINES + 1), "span {span} m: {n} grid vertices");
+        }
+    }
+
+    /// A run narrower than the bound keeps its grid every 0.5 m: a 10 m run snapped to
+    /// [−1, 11] m (0.7 m margins rounded out to 0.5 m) has 25 lines along each axis.
+    #[test]
+    fn a_small_run_keeps_its_half_metre_grid() {
+        let lines = lines_of(&diagonal(101, 10.0));
+        assert_eq!(lines.vertices.len(), 2 * 2 * 25);
+        let mut xs: Vec<f32> = lines.vertices.iter().map(|v| v.pos[0]).collect();
+        xs.sort_by(f32::total_cmp);
+        xs.dedup();
+        let want: Vec<f32> = (0..25).map(|i| -1.0 + 0.5 * i as f32).collect();
+        assert_eq!(xs, want);
+        assert_eq!(grid_spacing(200.0), 0.5);
+        assert_eq!(grid_spacing(200.5), 1.0);
+        assert_eq!(grid_spacing(1e7), 0.5 * 2f64.powi(16));
+    }
+}

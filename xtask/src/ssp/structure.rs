@@ -29,8 +29,10 @@ impl Component {
     }
 }
 
-/// The FMI 2.0 FMUs (libcosim has no FMI 3.0), in the order of [`files`]' descriptions.
-pub const COMPONENTS: [Component; 2] = [Component { name: "plant", fmu: "OdinPlant" }, Component { name: "controller", fmu: "OdinRegionController" }];
+/// The FMI 2.0 FMUs (libcosim has no FMI 3.0), in the order of [`files`]' descriptions; each
+/// structure holds some of them ([`Structure::components`]), the package all.
+pub const COMPONENTS: [Component; 3] =
+    [Component { name: "plant", fmu: "OdinPlant" }, Component { name: "controller", fmu: "OdinRegionController" }, Component { name: "navigation", fmu: "OdinNavigation" }];
 
 /// One connection of arrays: every element of `from` (an output) feeds the element of `to` (an
 /// input) of the same index; the arrays must have the same length, type and units.
@@ -58,6 +60,74 @@ pub const NOISY_LINKS: [Link; 4] = [
     Link { from: ("plant", "reported_health"), to: ("controller", "thruster_health") },
 ];
 
+/// The loop through the navigation observer (docs/navigation.md, "As an FMU"), as `odin-sim
+/// --observer wave_filter` wires it (sim/src/master.rs): the plant's readings and their counts
+/// go to the observer, with the thrust the plant is given (the controller's F_th: the plant has
+/// no output of the force it delivers, and the master tells its Navigator the command too) and
+/// the health it applies; the observer's estimate goes to the controller.
+pub const OBSERVER_LINKS: [Link; 9] = [
+    Link { from: ("plant", "eta_measured"), to: ("navigation", "eta_measured") },
+    Link { from: ("plant", "nu_measured"), to: ("navigation", "nu_measured") },
+    Link { from: ("plant", "sensor_count"), to: ("navigation", "sensor_count") },
+    Link { from: ("controller", "F_th"), to: ("navigation", "F_th") },
+    Link { from: ("plant", "reported_health"), to: ("navigation", "thruster_health") },
+    Link { from: ("navigation", "eta_hat"), to: ("controller", "eta") },
+    Link { from: ("navigation", "nu_hat"), to: ("controller", "nu") },
+    Link { from: ("controller", "F_th"), to: ("plant", "F_th") },
+    Link { from: ("plant", "reported_health"), to: ("controller", "thruster_health") },
+];
+
+/// The harbour's sea (scenarios/harbour.toml's `[waves]`), on the plant FMU's parameters; the
+/// FMU's defaults of the other wave parameters (gamma 3.3, 100 components, surface at z = -2.4)
+/// are a scenario file's.
+const HARBOUR_SEA: [(&str, Value); 6] = [
+    ("wave_model", Value::Integer(1)),
+    ("wave_seed", Value::Integer(3)),
+    ("wave_height", Value::Real(0.3)),
+    ("wave_period", Value::Real(4.0)),
+    ("wave_direction", Value::Real(0.5)),
+    ("wave_spreading", Value::Real(0.2)),
+];
+
+/// What `odin-sim --observer wave_filter` computes for [`HARBOUR_SEA`] (sim/src/navigate.rs):
+/// `observer_config`'s wave model (`WaveModel::from_sea` of the plant's JONSWAP spectrum at the
+/// path's mean depth; one ω₀ for the three axes, σ north, east, down) and `controller_kappa` of
+/// region control's 0.25 (κ_r − 1.25 ‖σ/ω₀‖), in round-trip digits: they need the plant's
+/// spectrum, which xtask does not link. tests/test_ssp.py recomputes them from the spectrum, and
+/// the runs of this structure are compared with odin-sim's.
+const SEA_WAVE_OMEGA0: f64 = 1.576195939168254;
+const SEA_WAVE_SIGMA: [f64; 3] = [0.06836566973376428, 0.03953609699063766, 0.07897447539173173];
+const SEA_REGION_KAPPA: f64 = 0.16142695888492814;
+
+/// `sim::navigate::SEA_TUNING_LAW1`, the tuning odin-sim gives law 1 with the wave filter in a
+/// sea, on the controller FMU's parameters.
+const SEA_TUNING_LAW1: [(&str, Value); 10] = [
+    ("fade_band", Value::Real(0.1)),
+    ("K_v[1]", Value::Real(54.0)),
+    ("K_v[2]", Value::Real(54.0)),
+    ("K_v[3]", Value::Real(54.0)),
+    ("K_v[4]", Value::Real(1.1)),
+    ("K_v[5]", Value::Real(1.1)),
+    ("K_v[6]", Value::Real(1.1)),
+    ("disturbance_gain[1]", Value::Real(150.0)),
+    ("disturbance_gain[2]", Value::Real(150.0)),
+    ("disturbance_gain[3]", Value::Real(150.0)),
+];
+
+/// The observer in wave_filter mode with the sea's wave model; its sensor noise is copied from
+/// the plant's description ([`observer_noise`]).
+const SEA_OBSERVER: [(&str, Value); 5] = [
+    ("observer", Value::Integer(2)),
+    ("wave_omega0", Value::Real(SEA_WAVE_OMEGA0)),
+    ("wave_sigma[1]", Value::Real(SEA_WAVE_SIGMA[0])),
+    ("wave_sigma[2]", Value::Real(SEA_WAVE_SIGMA[1])),
+    ("wave_sigma[3]", Value::Real(SEA_WAVE_SIGMA[2])),
+];
+
+/// The plant parameters of the observer's runs: the noisy sensors (seed 1) and the sea.
+const OBSERVER_PLANT: [(&str, Value); 8] =
+    [("sensors_model", Value::Integer(1)), ("sensors_seed", Value::Integer(1)), HARBOUR_SEA[0], HARBOUR_SEA[1], HARBOUR_SEA[2], HARBOUR_SEA[3], HARBOUR_SEA[4], HARBOUR_SEA[5]];
+
 /// One system structure of the package: an SSP parameter set cannot rewire a system, so a loop
 /// wired differently is a second `.ssd` beside the default `SystemStructure.ssd`, with sets of its own.
 pub struct Structure {
@@ -66,11 +136,20 @@ pub struct Structure {
     /// The system's name.
     pub name: &'static str,
     pub description: &'static str,
+    /// The components it holds, in [`COMPONENTS`]' order.
+    pub components: &'static [&'static str],
     pub links: &'static [Link],
     /// Prefix of its parameter sets' names (the default structure's have none).
     pub prefix: &'static str,
     /// Plant parameters every one of its sets adds.
     pub plant: &'static [(&'static str, Value)],
+    /// Controller parameters every one of its sets adds, after `law` and `allocator`.
+    pub controller: &'static [(&'static str, Value)],
+    /// The observer's parameters every one of its sets gives, after the plant's sensor noise
+    /// (with a `navigation` component only).
+    pub navigation: &'static [(&'static str, Value)],
+    /// The κ_r region control gives the controller; None: the controller's `kappa_r` start.
+    pub region_kappa: Option<f64>,
     /// Whether its runs include case 2 with each other allocator.
     pub allocators: bool,
     /// Its runs' one law; None: each law the controller declares.
@@ -79,15 +158,21 @@ pub struct Structure {
 
 /// The default structure first (the one an importer reads from the `.ssp`), then the loop through
 /// the noisy sensors with `sensors_seed` 1 and law 1 (what `sensors = "noisy"`, `sensor_seed = 1`
-/// does in a scenario file run with `--law 1`).
-pub const STRUCTURES: [Structure; 2] = [
+/// does in a scenario file run with `--law 1`), then that loop in the harbour's sea through the
+/// observer (what the same file with the harbour's `[waves]` does with `--law 1 --observer
+/// wave_filter`).
+pub const STRUCTURES: [Structure; 3] = [
     Structure {
         ssd: "SystemStructure.ssd",
         name: NAME,
         description: "ODIN's closed loop: the rapier plant and the adaptive region controller (FMI 2.0), at the paper's 0.01 s step; one parameter set per run (docs/cosim.md, SSP)",
+        components: &["plant", "controller"],
         links: &LINKS,
         prefix: "",
         plant: &[],
+        controller: &[],
+        navigation: &[],
+        region_kappa: None,
         allocators: true,
         law: None,
     },
@@ -95,12 +180,32 @@ pub const STRUCTURES: [Structure; 2] = [
         ssd: "SystemStructureNoisySensors.ssd",
         name: "OdinClosedLoopNoisySensors",
         description: "ODIN's closed loop through the plant's noisy sensors: the controller (the robust region law) is given eta_measured and nu_measured (sensors_model = 1, sensors_seed = 1); one parameter set per run (docs/cosim.md, SSP)",
+        components: &["plant", "controller"],
         links: &NOISY_LINKS,
         prefix: "noisy_",
         plant: &[("sensors_model", Value::Integer(1)), ("sensors_seed", Value::Integer(1))],
+        controller: &[],
+        navigation: &[],
+        region_kappa: None,
         allocators: false,
         // The paper's law integrates the sensors' noise and diverges (docs/results.md, "Under
         // sensor noise"): these runs use the robust region law.
+        law: Some(1),
+    },
+    Structure {
+        ssd: "SystemStructureObserver.ssd",
+        name: "OdinClosedLoopObserver",
+        description: "ODIN's closed loop through the navigation observer in a sea: the plant's noisy sensors (sensors_seed = 1) and the harbour's waves feed OdinNavigation (wave_filter), whose estimate eta_hat, nu_hat the controller (the robust region law with odin-sim's sea tuning and region margin) is given; one parameter set per run (docs/cosim.md, SSP)",
+        components: &["plant", "controller", "navigation"],
+        links: &OBSERVER_LINKS,
+        prefix: "observer_",
+        plant: &OBSERVER_PLANT,
+        controller: &SEA_TUNING_LAW1,
+        navigation: &SEA_OBSERVER,
+        // The region the controller aims for; odin-sim scores the run against 0.25.
+        region_kappa: Some(SEA_REGION_KAPPA),
+        allocators: false,
+        // Law 1 with the wave filter, as odin-sim's sea tuning is for.
         law: Some(1),
     },
 ];
@@ -146,7 +251,12 @@ pub fn parameter_sets(descriptions: &[&Description], structure: &Structure) -> R
     let plant = component(descriptions, "plant")?;
     let controller = component(descriptions, "controller")?;
     let kappa = controller.variable("kappa_r")?;
-    let region: f64 = kappa.start.parse().map_err(|_| format!("{}: kappa_r has no Real start ({:?})", controller.model_name, kappa.start))?;
+    let default_region: f64 = kappa.start.parse().map_err(|_| format!("{}: kappa_r has no Real start ({:?})", controller.model_name, kappa.start))?;
+    let region = structure.region_kappa.unwrap_or(default_region);
+    let observer = match structure.components.contains(&"navigation") {
+        true => observer_noise(plant)?.into_iter().chain(structure.navigation.iter().map(|(n, v)| (n.to_string(), *v))).collect(),
+        false => Vec::new(),
+    };
     let thrusters = plant.array("fault_health")?.len();
     let laws = integer_range(controller, "law")?;
     let allocators = integer_range(controller, "allocator")?;
@@ -198,6 +308,8 @@ pub fn parameter_sets(descriptions: &[&Description], structure: &Structure) -> R
         for (k, (name, value)) in structure.plant.iter().enumerate() {
             values.insert(thrusters + 1 + k, ("plant", name.to_string(), *value));
         }
+        values.extend(structure.controller.iter().map(|(n, v)| ("controller", n.to_string(), *v)));
+        values.extend(observer.iter().map(|(n, v)| ("navigation", n.clone(), *v)));
         sets.push(ParameterSet { name, description, values });
     }
     for set in &sets {
@@ -206,6 +318,23 @@ pub fn parameter_sets(descriptions: &[&Description], structure: &Structure) -> R
         }
     }
     Ok(sets)
+}
+
+/// What the observer is told of the sensors, from the plant's description: each group's σ
+/// (`sensor_sigma[1..5]`, the same groups in the same order) and the gyro's rate and bias walk
+/// (the angular-rate group, `sensor_rate[5]`, `sensor_bias_walk[5]`), as odin-sim's
+/// `observer_config` takes them from the plant's sensors.
+fn observer_noise(plant: &Description) -> Result<Vec<(String, Value)>> {
+    let start = |v: &Listed| v.start.parse::<f64>().map(Value::Real).map_err(|_| format!("{}: {} has no Real start ({:?})", plant.model_name, v.name, v.start));
+    let sigma = plant.array("sensor_sigma")?;
+    let mut out = Vec::new();
+    for (i, v) in sigma.iter().enumerate() {
+        out.push((format!("sensor_sigma[{}]", i + 1), start(v)?));
+    }
+    let gyro = sigma.len();
+    out.push(("gyro_rate".into(), start(plant.variable(&format!("sensor_rate[{gyro}]"))?)?));
+    out.push(("gyro_bias_walk".into(), start(plant.variable(&format!("sensor_bias_walk[{gyro}]"))?)?));
+    Ok(out)
 }
 
 /// `value` suits the variable `name`: a parameter of that type, within its declared range.
@@ -238,12 +367,15 @@ struct Connector<'a> {
 /// The connections (element, connector, element, connector) and each component's connectors in
 /// its description's order.
 #[allow(clippy::type_complexity)]
-fn wiring<'a>(descriptions: &[&'a Description], links: &[Link]) -> Result<(Vec<(&'static str, String, &'static str, String)>, Vec<Vec<Connector<'a>>>)> {
+fn wiring<'a>(descriptions: &[&'a Description], structure: &Structure) -> Result<(Vec<(&'static str, String, &'static str, String)>, Vec<Vec<Connector<'a>>>)> {
     let mut connections = Vec::new();
     let mut connectors: Vec<Vec<Connector>> = COMPONENTS.iter().map(|_| Vec::new()).collect();
-    for link in links {
+    for link in structure.links {
         let (fc, fb) = link.from;
         let (tc, tb) = link.to;
+        if let Some(c) = [fc, tc].into_iter().find(|c| !structure.components.contains(c)) {
+            return Err(format!("{}: a link names component {c}, which the structure does not hold", structure.ssd));
+        }
         let from = component(descriptions, fc)?.array(fb)?;
         let to = component(descriptions, tc)?.array(tb)?;
         if from.len() != to.len() {
@@ -342,10 +474,16 @@ fn experiment(descriptions: &[&Description]) -> Result<(String, String, String)>
     Ok(e)
 }
 
+/// Whether the structure holds component `c`.
+fn holds(structure: &Structure, c: &Component) -> bool {
+    structure.components.contains(&c.name)
+}
+
 fn ssd(descriptions: &[&Description], structure: &Structure, sets: &[ParameterSet]) -> Result<String> {
-    let (connections, connectors) = wiring(descriptions, structure.links)?;
+    let (connections, connectors) = wiring(descriptions, structure)?;
     let units = units(descriptions, &connectors)?;
-    let (start, stop, step) = experiment(descriptions)?;
+    let members: Vec<&Description> = COMPONENTS.iter().zip(descriptions).filter(|(c, _)| holds(structure, c)).map(|(_, d)| *d).collect();
+    let (start, stop, step) = experiment(&members)?;
     let mut x = String::from(HEADER);
     x += &format!(
         "<ssd:SystemStructureDescription xmlns:ssd=\"{NS_SSD}\" xmlns:ssc=\"{NS_SSC}\" xmlns:osp=\"{NS_OSP}\" version=\"1.0\" name=\"{}\" \
@@ -355,7 +493,7 @@ fn ssd(descriptions: &[&Description], structure: &Structure, sets: &[ParameterSe
         escape(structure.description)
     );
     x += &format!("  <ssd:System name=\"{}\">\n    <ssd:Elements>\n", structure.name);
-    for ((c, list), d) in COMPONENTS.iter().zip(&connectors).zip(descriptions) {
+    for ((c, list), d) in COMPONENTS.iter().zip(&connectors).zip(descriptions).filter(|((c, _), _)| holds(structure, c)) {
         x += &format!(
             "      <ssd:Component name=\"{}\" source=\"{}\" implementation=\"CoSimulation\" description=\"{}\">\n        <ssd:Connectors>\n",
             c.name,
@@ -438,8 +576,31 @@ mod tests {
             + &array("eta_measured", 2, "output", "<Real unit=\"m\"/>")
             + &array("nu_measured", 2, "output", "<Real/>")
             + &var("sensors_model", "parameter", "<Integer start=\"0\" min=\"0\" max=\"1\"/>")
-            + &var("sensors_seed", "parameter", "<Integer start=\"0\"/>");
+            + &var("sensors_seed", "parameter", "<Integer start=\"0\"/>")
+            + &array("sensor_count", 5, "output", "<Integer/>")
+            + &array("sensor_sigma", 5, "parameter", "<Real start=\"0.5\" min=\"0\"/>")
+            + &array("sensor_rate", 5, "parameter", "<Real start=\"200.0\"/>")
+            + &array("sensor_bias_walk", 5, "parameter", "<Real start=\"0.0001\"/>")
+            + &var("wave_model", "parameter", "<Integer start=\"0\" min=\"0\" max=\"1\"/>")
+            + &var("wave_seed", "parameter", "<Integer start=\"0\"/>")
+            + &["wave_height", "wave_period", "wave_direction", "wave_spreading"].map(|n| var(n, "parameter", "<Real start=\"1\"/>")).concat();
         toy("OdinPlant", &vars)
+    }
+
+    /// The observer with the variables the observer structure uses.
+    fn navigation() -> String {
+        let vars = array("eta_measured", 2, "input", "<Real start=\"0\" unit=\"m\"/>")
+            + &array("nu_measured", 2, "input", "<Real start=\"0\"/>")
+            + &array("sensor_count", 5, "input", "<Integer start=\"0\"/>")
+            + &array("F_th", 8, "input", "<Real start=\"0\"/>")
+            + &array("thruster_health", 8, "input", "<Real start=\"1\"/>")
+            + &array("sensor_sigma", 5, "parameter", "<Real start=\"0.1\" min=\"0\"/>")
+            + &["gyro_rate", "gyro_bias_walk", "wave_omega0"].map(|n| var(n, "parameter", "<Real start=\"1\" min=\"0\"/>")).concat()
+            + &array("wave_sigma", 3, "parameter", "<Real start=\"0\" min=\"0\"/>")
+            + &var("observer", "parameter", "<Integer start=\"2\" min=\"1\" max=\"2\"/>")
+            + &array("eta_hat", 2, "output", "<Real unit=\"m\"/>")
+            + &array("nu_hat", 2, "output", "<Real/>");
+        toy("OdinNavigation", &vars)
     }
 
     fn controller() -> String {
@@ -450,13 +611,20 @@ mod tests {
             + &array("F_th", 8, "output", "<Real/>")
             + &var("reference", "parameter", "<Integer start=\"0\" min=\"0\" max=\"1\"/>")
             + &var("allocator", "parameter", "<Integer start=\"0\" min=\"0\" max=\"3\"/>")
-            + &var("law", "parameter", "<Integer start=\"0\" min=\"0\" max=\"1\"/>");
+            + &var("law", "parameter", "<Integer start=\"0\" min=\"0\" max=\"1\"/>")
+            + &var("fade_band", "parameter", "<Real start=\"0.02\" min=\"0\"/>")
+            + &array("K_v", 6, "parameter", "<Real start=\"1.08\" min=\"0\"/>")
+            + &array("disturbance_gain", 3, "parameter", "<Real start=\"300\" min=\"0\"/>");
         toy("OdinRegionController", &vars)
     }
 
     fn generate(plant: &str, controller: &str) -> Result<Vec<(String, String)>> {
-        let (p, c) = (Description::parse(plant)?, Description::parse(controller)?);
-        files(&[&p, &c])
+        generate3(plant, controller, &navigation())
+    }
+
+    fn generate3(plant: &str, controller: &str, navigation: &str) -> Result<Vec<(String, String)>> {
+        let (p, c, n) = (Description::parse(plant)?, Description::parse(controller)?, Description::parse(navigation)?);
+        files(&[&p, &c, &n])
     }
 
     fn file<'a>(files: &'a [(String, String)], name: &str) -> &'a str {
@@ -484,8 +652,11 @@ mod tests {
         // Runs: 2 cases x 2 controllers x laws 0, 1, then case 2 with allocators 1..3; each on both.
         let sets: Vec<&str> = ssd.matches("<ssd:ParameterBinding source=\"resources/").collect();
         assert_eq!(sets.len(), 2 * 11);
-        // Then the noisy-sensor structure: its .ssd and 4 sets (law 1 only, no allocator runs) on both.
-        assert_eq!(files.len(), 1 + 2 * 11 + 1 + 2 * 4);
+        // Then the noisy-sensor structure: its .ssd and 4 sets (law 1 only, no allocator runs) on
+        // both, and the observer's: its .ssd and 4 sets on its three components.
+        assert_eq!(files.len(), 1 + 2 * 11 + 1 + 2 * 4 + 1 + 3 * 4);
+        // The observer is not a component of the structures without it.
+        assert!(!ssd.contains("navigation") && !file(&files, "SystemStructureNoisySensors.ssd").contains("navigation"));
         let first = ssd.find("ParameterBinding source=").unwrap();
         assert!(ssd[first..].starts_with("ParameterBinding source=\"resources/no_fault_region.plant.ssv\""), "libcosim's default is the first");
         for name in ["no_fault_conventional", "fault_region", "fault_conventional_law1", "fault_region_allocator3"] {
@@ -540,6 +711,58 @@ mod tests {
     }
 
     #[test]
+    fn the_observer_structure_puts_the_observer_between_the_sensors_and_the_controller() {
+        let files = generate(&plant(), &controller()).unwrap();
+        let ssd = file(&files, "SystemStructureObserver.ssd");
+        assert!(ssd.contains(r#"<ssd:Component name="navigation" source="resources/OdinNavigation.fmu""#));
+        // 2 + 2 readings, 5 counts, 8 + 8 thrust and health to the observer; 2 + 2 estimate to the
+        // controller; 8 + 8 thrust to the plant and health to the controller.
+        assert_eq!(ssd.matches("<ssd:Connection ").count(), 2 + 2 + 5 + 8 + 8 + 2 + 2 + 8 + 8);
+        for (from, to) in [
+            ("plant\" startConnector=\"eta_measured[2]", "navigation\" endConnector=\"eta_measured[2]"),
+            ("plant\" startConnector=\"sensor_count[5]", "navigation\" endConnector=\"sensor_count[5]"),
+            ("controller\" startConnector=\"F_th[8]", "navigation\" endConnector=\"F_th[8]"),
+            ("plant\" startConnector=\"reported_health[3]", "navigation\" endConnector=\"thruster_health[3]"),
+            ("navigation\" startConnector=\"eta_hat[1]", "controller\" endConnector=\"eta[1]"),
+            ("navigation\" startConnector=\"nu_hat[2]", "controller\" endConnector=\"nu[2]"),
+        ] {
+            assert!(ssd.contains(&format!("startElement=\"{from}\" endElement=\"{to}\"")), "{from} -> {to}");
+        }
+        assert!(ssd.contains(r#"<ssd:Connector name="sensor_count[1]" kind="input"><ssc:Integer/></ssd:Connector>"#));
+        // The plant's state reaches the controller only through the observer.
+        assert!(!ssd.contains(r#"startElement="plant" startConnector="eta_measured[1]" endElement="controller""#));
+        let first = ssd.find("ParameterBinding source=").unwrap();
+        assert!(ssd[first..].starts_with("ParameterBinding source=\"resources/observer_no_fault_region_law1.plant.ssv\""));
+        assert_eq!(ssd.matches("<ssd:ParameterBinding ").count(), 3 * 4);
+        // The observer is told the plant's sensors (the toy plant's sigma 0.5, its rate-gyro group
+        // the fifth), the sea's wave model, wave_filter.
+        let nav = file(&files, "resources/observer_fault_region_law1.navigation.ssv");
+        for p in [
+            r#"<ssv:Parameter name="sensor_sigma[5]"><ssv:Real value="0.5"/></ssv:Parameter>"#,
+            r#"<ssv:Parameter name="gyro_rate"><ssv:Real value="200"/></ssv:Parameter>"#,
+            r#"<ssv:Parameter name="gyro_bias_walk"><ssv:Real value="0.0001"/></ssv:Parameter>"#,
+            r#"<ssv:Parameter name="observer"><ssv:Integer value="2"/></ssv:Parameter>"#,
+            r#"<ssv:Parameter name="wave_sigma[3]"><ssv:Real value="0.07897447539173173"/></ssv:Parameter>"#,
+        ] {
+            assert!(nav.contains(p), "{p} in\n{nav}");
+        }
+        // Region control aims for the region shrunk by the wave margin; conventional keeps 0.001.
+        let region = file(&files, "resources/observer_no_fault_region_law1.controller.ssv");
+        assert!(region.contains(r#"<ssv:Parameter name="kappa_r"><ssv:Real value="0.16142695888492814"/></ssv:Parameter>"#));
+        assert!(region.contains(r#"<ssv:Parameter name="K_v[1]"><ssv:Real value="54"/></ssv:Parameter>"#));
+        assert!(region.contains(r#"<ssv:Parameter name="disturbance_gain[3]"><ssv:Real value="150"/></ssv:Parameter>"#));
+        assert!(file(&files, "resources/observer_no_fault_conventional_law1.controller.ssv").contains(r#"<ssv:Real value="0.001"/>"#));
+        let plant_set = file(&files, "resources/observer_no_fault_region_law1.plant.ssv");
+        assert!(plant_set.contains(r#"<ssv:Parameter name="wave_model"><ssv:Integer value="1"/></ssv:Parameter>"#));
+        assert!(plant_set.contains(r#"<ssv:Parameter name="wave_height"><ssv:Real value="0.3"/></ssv:Parameter>"#));
+        // Refused by name: an observer without sensor counts, a plant without the gyro's rate.
+        let e = generate3(&plant(), &controller(), &navigation().replace("sensor_count", "counts")).unwrap_err();
+        assert!(e.contains("OdinNavigation has no variable sensor_count"), "{e}");
+        let e = generate(&plant().replace("sensor_rate[5]", "sensor_rate_gyro"), &controller()).unwrap_err();
+        assert!(e.contains("no variable sensor_rate[5]"), "{e}");
+    }
+
+    #[test]
     fn region_control_is_the_controllers_default_kappa_r_and_no_fault_has_every_thruster() {
         let files = generate(&plant(), &controller().replace("start=\"0.25\"", "start=\"0.3\"")).unwrap();
         assert!(file(&files, "resources/no_fault_region.controller.ssv").contains(r#"<ssv:Real value="0.3"/>"#));
@@ -566,8 +789,10 @@ mod tests {
             ),
             (
                 plant(),
-                controller()
-                    .replace("<Integer start=\"0\" min=\"0\" max=\"1\"/></ScalarVariable>\n</ModelVariables>", "<Integer start=\"0\"/></ScalarVariable>\n</ModelVariables>"),
+                controller().replace(
+                    "name=\"law\" valueReference=\"0\" causality=\"parameter\" variability=\"fixed\"><Integer start=\"0\" min=\"0\" max=\"1\"/>",
+                    "name=\"law\" valueReference=\"0\" causality=\"parameter\" variability=\"fixed\"><Integer start=\"0\"/>",
+                ),
                 "law declares no integer min",
             ),
             (

@@ -1,0 +1,99 @@
+"""The ODIN region controller for Python users: the FMUs, the SSP and `odin-sim` from the wheel
+(scripts/wheel.sh builds it).
+
+    from odin_region import fmu_path, ssp_path, run
+    fmu_path("controller")         # OdinRegionController.fmu (fmi=3: OdinRegionController3.fmu)
+    summary, runs = run("out", "--duration", "60")   # odin-sim --format parquet, as DataFrames
+
+The Dask campaign runner is the wheel's second top-level package, under its own name:
+`import odin_campaign`, `python -m odin_campaign FILE`.
+"""
+import importlib.metadata
+import json
+import os
+import pathlib
+import shutil
+import subprocess
+import sysconfig
+
+__all__ = ["fmu_path", "ssp_path", "odin_sim_path", "run"]
+
+_HERE = pathlib.Path(__file__).resolve().parent
+_FMU_DIR = _HERE / "fmu"
+# fmu_path's names and the FMUs' file stems (`cargo xtask fmu`): FMI 3.0 adds a 3.
+_FMUS = {"controller": "OdinRegionController", "plant": "OdinPlant", "navigation": "OdinNavigation"}
+_FMI_SUFFIX = {2: "", 3: "3"}
+# run() owns these flags: it reads what they produce.
+_RUN_OWNS = ("--format", "--out")
+_EXTRA_HINT = "pip install 'odin_region[pandas]'"
+
+
+def _packaged(path: pathlib.Path) -> str:
+    """`path` as a str: fmpy's FMU2Slave takes the path as its instance name too, which must be a str."""
+    if not path.is_file():
+        raise FileNotFoundError(f"{path} is not in this installation of odin_region: install the wheel that "
+                                "scripts/wheel.sh builds (it copies target/fmu into the package)")
+    return str(path)
+
+
+def fmu_path(name: str, fmi: int = 2) -> str:
+    """The packaged FMU `name` ("controller", "plant" or "navigation") for FMI 2.0 (fmi=2) or 3.0 (fmi=3)."""
+    if name not in _FMUS:
+        raise ValueError(f"name must be one of {', '.join(map(repr, _FMUS))}, got {name!r}")
+    # bool is an int (True == 1, and a 2.0 would match 2): only the ints 2 and 3 name a version.
+    if type(fmi) is not int or fmi not in _FMI_SUFFIX:
+        raise ValueError(f"fmi must be one of {', '.join(map(str, _FMI_SUFFIX))}, got {fmi!r}")
+    return _packaged(_FMU_DIR / f"{_FMUS[name]}{_FMI_SUFFIX[fmi]}.fmu")
+
+
+def ssp_path() -> str:
+    """The packaged SSP 1.0 system of both FMI 2.0 FMUs (OdinClosedLoop.ssp, for libcosim or Ecos)."""
+    return _packaged(_FMU_DIR / "OdinClosedLoop.ssp")
+
+
+def odin_sim_path() -> pathlib.Path:
+    """The wheel's `odin-sim` program: in the scripts folder of wherever the wheel was installed
+    (the distribution's file list knows it, also for --user or --target installs)."""
+    try:
+        files = importlib.metadata.distribution("odin_region").files or []
+    except importlib.metadata.PackageNotFoundError:
+        files = []
+    for f in files:
+        if f.name in ("odin-sim", "odin-sim.exe"):
+            return pathlib.Path(f.locate()).resolve()
+    found = shutil.which("odin-sim", path=sysconfig.get_path("scripts"))
+    if found is None:
+        raise FileNotFoundError("odin-sim is not installed with odin_region: install the wheel that scripts/wheel.sh builds")
+    return pathlib.Path(found)
+
+
+def _pandas():
+    try:
+        import pandas
+        import pyarrow  # noqa: F401  (pandas.read_parquet's engine)
+    except ImportError as e:
+        raise ImportError(f"odin_region.run needs the extra 'pandas' (pandas and pyarrow): {_EXTRA_HINT} ({e})") from e
+    return pandas
+
+
+def run(out, *args):
+    """Runs the packaged `odin-sim` with `--format parquet --out OUT` and `args` (its other flags,
+    e.g. "--duration", "60"), with the packaged controller FMU unless `--fmu` or
+    ODIN_CONTROLLER_FMU says otherwise. Returns (summary, runs): summary.json as a DataFrame, one
+    row per run, and {run name: DataFrame of its Parquet file}, the names as summary.json's
+    (`no_fault_region`, ...)."""
+    pandas = _pandas()
+    args = [str(a) for a in args]
+    for flag in _RUN_OWNS:
+        if any(a == flag or a.startswith(flag + "=") for a in args):
+            raise ValueError(f"args must not contain {flag}: run() sets --format parquet and --out itself")
+    out = pathlib.Path(out)
+    env = dict(os.environ)
+    env.setdefault("ODIN_CONTROLLER_FMU", fmu_path("controller"))
+    cmd = [str(odin_sim_path()), "--format", "parquet", "--out", str(out), *args]
+    p = subprocess.run(cmd, env=env, capture_output=True, text=True)
+    if p.returncode != 0:
+        raise RuntimeError(f"odin-sim exited with status {p.returncode}: {p.stderr.strip()}")
+    records = json.loads((out / "summary.json").read_text())
+    runs = {pathlib.Path(r["parquet"]).stem: pandas.read_parquet(out / r["parquet"]) for r in records}
+    return pandas.DataFrame.from_records(records), runs
