@@ -263,3 +263,12 @@ def test_killed_local_campaign_resumes_with_every_run_once(built, tmp_path, sig)
     assert sorted(x["id"] for x in after) == sorted(ids), "every run exactly once"
     assert after[:len(before)] == before, "finished rows are kept as they were"
     assert all(x["status"] == "ok" for x in after)
+
+
+def test_the_python_rows_write_numbers_as_the_rust_rows_do():
+    """odin_campaign.results._num against the texts campaign/src/results.rs writes (its test
+    `a_parameter_cell_has_at_most_17_significant_digits` and Rust's Display and `{:e}`)."""
+    from odin_campaign.results import _num
+    for x, text in [(90.0, "90"), (0.25, "0.25"), (5e-5, "0.00005"), (1e300, "1e300"), (1.5e-7, "1.5e-7"),
+                    (1e16, "1e16"), (-2.5, "-2.5"), (0.0, "0"), (5e-324, "5e-324")]:
+        assert _num(x) == text, (x, _num(x), text)

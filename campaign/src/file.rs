@@ -563,6 +563,13 @@ impl Checker<'_> {
                 ScenarioFile::default()
             } else {
                 let path = self.dir.join(name);
+                if path.is_dir() {
+                    return self.err(
+                        key,
+                        n.span(),
+                        format!("{} is a folder, not a scenario file: an ocean is \"calm\" or a scenario file, relative to the campaign file", path.display()),
+                    );
+                }
                 if !path.is_file() {
                     return self.err(key, n.span(), format!("{} not found: an ocean is \"calm\" or a scenario file, relative to the campaign file", path.display()));
                 }

@@ -252,16 +252,18 @@ impl OceanRun {
     }
 
     /// The cells of its results row, in [`COLUMNS`] order.
+    /// results.csv's ocean cells; numbers as `Num` writes them (at most 17 significant digits).
     pub fn cells(&self) -> Vec<String> {
+        use plant_rapier::config::Num;
         let opt = |x: Option<u64>| x.map(|s| s.to_string()).unwrap_or_default();
         vec![
             self.name.clone(),
             self.sensors.clone(),
             opt(self.sensor_seed),
-            self.wave_height_m.to_string(),
-            self.wave_period_s.map(|p| p.to_string()).unwrap_or_default(),
+            Num(self.wave_height_m).to_string(),
+            self.wave_period_s.map(|p| Num(p).to_string()).unwrap_or_default(),
             opt(self.wave_seed),
-            self.current_sigma_mps.to_string(),
+            Num(self.current_sigma_mps).to_string(),
             opt(self.current_seed),
             self.observer.to_string(),
         ]

@@ -4,6 +4,7 @@
 
 use crate::plan::{Plan, Run};
 use anyhow::{bail, Context, Result};
+use plant_rapier::config::Num;
 use std::collections::HashSet;
 use std::fs::{File, OpenOptions};
 use std::io::{Read, Seek, SeekFrom};
@@ -65,15 +66,18 @@ pub fn header(plan: &Plan) -> Vec<String> {
 /// (whose `n_metrics` cells stay empty).
 pub fn row(run: &Run, metrics: Result<&[f64], &str>, n_metrics: usize, wall: f64) -> Vec<String> {
     let faults = if run.fault_set.is_empty() { "none".to_string() } else { run.fault_set.iter().map(|t| t.to_string()).collect::<Vec<_>>().join("+") };
+    // The parameters as they were always written (Display), but never longer than 17 significant
+    // digits: 1e300 is "1e300", not its 301-digit decimal (plant_rapier::config::Num).
+    let num = |x: f64| Num(x).to_string();
     let mut r = vec![
         run.id.clone(),
         faults,
-        run.fault_time.map(|t| t.to_string()).unwrap_or_default(),
-        run.kappa_r.to_string(),
-        run.theta_hat_fraction.to_string(),
-        run.current_speed.to_string(),
-        run.current_direction_deg.to_string(),
-        run.f_max.to_string(),
+        run.fault_time.map(num).unwrap_or_default(),
+        num(run.kappa_r),
+        num(run.theta_hat_fraction),
+        num(run.current_speed),
+        num(run.current_direction_deg),
+        num(run.f_max),
         // The FMU's number, as results.csv has always held it.
         run.allocator.index().to_string(),
         run.law.to_string(),
@@ -194,6 +198,16 @@ mod tests {
 
     fn plan() -> Plan {
         crate::plan::expand(&crate::file::parse("duration = 1\n[faults]\nsets = [\"none\", \"1\", \"2\"]\ntimes = [0.5]\n", "t.toml").unwrap())
+    }
+
+    #[test]
+    fn a_parameter_cell_has_at_most_17_significant_digits() {
+        let mut run = plan().runs[0].clone();
+        (run.kappa_r, run.f_max, run.current_speed) = (1e300, 100.0, 5e-5);
+        let r = row(&run, Ok(&[]), 0, 0.0);
+        // 1e300 was its 301-digit decimal; ordinary values are written as they always were.
+        assert_eq!((r[3].as_str(), r[7].as_str(), r[5].as_str()), ("1e300", "100", "0.00005"), "{r:?}");
+        assert!(r.iter().all(|c| c.len() < 40), "{r:?}");
     }
 
     #[test]

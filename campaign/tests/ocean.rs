@@ -134,8 +134,11 @@ fn bad_ocean_values_are_refused_naming_line_and_key() {
     std::fs::write(d.join("low.toml"), "[seabed]\ndepth = 0.0\n").unwrap();
     std::fs::write(d.join("thin.toml"), "record_every = 10\n[seabed]\ndepth = 2.0\n").unwrap();
     std::fs::write(d.join("tuned.toml"), "[controller]\nfade_band = 0.1\n[seabed]\ndepth = 2.0\n").unwrap();
+    std::fs::create_dir(d.join("folder.toml")).unwrap();
     for (axis, why) in [
         ("ocean = [\"calm\",\n  \"missing.toml\"]", "missing.toml not found"),
+        // A folder is there, so "not found" would mislead.
+        ("ocean = [\"calm\",\n  \"folder.toml\"]", "folder.toml is a folder, not a scenario file"),
         ("ocean = [\"calm\",\n  \"typo.toml\"]", "sed"),
         ("ocean = [\"calm\",\n  \"duration.toml\"]", "sets `duration`, which is not part of the ocean"),
         // odin-sim's CSV thinning: a campaign writes no time series, so it is refused, not ignored.

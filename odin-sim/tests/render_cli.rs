@@ -293,3 +293,16 @@ fn terrain_above_the_limits_is_refused() {
         assert!(!images.exists(), "{name}: drawn");
     }
 }
+
+#[test]
+fn a_time_that_is_not_finite_is_refused_under_its_own_flag() {
+    let dir = tempfile::tempdir().unwrap();
+    let p = dir.path().join("fault_region.csv");
+    write_run(&p, 11);
+    for flag in ["--region-times", "--snapshot"] {
+        let out = render(&[p.as_os_str(), "--out".as_ref(), dir.path().as_os_str(), flag.as_ref(), "inf".as_ref(), "--no-plots".as_ref()]);
+        let stderr = stderr_of(&out);
+        assert_eq!(out.status.code(), Some(2), "{stderr}");
+        assert!(stderr.contains(&format!("{flag} inf")) && stderr.contains("finite"), "{flag}: {stderr}");
+    }
+}

@@ -709,6 +709,8 @@ impl ThrusterParams {
 /// The checks of the thruster parameters when set (and again when Bessa's model is built from
 /// a serialized state), naming the variable.
 fn check_thruster_real(vr: u32, value: f64) -> ModelResult<()> {
+    // Printed with at most 17 significant digits (5e-324, not its 324-digit decimal).
+    let shown = plant_rapier::config::Num(value);
     let rule = match vr {
         VR_THRUSTER_ALPHA => Some(("thruster_alpha", value > 0.0, "> 0")),
         VR_THRUSTER_K_FORWARD => Some(("thruster_k_forward", value > 0.0, "> 0")),
@@ -722,7 +724,7 @@ fn check_thruster_real(vr: u32, value: f64) -> ModelResult<()> {
         _ => None,
     };
     match rule {
-        Some((name, false, expected)) => Err(ModelError::error(format!("{name} must be {expected}, got {value}"))),
+        Some((name, false, expected)) => Err(ModelError::error(format!("{name} must be {expected}, got {shown}"))),
         _ => Ok(()),
     }
 }
@@ -972,13 +974,15 @@ impl SensorParams {
     /// goes through the plant's own check ([`plant_rapier::sensors::Sensor::validate`]), which
     /// names the group, the value and the range, behind the FMU variable's name.
     fn check(&self, vr: u32, value: f64) -> ModelResult<()> {
+        // Printed with at most 17 significant digits (5e-324, not its 324-digit decimal).
+        let shown = plant_rapier::config::Num(value);
         let mut p = *self;
         let Some(x) = p.value_mut(vr) else { return Ok(()) };
         *x = value;
         for (first, name) in [(VR_SENSOR_SIGMA, "sensor_sigma"), (VR_SENSOR_BIAS_WALK, "sensor_bias_walk"), (VR_SENSOR_RATE, "sensor_rate")] {
             if let Some(g) = index(vr, first, 5) {
                 let group = plant_rapier::sensors::GROUPS[g].0;
-                return p.sensor(g).validate(group).map_err(|e| ModelError::error(format!("{name}[{}] = {value} refused: {e}", g + 1)));
+                return p.sensor(g).validate(group).map_err(|e| ModelError::error(format!("{name}[{}] = {shown} refused: {e}", g + 1)));
             }
         }
         // An option goes through the whole configuration's check (the latency's range is the
@@ -986,7 +990,7 @@ impl SensorParams {
         let Some(i) = index(vr, VR_ACCELEROMETER_SIGMA, SENSOR_OPTIONS.len()) else { return Ok(()) };
         let config = p.config();
         let checked = if i < 3 { config.accelerometer.validate(plant_rapier::sensors::ACCELEROMETER) } else { config.validate() };
-        checked.map_err(|e| ModelError::error(format!("{} = {value} refused: {e}", SENSOR_OPTIONS[i].0)))
+        checked.map_err(|e| ModelError::error(format!("{} = {shown} refused: {e}", SENSOR_OPTIONS[i].0)))
     }
 
     fn value_mut(&mut self, vr: u32) -> Option<&mut f64> {
@@ -1220,7 +1224,9 @@ impl PlantModel {
     /// σ, the sea's height and period. Refused when set, naming the variable, with the plant's
     /// reason and bound.
     fn check_bounded_real(&self, vr: u32, value: f64) -> ModelResult<()> {
-        let refuse = |name: String| move |e: plant_rapier::PlantError| ModelError::error(format!("{name} = {value} refused: {e}"));
+        // Printed with at most 17 significant digits (5e-324, not its 324-digit decimal).
+        let shown = plant_rapier::config::Num(value);
+        let refuse = |name: String| move |e: plant_rapier::PlantError| ModelError::error(format!("{name} = {shown} refused: {e}"));
         if let Some(i) = index(vr, VR_CURRENT, 3) {
             let mut current = self.current;
             current[i] = value;
@@ -1333,7 +1339,7 @@ impl Model for PlantModel {
             }
         } else if let Some(i) = index(vr, VR_HEALTH, N_THRUSTERS) {
             if !(0.0..=1.0).contains(&value) {
-                return Err(ModelError::error(format!("thruster_health[{}] = {value} is outside [0, 1]", i + 1)));
+                return Err(ModelError::error(format!("thruster_health[{}] = {} is outside [0, 1]", i + 1, plant_rapier::config::Num(value))));
             }
             self.health[i] = value;
             if let Some(p) = &mut self.plant {
@@ -1415,63 +1421,65 @@ impl Model for PlantModel {
     }
 
     fn check_real(&self, vr: u32, value: f64) -> ModelResult<()> {
+        // Printed with at most 17 significant digits (5e-324, not its 324-digit decimal).
+        let shown = plant_rapier::config::Num(value);
         if let Some(i) = index(vr, VR_HEALTH, N_THRUSTERS) {
             if !(0.0..=1.0).contains(&value) {
-                return Err(ModelError::error(format!("thruster_health[{}] = {value} is outside [0, 1]", i + 1)));
+                return Err(ModelError::error(format!("thruster_health[{}] = {shown} is outside [0, 1]", i + 1)));
             }
         }
         if let Some(i) = index(vr, VR_FAULT_HEALTH, N_THRUSTERS) {
             if !(0.0..=1.0).contains(&value) {
-                return Err(ModelError::error(format!("fault_health[{}] = {value} is outside [0, 1]", i + 1)));
+                return Err(ModelError::error(format!("fault_health[{}] = {shown} is outside [0, 1]", i + 1)));
             }
         }
         if let Some(i) = index(vr, VR_CURRENT_SIGMA, 3) {
             if value < 0.0 {
-                return Err(ModelError::error(format!("current_sigma[{}] must be >= 0, got {value}", i + 1)));
+                return Err(ModelError::error(format!("current_sigma[{}] must be >= 0, got {shown}", i + 1)));
             }
         }
         if let Some(i) = index(vr, VR_CURRENT_TIME_CONSTANT, 3) {
             if value <= 0.0 {
-                return Err(ModelError::error(format!("current_time_constant[{}] must be > 0, got {value}", i + 1)));
+                return Err(ModelError::error(format!("current_time_constant[{}] must be > 0, got {shown}", i + 1)));
             }
         }
         let positive = [(VR_THRUSTER_ALPHA, "thruster_alpha"), (VR_THRUSTER_K_FORWARD, "thruster_k_forward"), (VR_THRUSTER_K_REVERSE, "thruster_k_reverse")];
         if let Some((_, name)) = positive.iter().find(|(v, _)| *v == vr) {
             if value <= 0.0 {
-                return Err(ModelError::error(format!("{name} must be > 0, got {value}")));
+                return Err(ModelError::error(format!("{name} must be > 0, got {shown}")));
             }
         }
         self.sensor_params.check(vr, value)?;
         self.check_bounded_real(vr, value)?;
         if vr == VR_WAVE_HEIGHT + 2 && value < 1.0 {
-            return Err(ModelError::error(format!("wave_gamma must be >= 1, got {value}")));
+            return Err(ModelError::error(format!("wave_gamma must be >= 1, got {shown}")));
         }
         if vr == VR_WAVE_HEIGHT + 4 && value < 0.0 {
-            return Err(ModelError::error(format!("wave_spreading must be >= 0, got {value}")));
+            return Err(ModelError::error(format!("wave_spreading must be >= 0, got {shown}")));
         }
         if vr == VR_SEABED_FRICTION && value < 0.0 {
-            return Err(ModelError::error(format!("seabed_friction must be >= 0, got {value}")));
+            return Err(ModelError::error(format!("seabed_friction must be >= 0, got {shown}")));
         }
         if vr == VR_SEABED_RESTITUTION && !(0.0..=1.0).contains(&value) {
-            return Err(ModelError::error(format!("seabed_restitution must be in [0, 1], got {value}")));
+            return Err(ModelError::error(format!("seabed_restitution must be in [0, 1], got {shown}")));
         }
         if vr == VR_THRUSTER_DEAD_ZONE && value < 0.0 {
-            return Err(ModelError::error(format!("thruster_dead_zone must be >= 0, got {value}")));
+            return Err(ModelError::error(format!("thruster_dead_zone must be >= 0, got {shown}")));
         }
         if vr == VR_CURRENT_MIN && value < 0.0 {
-            return Err(ModelError::error(format!("current_min[1] (the speed's) must be >= 0, got {value}")));
+            return Err(ModelError::error(format!("current_min[1] (the speed's) must be >= 0, got {shown}")));
         }
         check_thruster_real(vr, value)?;
         if let Some(k) = index(vr, VR_OBSTACLE_SIZE, 3 * N_OBSTACLE_SLOTS) {
             if value < 0.0 {
-                return Err(ModelError::error(format!("obstacle_size[{}] must be >= 0 (> 0 where the shape uses it), got {value}", k + 1)));
+                return Err(ModelError::error(format!("obstacle_size[{}] must be >= 0 (> 0 where the shape uses it), got {shown}", k + 1)));
             }
         }
         if vr == VR_OBSTACLE_FRICTION && value < 0.0 {
-            return Err(ModelError::error(format!("obstacle_friction must be >= 0, got {value}")));
+            return Err(ModelError::error(format!("obstacle_friction must be >= 0, got {shown}")));
         }
         if vr == VR_OBSTACLE_RESTITUTION && !(0.0..=1.0).contains(&value) {
-            return Err(ModelError::error(format!("obstacle_restitution must be in [0, 1], got {value}")));
+            return Err(ModelError::error(format!("obstacle_restitution must be in [0, 1], got {shown}")));
         }
         Ok(())
     }

@@ -352,7 +352,8 @@ fn a_sensor_rate_outside_its_range_is_refused_naming_the_variable_group_and_rang
         (VR_SENSOR_SIGMA + 1, -0.5, "-0.5", "sensor_sigma[2]", "depth"),
     ] {
         let e = PlantModel::new().check_real(vr, value).unwrap_err().message;
-        assert!(e.contains(name) && e.contains(group) && e.contains(&value.to_string()), "{e}");
+        // The FMU's own check writes the value short as well.
+        assert!(e.contains(name) && e.contains(group) && e.contains(&format!("= {short} refused")), "{e}");
         if name.starts_with("sensor_rate") {
             assert!(e.contains("[0.001, 10000] Hz"), "{e}");
         }

@@ -2,6 +2,7 @@
 run, keyed by run id; a folder holds one plan (its fingerprint is checked on resume) and is used
 by one campaign process at a time (the same `campaign.lock` flock as the Rust runner's)."""
 import csv
+import decimal
 import fcntl
 import io
 import json
@@ -69,9 +70,21 @@ def ocean_cells(o):
 
 
 def _num(x):
-    """Rust's Display of an f64 for the description columns (90.0 -> "90")."""
-    s = repr(float(x))
-    return s[:-2] if s.endswith(".0") else s
+    """The description columns as campaign/src/results.rs writes them (plant_rapier::config::Num):
+    Rust's Display of an f64 (90.0 -> "90", 5e-05 -> "0.00005") for 1e-5 <= |x| < 1e16 and 0,
+    else its `{:e}` (1e300 -> "1e300", 1.5e-07 -> "1.5e-7"): never more than 17 digits."""
+    x = float(x)
+    if not math.isfinite(x):
+        return "NaN" if math.isnan(x) else ("inf" if x > 0 else "-inf")
+    s = repr(x)
+    if x == 0 or 1e-5 <= abs(x) < 1e16:
+        if "e" in s:
+            s = format(decimal.Decimal(s), "f")
+        return s[:-2] if s.endswith(".0") else s
+    mantissa, exponent = s.split("e") if "e" in s else (s, "0")
+    if mantissa.endswith(".0"):
+        mantissa = mantissa[:-2]
+    return f"{mantissa}e{int(exponent)}"
 
 
 def _metric(x):

@@ -96,9 +96,10 @@ pub enum Drawn {
 /// ([`Drawn::BadInput`]); a failed figure or scene is reported and the next one is drawn. Without a
 /// GPU adapter the figures are still drawn, the scenes are not ([`Drawn::NoAdapter`]).
 pub fn draw(runs: impl IntoIterator<Item = Result<Run, RenderError>>, opts: &Options, mut report: impl FnMut(Event)) -> Drawn {
-    for a in opts.snapshot.iter().chain(&opts.region_times) {
-        if !a.is_finite() {
-            report(Event::Error(&RenderError::input(None, "snapshot times must be finite")));
+    // Each list refused under its own flag's name, with the value given.
+    for (flag, times) in [("--snapshot", &opts.snapshot), ("--region-times", &opts.region_times)] {
+        if let Some(a) = times.iter().find(|a| !a.is_finite()) {
+            report(Event::Error(&RenderError::input(None, format!("{flag} {a}: the times must be finite (s)"))));
             return Drawn::BadInput;
         }
     }
