@@ -372,7 +372,7 @@ impl Checker<'_> {
                 if value.is_finite() && ok(value) {
                     Ok(value)
                 } else {
-                    self.err(key, x.span(), format!("{value} is not {rule}"))
+                    self.err(key, x.span(), format!("{} is not {rule}", plant_rapier::config::Num(value)))
                 }
             })
             .collect()

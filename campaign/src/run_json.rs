@@ -25,6 +25,7 @@ use crate::file::{parse_start_offset, LAWS};
 use crate::plan::{Axes, Run};
 use crate::runner;
 use anyhow::{Context, Result};
+use plant_rapier::config::Num;
 use serde::de::DeserializeOwned;
 use serde_json::{Map, Value};
 use sim::fmi2::Fmu;
@@ -120,11 +121,11 @@ fn parse_fields(text: &str) -> Result<Run, (String, String)> {
     match given.fault_time {
         None => check(set.is_empty(), "fault_time", || format!("null, but the set {set:?} has faults"))?,
         Some(t) => {
-            check(!set.is_empty(), "fault_time", || format!("{t} for a run without faults (the plan gives null)"))?;
-            check((0.0..=given.duration).contains(&t), "fault_time", || format!("{t} s is not within the run (0 to {} s)", given.duration))?;
+            check(!set.is_empty(), "fault_time", || format!("{} for a run without faults (the plan gives null)", Num(t)))?;
+            check((0.0..=given.duration).contains(&t), "fault_time", || format!("{} s is not within the run (0 to {} s)", Num(t), Num(given.duration)))?;
         }
     }
-    let positive = |key: &str, x: f64| check(x > 0.0, key, || format!("{x} is not positive"));
+    let positive = |key: &str, x: f64| check(x > 0.0, key, || format!("{} is not positive", Num(x)));
     positive("kappa_r", given.kappa_r)?;
     positive("theta_hat_fraction", given.theta_hat_fraction)?;
     positive("f_max", given.f_max)?;

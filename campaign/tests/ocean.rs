@@ -151,6 +151,8 @@ fn bad_ocean_values_are_refused_naming_line_and_key() {
         ("sensors = [\"ideal\",\n  \"noisey\"]", "'noisey' is not a sensor model"),
         ("sensor_seed = [1,\n  -1]", "-1 is not a seed"),
         ("wave_height = [0.3,\n  -0.1]", "-0.1 is not a height >= 0 m"),
+        // At most 17 significant digits, not the 301-digit decimal of -1e300.
+        ("wave_height = [0.3,\n  -1e300]", "-1e300 is not a height >= 0 m"),
         ("wave_period = [4,\n  0]", "0 is not a positive period"),
         ("current_sigma = [0,\n  -0.01]", "-0.01 is not a standard deviation"),
         ("wave_seed = [1,\n  -3]", "-3 is not a seed"),
