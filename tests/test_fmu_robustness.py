@@ -381,9 +381,9 @@ def _refused_or_failed_cleanly(plant_fmu, integers, reals, names):
     ({}, {"current[2]": 1e50}, ["current[2] = 1", "refused", "1000 m/s"], "set"),
     ({"current_model": 1}, {"current_mean[1]": 1e300, "current_max[1]": 1e301}, ["current_mean[1] = 1", "refused", "1000 m/s"], "set"),
     ({"current_model": 1}, {"current_sigma[1]": 1e300}, ["current_sigma[1] = 1", "refused", "1000 m/s"], "set"),
-    ({"wave_model": 1}, {"wave_height": 1e300}, ["wave_height = 1", "refused", "at most 100 m"], "set"),
-    ({"wave_model": 1}, {"wave_period": 1e300}, ["wave_period = 1", "refused", "[0.1, 100] s"], "set"),
-    ({"wave_model": 1}, {"wave_period": 5e-324}, ["wave_period = 0.000", "refused", "[0.1, 100] s"], "set"),
+    ({"wave_model": 1}, {"wave_height": 1e300}, ["wave_height = 1e300 refused", "at most 100 m"], "set"),
+    ({"wave_model": 1}, {"wave_period": 1e300}, ["wave_period = 1e300 refused", "[0.1, 100] s"], "set"),
+    ({"wave_model": 1}, {"wave_period": 5e-324}, ["wave_period = 5e-324 refused", "[0.1, 100] s"], "set"),
     # Yoerger's rotor at full thrust cannot be integrated with k_forward 5e-324: refused at once.
     ({"thruster_model": 1}, {"thruster_k_forward": 5e-324}, ["thruster alpha, k_forward", "+-f_max"], "init"),
     # nu_start is only checked finite: u = 1e200 makes the drag overflow in the first sub-step.
