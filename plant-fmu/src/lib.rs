@@ -170,6 +170,23 @@ const ETA_NAMES: [&str; 6] = ["x (north)", "y (east)", "z (down)", "roll phi", "
 const NU_NAMES: [&str; 6] = ["surge u", "sway v", "heave w", "roll rate p", "pitch rate q", "yaw rate r"];
 
 /// The table, sorted by value reference; the `VR_…` constants are checked against it.
+/// An Integer output that steps on each new reading of a sensor group (calculated, no unit).
+fn reading_counter(name: String, description: &str) -> Variable {
+    Variable {
+        name,
+        value_reference: 0,
+        causality: Causality::Output,
+        variability: Variability::Discrete,
+        initial: Some(fmi_shell::Initial::Calculated),
+        start: fmi_shell::Start::Integer(None),
+        unit: None,
+        min: None,
+        max: None,
+        description: description.into(),
+        feedthrough: false,
+    }
+}
+
 fn variables() -> Vec<Variable> {
     use Causality::*;
     use Variability::*;
@@ -463,20 +480,11 @@ fn variables() -> Vec<Variable> {
     debug_assert_eq!(vr, VR_OBSTACLE_RESTITUTION);
     t.bound(VR_OBSTACLE_RESTITUTION, 1, Some(0.0), Some(1.0));
     for g in 0..plant_rapier::sensors::GROUPS.len() {
-        let vr = t.push(Variable {
-            name: format!("sensor_count[{}]", g + 1),
-            value_reference: 0,
-            causality: Output,
-            variability: Discrete,
-            initial: Some(fmi_shell::Initial::Calculated),
-            start: fmi_shell::Start::Integer(None),
-            unit: None,
-            min: None,
-            max: None,
-            // One description for all five: FMI 3.0 gives the array one.
-            description: "readings each sensor group has delivered (1 position, 2 depth, 3 attitude, 4 velocity, 5 angular_rate), the one at t = 0 included, modulo 2^31: a new value means a new reading in eta_measured, nu_measured; with sensors_model = 0, 1 + the rapier sub-steps taken".into(),
-            feedthrough: false,
-        });
+        // One description for all five: FMI 3.0 gives the array one.
+        let vr = t.push(reading_counter(
+            format!("sensor_count[{}]", g + 1),
+            "readings each sensor group has delivered (1 position, 2 depth, 3 attitude, 4 velocity, 5 angular_rate), the one at t = 0 included, modulo 2^31: a new value means a new reading in eta_measured, nu_measured; with sensors_model = 0, 1 + the rapier sub-steps taken",
+        ));
         debug_assert_eq!(vr, VR_SENSOR_COUNT + g as u32);
     }
     for (i, (name, unit, min, max, words)) in SENSOR_OPTIONS.into_iter().enumerate() {
@@ -494,19 +502,10 @@ fn variables() -> Vec<Variable> {
         }),
     );
     debug_assert_eq!(vr, VR_ACCELEROMETER);
-    let vr = t.push(Variable {
-        name: "accelerometer_count".into(),
-        value_reference: 0,
-        causality: Output,
-        variability: Discrete,
-        initial: Some(fmi_shell::Initial::Calculated),
-        start: fmi_shell::Start::Integer(None),
-        unit: None,
-        min: None,
-        max: None,
-        description: "readings the accelerometers have delivered, the one at t = 0 included, modulo 2^31: a new value means a new reading in accelerometer; with sensors_model = 0, 1 + the rapier sub-steps taken".into(),
-        feedthrough: false,
-    });
+    let vr = t.push(reading_counter(
+        "accelerometer_count".into(),
+        "readings the accelerometers have delivered, the one at t = 0 included, modulo 2^31: a new value means a new reading in accelerometer; with sensors_model = 0, 1 + the rapier sub-steps taken",
+    ));
     debug_assert_eq!(vr, VR_ACCELEROMETER_COUNT);
     t.into_vec()
 }
