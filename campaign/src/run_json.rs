@@ -314,8 +314,10 @@ pub fn serve(
     }
     let fmu =
         Arc::new(Fmu::load(fmu_path).with_context(|| format!("loading {}", fmu_path.display()))?);
+    // One instance for every run, reset between them (runner::Worker).
+    let mut worker = runner::Worker::new(fmu, runner::Instances::Reuse);
     for (line, run) in &runs {
-        let done = runner::run_one(&fmu, run, &pick);
+        let done = runner::run_one(&mut worker, run, &pick);
         let text = serde_json::to_string(&answer(*line, run, metrics, &done))?;
         // A closed stdout (the reader died) ends the process at once: nobody reads the rest.
         writeln!(out, "{text}").and_then(|()| out.flush()).context("cannot write to stdout")?;

@@ -123,18 +123,31 @@ fn group_norm(f: &[f64; 8], group: &[usize; 4]) -> f64 {
 /// default, 1 on every axis, which no master (sim, the Python loop, the system structures) sets.
 pub const REGION_SCALE: [f64; 6] = [1.0; 6];
 
-/// One sample as a region and error figure see it: the region function, inside or not, and the
-/// error, of either the true pose or the pose the controller was given.
-#[derive(Clone, Copy)]
-struct Scored {
-    t: f64,
-    f: f64,
-    inside: bool,
-    error: f64,
+/// The figures that depend on which pose is scored (the true one, or the one the controller was
+/// given), accumulated one sample at a time. Each figure folds its samples in their order with
+/// the operations a collect-then-compute would use, so that the result does not depend on
+/// whether the run kept its samples.
+#[derive(Clone, Debug)]
+struct Tracking {
+    n: usize,
+    max_f: f64,
+    max_error: f64,
+    sum_sq_error: f64,
+    final_error: f64,
+    outside: usize,
+    n_after_fault: usize,
+    max_f_after_fault: f64,
+    outside_after_fault: usize,
+    first_inside: f64,
+    n_late: usize,
+    inside_late: usize,
+    outside_late: usize,
+    sum_sq_error_late: f64,
+    max_error_late: f64,
 }
 
-/// The figures that depend on which pose is scored, in the order of their fields in [`Metrics`].
-struct Tracking {
+/// The figures of one [`Tracking`], in the order of their fields in [`Metrics`].
+struct Tracked {
     max_f: f64,
     max_error: f64,
     rms_error: f64,
@@ -149,85 +162,150 @@ struct Tracking {
     outside_after_60s: f64,
 }
 
+/// The neutral element of `Iterator::sum` for f64 (−0.0, so that a sum of no terms is −0.0):
+/// the running sums start from it, as a sum over a collected time series would.
+const SUM_START: f64 = -0.0;
+
 impl Tracking {
-    fn of(scored: &[Scored], fault_time: Option<f64>) -> Tracking {
-        let n = scored.len().max(1) as f64;
-        let outside_of = |v: &[&Scored]| v.iter().filter(|s| !s.inside).count() as f64;
-        let all: Vec<&Scored> = scored.iter().collect();
+    fn new() -> Tracking {
+        Tracking {
+            n: 0,
+            max_f: f64::NEG_INFINITY,
+            max_error: 0.0,
+            sum_sq_error: SUM_START,
+            final_error: f64::NAN,
+            outside: 0,
+            n_after_fault: 0,
+            max_f_after_fault: f64::NEG_INFINITY,
+            outside_after_fault: 0,
+            first_inside: f64::NAN,
+            n_late: 0,
+            inside_late: 0,
+            outside_late: 0,
+            sum_sq_error_late: SUM_START,
+            max_error_late: 0.0,
+        }
+    }
+
+    /// One sample at `t`: region function `f`, judged `inside` or not, error `error`.
+    fn push(&mut self, t: f64, f: f64, inside: bool, error: f64, fault_time: Option<f64>) {
+        self.n += 1;
+        self.max_f = self.max_f.max(f);
+        self.max_error = self.max_error.max(error);
+        self.sum_sq_error += error.powi(2);
+        self.final_error = error;
+        self.outside += !inside as usize;
+        if fault_time.is_some_and(|tf| t >= tf) {
+            self.n_after_fault += 1;
+            self.max_f_after_fault = self.max_f_after_fault.max(f);
+            self.outside_after_fault += !inside as usize;
+        }
+        if inside && self.first_inside.is_nan() {
+            self.first_inside = t;
+        }
+        if t >= SETTLED_AFTER_S {
+            self.n_late += 1;
+            self.inside_late += inside as usize;
+            self.outside_late += !inside as usize;
+            self.sum_sq_error_late += error.powi(2);
+            self.max_error_late = self.max_error_late.max(error);
+        }
+    }
+
+    fn finish(&self, fault_time: Option<f64>) -> Tracked {
+        let n = self.n.max(1) as f64;
         let (max_f_after_fault, outside_after_fault) = match fault_time {
             None => (f64::NAN, f64::NAN),
-            Some(tf) => {
-                let after: Vec<&Scored> = scored.iter().filter(|s| s.t >= tf).collect();
-                (
-                    after.iter().map(|s| s.f).fold(f64::NEG_INFINITY, f64::max),
-                    outside_of(&after) / after.len().max(1) as f64,
-                )
-            }
+            Some(_) => (
+                self.max_f_after_fault,
+                self.outside_after_fault as f64 / self.n_after_fault.max(1) as f64,
+            ),
         };
-        let late: Vec<&Scored> = scored.iter().filter(|s| s.t >= SETTLED_AFTER_S).collect();
         // With no sample after 60 s (a run shorter than the transient) the settled figures are
         // NaN, not a misleading 0.
-        let n_late = if late.is_empty() { f64::NAN } else { late.len() as f64 };
-        Tracking {
-            max_f: scored.iter().map(|s| s.f).fold(f64::NEG_INFINITY, f64::max),
-            max_error: scored.iter().map(|s| s.error).fold(0.0, f64::max),
-            rms_error: (scored.iter().map(|s| s.error.powi(2)).sum::<f64>() / n).sqrt(),
-            final_error: scored.last().map_or(f64::NAN, |s| s.error),
-            outside: outside_of(&all) / n,
+        let n_late = if self.n_late == 0 { f64::NAN } else { self.n_late as f64 };
+        Tracked {
+            max_f: self.max_f,
+            max_error: self.max_error,
+            rms_error: (self.sum_sq_error / n).sqrt(),
+            final_error: self.final_error,
+            outside: self.outside as f64 / n,
             max_f_after_fault,
             outside_after_fault,
-            inside_after_60s: late.iter().filter(|s| s.inside).count() as f64 / n_late,
-            first_inside: scored.iter().find(|s| s.inside).map_or(f64::NAN, |s| s.t),
-            rms_error_after_60s: (late.iter().map(|s| s.error.powi(2)).sum::<f64>() / n_late)
-                .sqrt(),
-            max_error_after_60s: late
-                .iter()
-                .map(|s| s.error)
-                .fold(if late.is_empty() { f64::NAN } else { 0.0 }, f64::max),
-            outside_after_60s: outside_of(&late) / n_late,
+            inside_after_60s: self.inside_late as f64 / n_late,
+            first_inside: self.first_inside,
+            rms_error_after_60s: (self.sum_sq_error_late / n_late).sqrt(),
+            max_error_after_60s: if self.n_late == 0 { f64::NAN } else { self.max_error_late },
+            outside_after_60s: self.outside_late as f64 / n_late,
         }
     }
 }
 
-impl Metrics {
-    /// The value of the metric called `name`, if there is one.
-    pub fn get(&self, name: &str) -> Option<f64> {
-        Self::NAMES.iter().position(|n| *n == name).map(|i| self.values()[i])
+/// [`Metrics`] computed as a run goes: [`MetricsAccumulator::push`] each sample in time order,
+/// then [`MetricsAccumulator::finish`]. Its memory does not grow with the run, so a campaign run
+/// keeps no time series. [`Metrics::compute`] is this over a recorded run, so the two cannot
+/// disagree.
+#[derive(Clone, Debug)]
+pub struct MetricsAccumulator {
+    step: f64,
+    fault_time: Option<f64>,
+    kappa_r: f64,
+    theta_min: [f64; 8],
+    width: [f64; 8],
+    horizontal: f64,
+    vertical: f64,
+    max_abs_force: f64,
+    max_abs_disturbance_hat: f64,
+    rel_min: f64,
+    rel_max: f64,
+    truth: Tracking,
+    seen: Tracking,
+}
+
+impl MetricsAccumulator {
+    /// An accumulator for the arguments of [`Metrics::compute`] (which says what they mean).
+    pub fn new(
+        step: f64, fault_time: Option<f64>, kappa_r: f64, theta_min: &[f64; 8],
+        theta_max: &[f64; 8],
+    ) -> MetricsAccumulator {
+        MetricsAccumulator {
+            step,
+            fault_time,
+            kappa_r,
+            theta_min: *theta_min,
+            width: std::array::from_fn(|i| theta_max[i] - theta_min[i]),
+            horizontal: SUM_START,
+            vertical: SUM_START,
+            max_abs_force: 0.0,
+            max_abs_disturbance_hat: 0.0,
+            rel_min: f64::INFINITY,
+            rel_max: f64::NEG_INFINITY,
+            truth: Tracking::new(),
+            seen: Tracking::new(),
+        }
     }
 
-    /// All metrics of a run sampled every `step` s, for a region of half-size `kappa_r` (scaled
-    /// by [`REGION_SCALE`]). The region and error figures score the true pose (`Sample::eta`,
-    /// the region f of [`Sample::region_f_true`]); their `*_measured` twins score what the
-    /// controller was given (its own `region_f` / `inside_region` outputs and
-    /// `Sample::eta_measured`). The `_after_fault` ones cover the samples at and after
-    /// `fault_time` (the start-up transient, which every run has, is left out); they are NaN for
-    /// a fault-free run. `theta_min`, `theta_max` are the bounds θ̂ is measured against:
-    /// `theta_hat_rel_*` is (θ̂ᵢ − θ_min,i)/(θ_max,i − θ_min,i), in [0, 1] while θ̂ is inside them.
-    pub fn compute(
-        samples: &[Sample], step: f64, fault_time: Option<f64>, kappa_r: f64, theta_min: &[f64; 8],
-        theta_max: &[f64; 8],
-    ) -> Metrics {
-        let h: f64 = samples.iter().map(|s| group_norm(&s.f_th, &HORIZONTAL)).sum();
-        let v: f64 = samples.iter().map(|s| group_norm(&s.f_th, &VERTICAL)).sum();
-        let true_pose: Vec<Scored> = samples
-            .iter()
-            .map(|s| {
-                let f = s.region_f_true(kappa_r, &REGION_SCALE);
-                Scored { t: s.t, f, inside: f <= 0.0, error: s.error() }
-            })
-            .collect();
-        let given: Vec<Scored> = samples
-            .iter()
-            .map(|s| Scored { t: s.t, f: s.region_f, inside: s.inside, error: s.error_measured() })
-            .collect();
-        let (truth, seen) =
-            (Tracking::of(&true_pose, fault_time), Tracking::of(&given, fault_time));
-        let width: Vec<f64> = (0..8).map(|i| theta_max[i] - theta_min[i]).collect();
-        let rel = samples.iter().flat_map(|s| {
-            (0..8).map(|i| (s.theta_hat[i] - theta_min[i]) / width[i]).collect::<Vec<_>>()
-        });
-        let (rel_min, rel_max) =
-            rel.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), r| (lo.min(r), hi.max(r)));
+    /// The next sample of the run.
+    pub fn push(&mut self, s: &Sample) {
+        self.horizontal += group_norm(&s.f_th, &HORIZONTAL);
+        self.vertical += group_norm(&s.f_th, &VERTICAL);
+        let f = s.region_f_true(self.kappa_r, &REGION_SCALE);
+        self.truth.push(s.t, f, f <= 0.0, s.error(), self.fault_time);
+        self.seen.push(s.t, s.region_f, s.inside, s.error_measured(), self.fault_time);
+        for (i, th) in s.theta_hat.iter().enumerate() {
+            let r = (th - self.theta_min[i]) / self.width[i];
+            (self.rel_min, self.rel_max) = (self.rel_min.min(r), self.rel_max.max(r));
+        }
+        self.max_abs_force = s.f_th.iter().fold(self.max_abs_force, |m, f| m.max(f.abs()));
+        self.max_abs_disturbance_hat =
+            s.disturbance_hat.iter().fold(self.max_abs_disturbance_hat, |m, d| m.max(d.abs()));
+    }
+
+    /// The metrics of the samples pushed so far.
+    pub fn finish(&self) -> Metrics {
+        let (h, v, step) = (self.horizontal, self.vertical, self.step);
+        let truth = self.truth.finish(self.fault_time);
+        let seen = self.seen.finish(self.fault_time);
         Metrics {
             total_input_ns: (h + v) * step,
             total_input_horizontal_ns: h * step,
@@ -237,22 +315,14 @@ impl Metrics {
             rms_error_m: truth.rms_error,
             final_error_m: truth.final_error,
             fraction_outside: truth.outside,
-            max_abs_force_n: samples
-                .iter()
-                .flat_map(|s| s.f_th.iter())
-                .map(|f| f.abs())
-                .fold(0.0, f64::max),
+            max_abs_force_n: self.max_abs_force,
             max_region_f_after_fault: truth.max_f_after_fault,
             fraction_outside_after_fault: truth.outside_after_fault,
             fraction_inside_after_60s: truth.inside_after_60s,
             first_inside_s: truth.first_inside,
-            theta_hat_rel_min: rel_min,
-            theta_hat_rel_max: rel_max,
-            max_abs_disturbance_hat_n: samples
-                .iter()
-                .flat_map(|s| s.disturbance_hat.iter())
-                .map(|d| d.abs())
-                .fold(0.0, f64::max),
+            theta_hat_rel_min: self.rel_min,
+            theta_hat_rel_max: self.rel_max,
+            max_abs_disturbance_hat_n: self.max_abs_disturbance_hat,
             total_input_horizontal_sum_n: h,
             total_input_vertical_sum_n: v,
             total_input_sum_n: h + v,
@@ -272,6 +342,33 @@ impl Metrics {
             max_error_after_60s_measured: seen.max_error_after_60s,
             fraction_outside_after_60s_measured: seen.outside_after_60s,
         }
+    }
+}
+
+impl Metrics {
+    /// The value of the metric called `name`, if there is one.
+    pub fn get(&self, name: &str) -> Option<f64> {
+        Self::NAMES.iter().position(|n| *n == name).map(|i| self.values()[i])
+    }
+
+    /// All metrics of a run sampled every `step` s, for a region of half-size `kappa_r` (scaled
+    /// by [`REGION_SCALE`]). The region and error figures score the true pose (`Sample::eta`,
+    /// the region f of [`Sample::region_f_true`]); their `*_measured` twins score what the
+    /// controller was given (its own `region_f` / `inside_region` outputs and
+    /// `Sample::eta_measured`). The `_after_fault` ones cover the samples at and after
+    /// `fault_time` (the start-up transient, which every run has, is left out); they are NaN for
+    /// a fault-free run. `theta_min`, `theta_max` are the bounds θ̂ is measured against:
+    /// `theta_hat_rel_*` is (θ̂ᵢ − θ_min,i)/(θ_max,i − θ_min,i), in [0, 1] while θ̂ is inside them.
+    /// Every sample fed to a [`MetricsAccumulator`] in order.
+    pub fn compute(
+        samples: &[Sample], step: f64, fault_time: Option<f64>, kappa_r: f64, theta_min: &[f64; 8],
+        theta_max: &[f64; 8],
+    ) -> Metrics {
+        let mut acc = MetricsAccumulator::new(step, fault_time, kappa_r, theta_min, theta_max);
+        for s in samples {
+            acc.push(s);
+        }
+        acc.finish()
     }
 }
 

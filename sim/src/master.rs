@@ -127,8 +127,8 @@ impl Ports {
     }
 }
 
-struct Controller {
-    slave: Slave,
+struct Controller<'a> {
+    slave: &'a mut Slave,
     ports: Ports,
     path: ScenarioPath,
     reference: ReferenceMode,
@@ -154,7 +154,7 @@ struct Given {
     eta_d: [f64; 6],
 }
 
-impl Controller {
+impl Controller<'_> {
     /// Sets the controller's inputs at time t: the pose and velocity `state` it acts on (the
     /// readings or the observer's estimate, [`controller_state`]), the health and the path.
     fn set_inputs(
@@ -287,14 +287,68 @@ pub fn check_fault_times(
     }
 }
 
-/// Runs one case; `progress(k, n)` is called every few hundred steps (k of n steps done) and once
-/// at the end with k = n. The library draws nothing: `odin-sim` turns the calls into progress bars.
-pub fn run(
-    fmu: Arc<Fmu>, spec: &RunSpec, mut progress: impl FnMut(usize, usize),
-) -> Result<RunResult> {
+/// Where a run's samples go, one at a time as the run makes them: kept ([`Recording`], what
+/// odin-sim writes as files), or folded into the metrics as they come
+/// ([`run_record::MetricsAccumulator`], a campaign's run, whose memory then does not grow with
+/// its duration).
+pub trait Recorder {
+    /// Called once before the first sample with the run's number of samples and whether it has
+    /// readings (an observer stands between the sensors and the controller).
+    fn reserve(&mut self, _samples: usize, _readings: bool) {}
+    /// The next sample, and with an observer the sensors' pose reading at it.
+    fn record(&mut self, sample: Sample, reading: Option<[f64; 6]>);
+}
+
+/// Every sample and every reading of a run, kept in memory.
+#[derive(Default)]
+pub struct Recording {
+    pub samples: Vec<Sample>,
+    pub readings: Vec<[f64; 6]>,
+}
+
+impl Recorder for Recording {
+    fn reserve(&mut self, samples: usize, readings: bool) {
+        self.samples.reserve_exact(samples);
+        self.readings.reserve_exact(if readings { samples } else { 0 });
+    }
+
+    fn record(&mut self, sample: Sample, reading: Option<[f64; 6]>) {
+        self.samples.push(sample);
+        self.readings.extend(reading);
+    }
+}
+
+impl Recorder for run_record::MetricsAccumulator {
+    fn record(&mut self, sample: Sample, _reading: Option<[f64; 6]>) {
+        self.push(&sample);
+    }
+}
+
+/// Runs one case on a new instance of the controller and keeps every sample; `progress(k, n)`
+/// is called every few hundred steps (k of n steps done) and once at the end with k = n. The
+/// library draws nothing: `odin-sim` turns the calls into progress bars.
+pub fn run(fmu: Arc<Fmu>, spec: &RunSpec, progress: impl FnMut(usize, usize)) -> Result<RunResult> {
     let started = Instant::now();
-    let ports = Ports::new(&fmu)?;
-    let slave = Slave::instantiate(fmu, &spec.label)?;
+    let mut slave = Slave::instantiate(fmu, &spec.label)?;
+    let mut recording = Recording::default();
+    let log = run_on(&mut slave, spec, &mut recording, progress)?;
+    Ok(RunResult {
+        spec: spec.clone(),
+        samples: recording.samples,
+        readings: recording.readings,
+        wall_time_s: started.elapsed().as_secs_f64(),
+        log,
+    })
+}
+
+/// Runs one case on `slave`, an instance of the controller FMU just instantiated or reset (the
+/// parameters are set here as for a fresh instance), giving each sample to `recorder`; returns
+/// the messages the FMU logged. `progress` as for [`run`].
+pub fn run_on(
+    slave: &mut Slave, spec: &RunSpec, recorder: &mut impl Recorder,
+    mut progress: impl FnMut(usize, usize),
+) -> Result<Vec<LogRecord>> {
+    let ports = Ports::new(slave.fmu())?;
     let mut ctrl =
         Controller { slave, ports, path: ScenarioPath::default(), reference: spec.reference };
     let mut plant = RapierPlant::new(spec.plant.clone()).context("plant configuration")?;
@@ -303,9 +357,52 @@ pub fn run(
         step_count(spec.duration, spec.step).map_err(|(key, m)| anyhow::anyhow!("{key}: {m}"))?;
     check_fault_times(&spec.faults, spec.duration)
         .map_err(|(key, m)| anyhow::anyhow!("{key}: {m}"))?;
-    let law = spec.law;
     let time = |k: usize| k as f64 * spec.step;
+    let mut nav = initialize(&mut ctrl, spec, &plant)?;
 
+    recorder.reserve(steps + 1, nav.is_some());
+    let mut applied = ctrl.read()?; // Jacobi: the command exchanged after initialization.
+    for k in 0..=steps {
+        let t = time(k);
+        let health = health_at(&spec.faults, t);
+        let given = ctrl.set_inputs(t, controller_state(&plant, nav.as_ref()), &health)?;
+        let command = match spec.coupling {
+            Coupling::Sequential => ctrl.read()?,
+            // The outputs read after the previous step (inputs set since are seen next step).
+            Coupling::Jacobi => applied.clone(),
+        };
+        let reading = nav.as_ref().map(|_| plant.measured().0.into());
+        recorder.record(sample(t, &plant, &given, &command, &health), reading);
+        if k == steps {
+            break;
+        }
+        plant.set_health(&health);
+        plant.set_thrust_command(&Thrust::from(command.f_th));
+        // A plant whose state left its physical bounds fails the run (it used to freeze and say OK).
+        plant.try_step(spec.step).with_context(|| format!("plant step from t = {t} s"))?;
+        if let Some(n) = &mut nav {
+            // The thrust the plant was given over the step, with the health it applied.
+            n.step(&plant, &command.f_th, &health.into());
+        }
+        ctrl.slave.do_step(t, spec.step)?;
+        if spec.coupling == Coupling::Jacobi {
+            applied = ctrl.read()?;
+        }
+        if k % 500 == 0 {
+            progress(k, steps);
+        }
+    }
+    progress(steps, steps);
+    ctrl.slave.terminate()?;
+    Ok(ctrl.slave.take_log())
+}
+
+/// Sets up the experiment, the run's parameters and the inputs at t = 0, and leaves
+/// initialization; returns the observer's navigator, if the run has one.
+fn initialize(
+    ctrl: &mut Controller, spec: &RunSpec, plant: &RapierPlant,
+) -> Result<Option<Navigator>> {
+    let law = spec.law;
     ctrl.slave.setup_experiment(0.0, Some(spec.duration))?;
     ctrl.slave.enter_initialization_mode()?;
     let observer = navigate::observer_config(spec.observer, spec.step, &spec.plant);
@@ -355,56 +452,11 @@ pub fn run(
     let reference = (spec.reference == ReferenceMode::BuiltIn) as i32;
     ctrl.slave.set_integer(&[ctrl.ports.reference], &[reference])?;
     let health0 = health_at(&spec.faults, 0.0);
-    let mut nav = match observer {
-        Some(config) => Some(Navigator::new(config, &plant)?),
+    let nav = match observer {
+        Some(config) => Some(Navigator::new(config, plant)?),
         None => None,
     };
-    ctrl.set_inputs(0.0, controller_state(&plant, nav.as_ref()), &health0)?;
+    ctrl.set_inputs(0.0, controller_state(plant, nav.as_ref()), &health0)?;
     ctrl.slave.exit_initialization_mode()?;
-
-    let mut samples = Vec::with_capacity(steps + 1);
-    let mut readings = Vec::with_capacity(if nav.is_some() { steps + 1 } else { 0 });
-    let mut applied = ctrl.read()?; // Jacobi: the command exchanged after initialization.
-    for k in 0..=steps {
-        let t = time(k);
-        let health = health_at(&spec.faults, t);
-        let given = ctrl.set_inputs(t, controller_state(&plant, nav.as_ref()), &health)?;
-        let command = match spec.coupling {
-            Coupling::Sequential => ctrl.read()?,
-            // The outputs read after the previous step (inputs set since are seen next step).
-            Coupling::Jacobi => applied.clone(),
-        };
-        samples.push(sample(t, &plant, &given, &command, &health));
-        if nav.is_some() {
-            readings.push(plant.measured().0.into());
-        }
-        if k == steps {
-            break;
-        }
-        plant.set_health(&health);
-        plant.set_thrust_command(&Thrust::from(command.f_th));
-        // A plant whose state left its physical bounds fails the run (it used to freeze and say OK).
-        plant.try_step(spec.step).with_context(|| format!("plant step from t = {t} s"))?;
-        if let Some(n) = &mut nav {
-            // The thrust the plant was given over the step, with the health it applied.
-            n.step(&plant, &command.f_th, &health.into());
-        }
-        ctrl.slave.do_step(t, spec.step)?;
-        if spec.coupling == Coupling::Jacobi {
-            applied = ctrl.read()?;
-        }
-        if k % 500 == 0 {
-            progress(k, steps);
-        }
-    }
-    progress(steps, steps);
-    ctrl.slave.terminate()?;
-    let log = ctrl.slave.take_log();
-    Ok(RunResult {
-        spec: spec.clone(),
-        samples,
-        readings,
-        wall_time_s: started.elapsed().as_secs_f64(),
-        log,
-    })
+    Ok(nav)
 }

@@ -2,3 +2,4 @@
 
 mod ocean;
 mod robustness;
+mod streaming;

@@ -6,3 +6,4 @@ mod fmi3_matches_fmi2;
 mod fuzz_controller_abi;
 mod fuzz_controller_abi3;
 mod model_description;
+mod reset;

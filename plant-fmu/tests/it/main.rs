@@ -3,3 +3,4 @@
 mod fmu_model;
 mod fuzz_plant_abi;
 mod fuzz_plant_families;
+mod reset;

@@ -194,6 +194,15 @@ impl Slave {
         self.check("fmi2DoStep", s)
     }
 
+    /// fmi2Reset: back to the instantiated state with every start value, as a new instance would
+    /// be (a campaign's worker reuses one instance for its runs). The messages logged before are
+    /// dropped with the run they belonged to.
+    pub fn reset(&mut self) -> Result<()> {
+        self.take_log();
+        let s = unsafe { (self.fmu.functions.reset)(self.component) };
+        self.check("fmi2Reset", s)
+    }
+
     pub fn terminate(&mut self) -> Result<()> {
         let s = unsafe { (self.fmu.functions.terminate)(self.component) };
         self.check("fmi2Terminate", s)
