@@ -11,7 +11,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
-fmus=(OdinRegionController OdinRegionController3 OdinPlant OdinPlant3 OdinNavigation OdinNavigation3)
+fmus=(OdinRegionController OdinRegionController3 OdinPlant OdinPlant3 OdinNavigation OdinNavigation3
+  OdinClosedLoop OdinClosedLoop3)
 build=target/wheel-build
 stage=$build/python/odin_region/fmu
 

@@ -1,5 +1,6 @@
-"""Every array variable of every FMI 3.0 FMU (OdinPlant3, OdinRegionController3, OdinNavigation3)
-is one proper FMI 3.0 array, read from modelDescription.xml with ElementTree (not fmpy's parser):
+"""Every array variable of every FMI 3.0 FMU (OdinPlant3, OdinRegionController3, OdinNavigation3,
+OdinClosedLoop3) is one proper FMI 3.0 array, read from modelDescription.xml with ElementTree (not
+fmpy's parser):
 
 - declared with <Dimension start="n"/> and n > 1 (a 1-element array is a run split in pieces);
 - no variable named like an element (`name[k]`) anywhere: the FMI 2.0 face's scalars have no
@@ -21,7 +22,7 @@ from fmpy.fmi3 import FMU3Slave
 
 from fmi_logging import collecting_log_message
 
-FMUS = ["OdinPlant3", "OdinRegionController3", "OdinNavigation3"]
+FMUS = ["OdinPlant3", "OdinRegionController3", "OdinNavigation3", "OdinClosedLoop3"]
 
 
 def variables(path):

@@ -32,7 +32,8 @@ ODIN_SIM = ROOT / "target" / "debug" / "odin-sim"
 WHEEL_ARGS = ["--profile", "dev", "--strip"]
 FMUS = {("controller", 2): "OdinRegionController.fmu", ("controller", 3): "OdinRegionController3.fmu",
         ("plant", 2): "OdinPlant.fmu", ("plant", 3): "OdinPlant3.fmu",
-        ("navigation", 2): "OdinNavigation.fmu", ("navigation", 3): "OdinNavigation3.fmu"}
+        ("navigation", 2): "OdinNavigation.fmu", ("navigation", 3): "OdinNavigation3.fmu",
+        ("closed_loop", 2): "OdinClosedLoop.fmu", ("closed_loop", 3): "OdinClosedLoop3.fmu"}
 LOOP_DURATION = 60.0
 # odin-sim refuses case 2's default faults (at 120 s) in a shorter run: they are given.
 RUN_FLAGS = ["--duration", "4", "--fault", "1@2", "--fault", "5@2", "--no-images", "--quiet"]
@@ -141,7 +142,7 @@ for args in (("thruster",), ("plant", 4), ("plant", True), ("plant", 2.0)):
     except ValueError as e:
         print(e)
 """).splitlines()
-    assert errors[0] == "name must be one of 'controller', 'plant', 'navigation', got 'thruster'", errors
+    assert errors[0] == "name must be one of 'controller', 'plant', 'navigation', 'closed_loop', got 'thruster'", errors
     assert errors[1:] == ["fmi must be one of 2, 3, got 4", "fmi must be one of 2, 3, got True", "fmi must be one of 2, 3, got 2.0"], errors
 
 

@@ -3,6 +3,7 @@
 
     from odin_region import fmu_path, ssp_path, run
     fmu_path("controller")         # OdinRegionController.fmu (fmi=3: OdinRegionController3.fmu)
+    fmu_path("closed_loop")        # OdinClosedLoop.fmu: the whole experiment, no master loop needed
     summary, runs = run("out", "--duration", "60")   # odin-sim --format parquet, as DataFrames
 
 `python -m odin_region.rerun OUT` writes a finished run folder as a Rerun recording, OUT/run.rrd
@@ -24,7 +25,8 @@ __all__ = ["fmu_path", "ssp_path", "odin_sim_path", "run"]
 _HERE = pathlib.Path(__file__).resolve().parent
 _FMU_DIR = _HERE / "fmu"
 # fmu_path's names and the FMUs' file stems (`cargo xtask fmu`): FMI 3.0 adds a 3.
-_FMUS = {"controller": "OdinRegionController", "plant": "OdinPlant", "navigation": "OdinNavigation"}
+_FMUS = {"controller": "OdinRegionController", "plant": "OdinPlant", "navigation": "OdinNavigation",
+         "closed_loop": "OdinClosedLoop"}
 _FMI_SUFFIX = {2: "", 3: "3"}
 # run() owns these flags: it reads what they produce.
 _RUN_OWNS = ("--format", "--out")
@@ -42,7 +44,8 @@ def _packaged(path: pathlib.Path) -> str:
 
 
 def fmu_path(name: str, fmi: int = 2) -> str:
-    """The packaged FMU `name` ("controller", "plant" or "navigation") for FMI 2.0 (fmi=2) or 3.0 (fmi=3)."""
+    """The packaged FMU `name` ("controller", "plant", "navigation" or "closed_loop", the plant under
+    the controller on the paper's path in one FMU) for FMI 2.0 (fmi=2) or 3.0 (fmi=3)."""
     if name not in _FMUS:
         raise ValueError(f"name must be one of {', '.join(map(repr, _FMUS))}, got {name!r}")
     # bool is an int (True == 1, and a 2.0 would match 2): only the ints 2 and 3 name a version.

@@ -55,6 +55,18 @@ the estimate after the last step (no direct feedthrough): step the observer afte
 readings at t + h and the thrust the plant was given over [t, t + h]. The observer starts on the readings set in initialization \
 mode; every communication step must have the length of the first (its discretisation is built for it).</p>";
 
+const CLOSED_LOOP_ABOUT: &str = "<p>The paper's <b>whole experiment as one FMU</b>: the ODIN plant (rapier3d-f64, Fossen's \
+hydrodynamics, calm water, ideal sensors) under the adaptive region tracking controller with its fault-tolerant thrust allocation, \
+on scenario.md's circular path, stepped every 0.01 s in the order of <code>odin-sim</code>'s master. Its outputs are \
+<code>odin-sim</code>'s run for the same settings, sample for sample: <code>fmpy simulate OdinClosedLoop.fmu --stop-time 150</code> \
+is the paper's case 1 under region control, without a master loop.</p>\n\
+<h2>How to use it</h2>\n<p>No inputs. Parameters: <code>kappa_r</code> (0.25 region control, 0.001 conventional tracking), \
+<code>law</code>, <code>allocator</code>, and the faults: <code>thruster_fails[i]</code> true makes thruster i fail completely at \
+<code>fault_time</code> (the paper's case 2: [1] and [5] at 120 s; none, the default, is case 1). Outputs: the pose <code>eta</code>, \
+body velocity <code>nu</code>, the path's <code>eta_d</code> with its derivatives, the commands <code>F_th</code>, \
+<code>thruster_health</code>, <code>inside_region</code> and <code>total_input</code>, Table 1's total input (N·s) up to the \
+output's time. A communication step is a whole number of 0.01 s steps.</p>";
+
 const DAHLQUIST_ABOUT: &str =
     "<p>The Dahlquist test equation ẋ = −k x, a minimal FMU of the fmi-shell crate for checking \
 importers and the FMI plumbing (not part of the vehicle).</p>";
@@ -125,6 +137,25 @@ pub const FMUS: &[Fmu] = &[
         fmi: Fmi::V3,
         about: NAVIGATION_ABOUT,
         icon: Glyph::Navigation,
+    },
+    // The closed loop's library, through its FMI 2.0 and its FMI 3.0 symbols.
+    Fmu {
+        package: "closed-loop-fmu",
+        model_identifier: "OdinClosedLoop",
+        file_stem: "OdinClosedLoop",
+        top_level_description: false,
+        fmi: Fmi::V2,
+        about: CLOSED_LOOP_ABOUT,
+        icon: Glyph::Controller,
+    },
+    Fmu {
+        package: "closed-loop-fmu",
+        model_identifier: "OdinClosedLoop3",
+        file_stem: "OdinClosedLoop3",
+        top_level_description: false,
+        fmi: Fmi::V3,
+        about: CLOSED_LOOP_ABOUT,
+        icon: Glyph::Controller,
     },
 ];
 
