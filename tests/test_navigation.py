@@ -28,14 +28,14 @@ H = 0.01
 SIGMA = np.array([0.1, 0.01, 0.005, 0.026, 0.0012])   # position, depth, attitude, velocity, angular rate
 GYRO_RATE, GYRO_WALK = 200.0, 1e-4
 RATES = np.array([1.0, 10.0, 100.0, 20.0, 100.0])        # readings per second, per group
-WAVE = dict(omega0=1.56, zeta=0.2, sigma=np.array([0.06, 0.03, 0.065]))
+WAVE = dict(omega0=1.56, zeta=0.1, sigma=np.array([0.06, 0.03, 0.065]))
 M = odin.MASS + odin.X_UDOT
 K_DRAG = -odin.D_T1 / M
 G_DOWN = (odin.WEIGHT - odin.BUOYANCY) / M
-Q_V = Q_C = 1e-6
+Q_V, Q_C = 1e-6, 3e-6
 Q_B = 1e-8
 SD_C, SD_B = 0.1, 0.01
-K_O = 1.0
+K_O = 0.3
 FLOOR = 1e-3
 
 

@@ -50,10 +50,12 @@ pub struct ObserverConfig {
     pub output_gain: f64,
 }
 
-/// The default intensities: the harbour's study found 1e-6 m²/s³ for both the unmodelled
-/// acceleration and the current's walk (docs/navigation.md, "Tuning").
+/// The default intensities (docs/navigation.md, "Tuning"): 1e-6 m²/s³ for the unmodelled
+/// acceleration; 3e-6 m²/s³ for the current's walk, which lets the estimate follow the harbour's
+/// Gauss–Markov current (σ 0.03 m/s over 60 s): at 1e-6 the north LF error was 3.8 cm, the current
+/// lagging; at 1e-5 the east one grew to 3.0 cm, the fixes' noise let through.
 pub const Q_VELOCITY: f64 = 1e-6;
-pub const Q_CURRENT: f64 = 1e-6;
+pub const Q_CURRENT: f64 = 3e-6;
 /// The slowly varying force per unit mass (second-order wave drift, the current's unmodelled
 /// part) walks by about 1 mm/s² in 100 s (1e-7 followed it faster and cost 2 % more thrust in the
 /// harbour).
@@ -61,12 +63,15 @@ pub const Q_BIAS: f64 = 1e-8;
 /// The initial standard deviation of the current (m/s) and of the slow force (m/s²).
 pub const SD_CURRENT: f64 = 0.1;
 pub const SD_BIAS: f64 = 0.01;
-/// k_o (1/s): the pose handed over lags the estimate's corrections by about 1/k_o. In the
-/// harbour 0.1 1/s left it 6 cm behind and the true pose inside only 71 % of the time at a
-/// controller region of 0.16 m; 1 1/s keeps it within 1 cm for 3 % more thrust (docs/results.md).
-pub const OUTPUT_GAIN: f64 = 1.0;
-/// The relative damping of the wave model.
-pub const WAVE_ZETA: f64 = 0.2;
+/// k_o (1/s): the pose handed over lags the estimate's corrections by about 1/k_o, and each
+/// correction reaches the controller as a velocity of k_o times its size. In the harbour
+/// (docs/results.md's sweep) 0.3 holds the true pose inside 97 % of the time at a controller
+/// region of 0.16 m for 6 % less thrust than 1, and 3 costs 15 % more.
+pub const OUTPUT_GAIN: f64 = 0.3;
+/// The relative damping of the wave model: 0.1 keeps the oscillator's band as narrow as the
+/// harbour's velocity spectrum at depth, so less of the slow motion is taken for waves (north LF
+/// error 3.1 → 2.8 cm; 0.3 gave 4.1).
+pub const WAVE_ZETA: f64 = 0.1;
 /// The smallest noise σ a reading is weighted with (an ideal sensor is trusted to 1 mm).
 pub const SIGMA_FLOOR: f64 = 1e-3;
 

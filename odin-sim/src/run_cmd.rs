@@ -9,7 +9,7 @@ use render::draw::{Options, Run};
 use render::{RenderError, Trajectory};
 use run_record::Sample;
 use scenario::{Allocator, ControllerKind, Fault, Law};
-use sim::experiment::{run_all, table1_against, write_outputs_as, RecordFormat, ScenarioFile};
+use sim::experiment::{run_each, table1_against, write_outputs_as, RecordFormat, ScenarioFile};
 use sim::fmi2::LogRecord;
 use sim::master::{Coupling, ReferenceMode, RunResult, RunSpec};
 use std::path::{Path, PathBuf};
@@ -153,12 +153,17 @@ pub fn run(args: &RunArgs) -> Result<ExitCode> {
     check_fault_times(&scenario, args)?;
     let specs = scenario.runs_with(args.coupling.into(), args.reference.into())?;
     let bars = RunBars::new(!args.quiet);
-    // The paper's tracking runs alongside the four, in the same pool, and is written nowhere.
-    let mut results =
-        run_all(&args.fmu, &[specs.clone(), paper_tracking(&specs)].concat(), |spec| {
+    // The paper's tracking runs alongside the four, in the same pool, and is written nowhere. It
+    // is only a baseline: where it fails (the paper's law can diverge on an observer's estimate
+    // in a sea) Table 1 says so and the four runs stand.
+    let mut outcomes =
+        run_each(&args.fmu, &[specs.clone(), paper_tracking(&specs)].concat(), |spec| {
             bars.start(spec)
         })?;
-    let paper = results.split_off(specs.len());
+    let (paper, paper_failed): (Vec<_>, Vec<_>) =
+        outcomes.split_off(specs.len()).into_iter().partition(|r| r.is_ok());
+    let results = outcomes.into_iter().collect::<Result<Vec<_>>>()?;
+    let paper: Vec<_> = paper.into_iter().filter_map(|r| r.ok()).collect();
     let format = RecordFormat::from(args.format);
     let summaries = write_outputs_as(&args.out, &results, scenario.record_every, format)?;
     for r in results.iter().chain(&paper) {
@@ -167,6 +172,9 @@ pub fn run(args: &RunArgs) -> Result<ExitCode> {
         }
     }
     println!("{}", table1_against(&summaries, &paper));
+    for e in paper_failed.into_iter().filter_map(|r| r.err()) {
+        println!("no comparison with the paper's tracking (law 0, same scenario): {e:#}");
+    }
     drop(paper);
     let kind = if format == RecordFormat::Parquet { "Parquet" } else { "CSV" };
     println!("wrote {} ({kind} per run, summary.json)", args.out.display());

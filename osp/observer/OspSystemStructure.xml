@@ -88,13 +88,13 @@
                     <Real value="0.1"/>
                 </InitialValue>
                 <InitialValue variable="K_v[1]">
-                    <Real value="54.0"/>
+                    <Real value="200.0"/>
                 </InitialValue>
                 <InitialValue variable="K_v[2]">
-                    <Real value="54.0"/>
+                    <Real value="200.0"/>
                 </InitialValue>
                 <InitialValue variable="K_v[3]">
-                    <Real value="54.0"/>
+                    <Real value="200.0"/>
                 </InitialValue>
                 <InitialValue variable="K_v[4]">
                     <Real value="1.1"/>

@@ -361,8 +361,8 @@ impl RapierPlant {
                 c
             }
         };
-        // Waves: the orbital velocity adds to the current, and the water's acceleration pushes
-        // with the Froude–Krylov and added-mass force (ρ∇ + X_u̇) a_w at the origin.
+        // Waves: the orbital velocity adds to the current, and the water's acceleration (Dv/Dt,
+        // waves.rs) pushes with the Froude–Krylov and added-mass force (ρ∇ + X_u̇) a_w at the origin.
         let (current, wave_force) = match &mut self.waves {
             None => (current, Vec3::zeros()),
             Some(w) => {

@@ -10,7 +10,12 @@
 //!
 //!   u_h = Σ aᵢ ωᵢ e^{−kᵢ d} cos θᵢ [cos βᵢ, sin βᵢ],   w = −Σ aᵢ ωᵢ e^{−kᵢ d} sin θᵢ (down),
 //!
-//! its acceleration the time derivative at the fixed point. The sign of w is the one that makes
+//! its acceleration the material derivative Dv/Dt = ∂v/∂t + (v·∇)v: the acceleration of the water
+//! itself, which is what the pressure gradient and the added mass of a small body follow (the
+//! inviscid force on a sphere in a non-uniform unsteady flow, Auton, Hunt & Prud'homme 1988). A
+//! body that moves with the water and is pushed by ∂v/∂t at its moving position instead feels a
+//! spurious mean force −ρ∇(1 + C_a)⟨(v·∇)v⟩, downwards, of about 0.6 N in the harbour's sea: the
+//! second-order term is small beside ∂v/∂t, but it does not average out. The sign of w is the one that makes
 //! the flow incompressible and irrotational (it is ∇ of the potential Σ (aᵢ g/ωᵢ) e^{−kᵢ d} sin θᵢ)
 //! and the surface move with the water: at d = 0, w = −∂ζ/∂t. Under a crest the water moves
 //! forward, a quarter period later down (+z): the velocity turns from the heading towards +z.
@@ -248,6 +253,7 @@ pub const MAX_SPACE_REACH: f64 = 0.02;
 ///
 ///   v(p, t) ≈ v₀ + a₀ s + ½ v̈₀ s² + ∇v₀ Δp,   a(p, t) ≈ a₀ + v̈₀ s + ½ ä₀ s² + ∇a₀ Δp
 ///
+/// with a = ∂v/∂t, to which [`LocalWaves::kinematics`] adds (v·∇)v with ∇v ≈ ∇v₀ + ∇a₀ s
 /// (s = t − t₀, Δp = p − p₀ with the depth clamped as in [`Waves::kinematics`]). Each
 /// component's phase moves by δ = kᵢ (cos βᵢ Δx + sin βᵢ Δy) − ωᵢ s and its depth decay by
 /// e^{−kᵢ Δd}; what the expansion leaves out is of order |δ|³/6 + kᵢ|Δp| ωᵢ|s| + (kᵢ |Δp|)²/2 of
@@ -270,7 +276,7 @@ pub struct LocalWaves {
 }
 
 impl LocalWaves {
-    /// The expanded field's velocity and acceleration (NED) at (p, t).
+    /// The expanded field's velocity and acceleration Dv/Dt (NED) at (p, t).
     pub fn kinematics(&self, position: &Vec3, t: f64, surface_z: f64) -> (Vec3, Vec3) {
         let s = t - self.time;
         let (dx, dy) = (position.x - self.position.x, position.y - self.position.y);
@@ -287,11 +293,24 @@ impl LocalWaves {
             + self.a_x * dx
             + self.a_y * dy
             + self.a_tt * (dd / GRAVITY);
-        (v, a)
+        // ∇v at (p, t) to first order in time; the convective term is second order in the
+        // waves' amplitude, so its expansion's remainder is small beside a's own.
+        let grad = [
+            self.v_x + self.a_x * s,
+            self.v_y + self.a_y * s,
+            (self.a_t + self.a_tt * s) / GRAVITY,
+        ];
+        (v, a + convective(&v, &grad))
     }
 }
 
 const GRAVITY: f64 = 9.81;
+
+/// (v·∇)v from v and the columns ∂v/∂x, ∂v/∂y, ∂v/∂z: what turns the field's ∂v/∂t into the
+/// water's own acceleration Dv/Dt.
+fn convective(v: &Vec3, grad: &[Vec3; 3]) -> Vec3 {
+    grad[0] * v.x + grad[1] * v.y + grad[2] * v.z
+}
 
 impl Waves {
     pub fn new(config: WaveConfig) -> Result<Self, PlantError> {
@@ -357,17 +376,24 @@ impl Waves {
         self.components.iter().map(|c| c.amplitude * c.theta(x, y, t).cos()).sum()
     }
 
-    /// The water's velocity and acceleration (NED, m/s and m/s²) at (x, y, z) at time t; zero
-    /// above the mean surface's level is not modelled (the decay is taken at depth max(0, d)).
+    /// The water's velocity and acceleration Dv/Dt (NED, m/s and m/s²) at (x, y, z) at time t;
+    /// zero above the mean surface's level is not modelled (the decay is taken at depth max(0, d)).
     pub fn kinematics(&self, position: &Vec3, t: f64) -> (Vec3, Vec3) {
         let d = (position.z - self.config.surface_z).max(0.0);
         let (mut v, mut a) = (Vec3::zeros(), Vec3::zeros());
+        // ∂v/∂x, ∂v/∂y, ∂v/∂z (as in `local`).
+        let mut grad = [Vec3::zeros(); 3];
         for c in &self.components {
             let (vv, ww) = c.terms(position, d, t);
-            v += Vec3::from(vv);
-            a += Vec3::from(ww) * c.omega;
+            let [_, _, _, w2cb, w2sb, _, _] = c.weights;
+            let (vv, ww) = (Vec3::from(vv), Vec3::from(ww));
+            v += vv;
+            a += ww * c.omega;
+            grad[0] -= ww * w2cb;
+            grad[1] -= ww * w2sb;
+            grad[2] -= vv * c.k;
         }
-        (v, a)
+        (v, a + convective(&v, &grad))
     }
 
     /// The field about (p₀, t₀) for [`LocalWaves::kinematics`]: one pass over the components,
@@ -489,7 +515,7 @@ mod tests {
     }
 
     #[test]
-    fn one_component_decays_with_depth_as_the_closed_form_and_the_acceleration_is_the_rate() {
+    fn one_component_decays_with_depth_as_the_closed_form_and_accelerates_as_the_water() {
         let c = WaveConfig { components: 1, surface_z: 0.0, ..sea(2) };
         let w = Waves::new(c).unwrap();
         let comp = &w.components[0];
@@ -504,11 +530,15 @@ mod tests {
                     "d = {d}: |v| {} vs {expected}",
                     v.norm()
                 );
+                // One component in deep water: (v·∇)v = ∇(|v|²/2), and |v|² = A² e^{−2kd}, so
+                // Dv/Dt − ∂v/∂t = −k|v|² on the down axis (upwards) and nothing sideways.
                 let h = 1e-6;
-                let fd = (w.kinematics(&p, t + h).0 - w.kinematics(&p, t - h).0) / (2.0 * h);
+                let rate = (w.kinematics(&p, t + h).0 - w.kinematics(&p, t - h).0) / (2.0 * h);
+                let convective = Vec3::new(0.0, 0.0, -comp.k * expected * expected);
                 assert!(
-                    (fd - a).norm() < 1e-6 * a.norm().max(1e-9),
-                    "acceleration vs d/dt of the velocity"
+                    (a - rate - convective).norm() < 1e-6 * a.norm().max(1e-9),
+                    "d = {d}, t = {t}: a − ∂v/∂t = {:?}, closed form {convective:?}",
+                    a - rate
                 );
             }
         }
@@ -520,24 +550,59 @@ mod tests {
             .contains("peak period"));
     }
 
+    #[test]
+    fn the_acceleration_is_the_material_derivative_by_finite_differences() {
+        // A short-crested sea of many components: Dv/Dt = ∂v/∂t + (v·∇)v with every derivative
+        // taken by central differences of the velocity alone.
+        let w = Waves::new(WaveConfig { spreading: 0.4, ..sea(5) }).unwrap();
+        let vel = |p: Vec3, t: f64| w.kinematics(&p, t).0;
+        let (h, dx) = (1e-5, 1e-5);
+        let mut largest_convective = 0.0f64;
+        for (k, t) in [0.0, 3.1, 40.7, 123.4].into_iter().enumerate() {
+            let p = Vec3::new(0.7 * k as f64, -0.4, -1.2 + 0.3 * k as f64);
+            let (v, a) = w.kinematics(&p, t);
+            let rate = (vel(p, t + h) - vel(p, t - h)) / (2.0 * h);
+            let mut convective = Vec3::zeros();
+            for (axis, speed) in v.iter().enumerate() {
+                let mut e = Vec3::zeros();
+                e[axis] = dx;
+                convective += (vel(p + e, t) - vel(p - e, t)) / (2.0 * dx) * *speed;
+            }
+            assert!(
+                (a - rate - convective).norm() < 1e-7,
+                "t = {t}: a {a:?}, ∂v/∂t + (v·∇)v {:?}",
+                rate + convective
+            );
+            largest_convective = largest_convective.max(convective.norm());
+        }
+        // The convective term is there to be checked.
+        assert!(largest_convective > 1e-3, "{largest_convective}");
+    }
+
     /// The remainder of [`LocalWaves`] against the components summed at (p, t), bounded term by
     /// term: with ρ_t = ω|s| and ρ_s = k(|Δp_h| + |Δd|), a component A e^{iθ₀} e^{z_t + z_s}
     /// (z_t = −iωs, z_s its phase and decay change in space) is expanded as 1 + z_t + z_t²/2 + z_s,
     /// which leaves at most ρ_t³/6 e^{ρ_s} + (ρ_t + ρ_t²/2) ρ_s e^{ρ_s} + ρ_s²/2 e^{ρ_s} of A (times ω
-    /// for the acceleration).
+    /// for ∂v/∂t). The convective term's gradient, kept to first order in time and zeroth in
+    /// space, leaves at most r_g = |e^{z} − 1 − z_t| ≤ ρ²/2 e^{ρ} + ρ_s (ρ = ρ_t + ρ_s) of kA per
+    /// entry; with |u·∇v| ≤ √3 |u| Σ kA, (v·∇)v is off by at most √3 (|v| Σ kA r_g + |Δv| Σ kA (1 + ρ_t)).
     fn remainder_bound(w: &Waves, p0: &Vec3, t0: f64, p: &Vec3, t: f64) -> (f64, f64) {
         let d0 = (p0.z - w.config.surface_z).max(0.0);
         let dd = ((p.z - w.config.surface_z).max(0.0) - d0).abs();
         let dh = (p.x - p0.x).hypot(p.y - p0.y);
-        let (mut bv, mut ba) = (0.0, 0.0);
+        let (mut bv, mut ba, mut grad_rem, mut grad) = (0.0, 0.0, 0.0, 0.0);
         for c in &w.components {
             let (rt, rs) = (c.omega * (t - t0).abs(), c.k * (dh + dd));
             let r = (rt.powi(3) / 6.0 + (rt + rt * rt / 2.0) * rs + rs * rs / 2.0) * rs.exp();
             let amp = c.amplitude * c.omega * (-c.k * d0).exp();
             bv += amp * r;
             ba += amp * c.omega * r;
+            let rho = rt + rs;
+            grad_rem += c.k * amp * (rho * rho / 2.0 * rho.exp() + rs);
+            grad += c.k * amp * (1.0 + rt);
         }
-        (bv, ba)
+        let v = w.kinematics(p, t).0.norm();
+        (bv, ba + 3f64.sqrt() * (v * grad_rem + bv * grad))
     }
 
     #[test]

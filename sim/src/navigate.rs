@@ -72,12 +72,14 @@ pub fn controller_kappa(kappa_r: f64, config: Option<&ObserverConfig>) -> f64 {
 /// scenario's own `[controller]` table, which overrides it). Acting on the low-frequency motion,
 /// law 1 can afford what it could not on raw readings: the path feed-forward fades over 10 cm
 /// of f rather than 2 (its steep fade amplified velocity error by up to ≈ 600 N per m/s), the
-/// velocity gain inside the region is 50 times the paper's (damping the drift the current gives
-/// it instead of letting ŵ's 300 N/m spring ring at 1.27 rad/s, inside the wave band) and ŵ
-/// adapts at half the rate (docs/navigation.md, "Law 1 in a sea").
+/// velocity gain on the translations is 185 times the paper's (damping the drift the current
+/// gives it instead of letting ŵ's 300 N/m spring ring at 1.27 rad/s, inside the wave band) and ŵ
+/// adapts at half the rate (docs/navigation.md, "Law 1 in a sea"). Of the harbour's K_v sweep
+/// (54 to 300), 200 is where region control spends less than tracking with the same tuning in both
+/// cases (54: equal without the fault, 1 % more with it).
 pub const SEA_TUNING_LAW1: [(&str, &[f64]); 3] = [
     ("fade_band", &[0.1]),
-    ("K_v", &[54.0, 54.0, 54.0, 1.1, 1.1, 1.1]),
+    ("K_v", &[200.0, 200.0, 200.0, 1.1, 1.1, 1.1]),
     ("disturbance_gain", &[150.0, 150.0, 150.0]),
 ];
 
@@ -253,10 +255,10 @@ mod tests {
             eprintln!("axis {i}: LF {e_lf:.4} m, handed over {e_out:.4} m, LF + wave vs truth {e_whole:.4} m; the waves move it {waves:.4} m rms");
             // The whole motion (LF + wave) is estimated to well under one USBL fix's 0.1 m.
             assert!(e_whole < 0.03, "axis {i}: LF + wave {e_whole} m from the truth");
-            // The LF estimate and the pose handed over stay within 6 cm of the truth's LF part.
-            // The 3 cm target is not met on two axes (3.9, 2.7, 4.8 cm): docs/navigation.md, "Accuracy".
+            // The LF estimate is within 3 cm rms of the truth's LF part on every axis, the pose
+            // handed over (which lags it by 1/k_o) within 4.5 cm: docs/navigation.md, "Accuracy".
             assert!(
-                e_lf < 0.06 && e_out < 0.06,
+                e_lf < 0.03 && e_out < 0.045,
                 "axis {i}: LF error {e_lf} m, handed over {e_out} m"
             );
         }

@@ -327,7 +327,7 @@ fn total_input(r: &RunResult) -> f64 {
 /// docs/navigation.md's targets in the harbour (law 1, the wave filter, 300 s), measured on the
 /// true state: region control spends at most 1500 N·s without a fault and no more than tracking
 /// on the same sea, tracking at most 2000 N·s, and the true pose is inside the 0.25 m region at
-/// least 95 % of the time after 60 s; without the observer the same controller spends about nine
+/// least 95 % of the time after 60 s; without the observer the same controller spends about ten
 /// times as much and is inside far less often.
 #[test]
 fn in_the_harbour_the_wave_filter_lets_region_control_ride_the_sea() {
@@ -352,6 +352,13 @@ fn in_the_harbour_the_wave_filter_lets_region_control_ride_the_sea() {
     );
     assert!(in_reg >= 0.95, "true inside {in_reg}");
     assert!(e_raw > 5.0 * e_reg && in_raw < in_reg, "raw {e_raw} N·s inside {in_raw}");
+    // With thrusters 1 and 5 failing at 120 s region control still spends no more than tracking.
+    let (f_reg, f_trk) = (
+        total_input(&filtered[find(&filtered, Case::Fault, ControllerKind::Region)]),
+        total_input(&filtered[find(&filtered, Case::Fault, ControllerKind::Conventional)]),
+    );
+    eprintln!("harbour, fault: region {f_reg:.1} N·s, tracking {f_trk:.1}");
+    assert!(f_reg <= f_trk, "fault: region {f_reg}, tracking {f_trk}");
     // The summary's figure is the same recomputation (it scores the truth); the controller's own
     // flag judged the smaller region it was given and says inside more often.
     let m = metrics(region);
@@ -361,7 +368,7 @@ fn in_the_harbour_the_wave_filter_lets_region_control_ride_the_sea() {
 
 /// In calm water with ideal sensors the observer has no sea to filter: law 1's saving against
 /// the paper's tracking (law 0, κ_r = 0.001) stays at least 10 % and moves by less than one
-/// point (measured: 10.12 % without, 10.28 % with it: docs/navigation.md, "a consistent output").
+/// point (measured: 10.12 % without, 10.29 % with it: docs/navigation.md, "a consistent output").
 #[test]
 fn in_calm_water_the_observer_keeps_law_1s_saving() {
     let only = |s: ScenarioFile, c: ControllerKind| {

@@ -90,7 +90,7 @@ fn library_observer(kind: ObserverKind) -> Observer {
         SensorNoise { sigma: SENSOR_SIGMA, gyro_rate: GYRO_RATE, gyro_bias_walk: GYRO_BIAS_WALK };
     let mut config = ObserverConfig::new(kind, H, OdinParams::paper(), noise);
     config.wave = Some(WaveModel {
-        axes: WAVE_SIGMA.map(|sigma| AxisWave { omega0: WAVE_OMEGA0, zeta: 0.2, sigma }),
+        axes: WAVE_SIGMA.map(|sigma| AxisWave { omega0: WAVE_OMEGA0, zeta: 0.1, sigma }),
     });
     let (eta, nu, _) = reading(0);
     Observer::new(config, &Reading { eta, nu, fresh: [true; 5] }).unwrap()

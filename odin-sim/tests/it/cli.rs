@@ -733,3 +733,36 @@ fn a_fault_after_the_end_of_the_run_names_the_flags_that_fix_it() {
         assert_eq!(code, Some(0), "{args:?}: {stderr}");
     }
 }
+
+#[test]
+fn a_diverging_paper_tracking_baseline_is_reported_and_the_four_runs_stand() {
+    // Law 1 in the harbour on the `kf` observer's estimate (the wave motion kept): the paper's
+    // law, run beside the four as Table 1's second baseline, diverges within 9 s. That is a
+    // finding about the baseline, not a failure of the four runs.
+    let dir = tempfile::tempdir().unwrap();
+    let scenario = root().join("scenarios/harbour.toml");
+    let (code, stdout, stderr) = run_with(
+        dir.path(),
+        &[
+            "--scenario",
+            scenario.to_str().unwrap(),
+            "--law",
+            "1",
+            "--observer",
+            "kf",
+            "--duration",
+            "12",
+            "--fault",
+            "1@6",
+        ],
+    );
+    assert_eq!(code, Some(0), "{stderr}");
+    let said = stdout.matches("no comparison with the paper's tracking (law 0, same scenario)");
+    assert_eq!(said.count(), 2, "one line per case: {stdout}");
+    assert!(stdout.contains("not finite"), "the reason is given: {stdout}");
+    let runs: Vec<serde_json::Value> =
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("summary.json")).unwrap())
+            .unwrap();
+    assert_eq!(runs.len(), 4);
+    assert!(runs.iter().all(|r| r["total_input_Ns"].as_f64().is_some_and(f64::is_finite)));
+}

@@ -52,6 +52,49 @@ fn a_nearly_neutral_sphere_moves_with_the_water_in_waves() {
 }
 
 #[test]
+fn a_neutral_sphere_in_waves_follows_a_particle_of_the_water() {
+    // The force follows the water's own acceleration Dv/Dt, so a neutral body moves as a particle
+    // of the water does: dx/dt = v(x, t), integrated here by RK4 on the field alone. Pushed by
+    // ∂v/∂t at its moving position instead, it would feel −(ρ∇ + X_u̇)⟨(v·∇)v⟩ = (ρ∇ + X_u̇) k|v|²
+    // downwards on average and sink away from the particle (4 m in these 2 minutes).
+    let mut params = plant_rapier::PlantConfig::default().params;
+    params.mass = params.buoyancy() / params.gravity;
+    let start = Vec3::new(0.0, 0.0, -1.0);
+    let sea = WaveConfig { significant_height: 0.5, peak_period: 5.0, ..sea() };
+    let waves = Waves::new(sea).unwrap();
+    let (v0, _) = waves.kinematics(&start, 0.0);
+    let config = PlantConfig {
+        params,
+        eta0: Vec6::new(start.x, start.y, start.z, 0.0, 0.0, 0.0),
+        nu0: Vec6::new(v0.x, v0.y, v0.z, 0.0, 0.0, 0.0),
+        waves: Some(sea),
+        ..PlantConfig::default()
+    };
+    let mut plant = RapierPlant::new(config).unwrap();
+    let flow = |x: &Vec3, t: f64| waves.kinematics(x, t).0;
+    let (mut particle, h) = (start, 0.01);
+    let (mut worst, mut heave) = (0.0f64, 0.0f64);
+    for k in 0..12_000 {
+        let t = k as f64 * h;
+        let k1 = flow(&particle, t);
+        let k2 = flow(&(particle + k1 * (h / 2.0)), t + h / 2.0);
+        let k3 = flow(&(particle + k2 * (h / 2.0)), t + h / 2.0);
+        let k4 = flow(&(particle + k3 * h), t + h);
+        particle += (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (h / 6.0);
+        plant.step(h);
+        let eta = plant.eta();
+        worst = worst.max((Vec3::new(eta[0], eta[1], eta[2]) - particle).norm());
+        heave = heave.max((particle.z - start.z).abs());
+    }
+    println!("over 120 s the water heaves up to {heave:.3} m; the sphere is off its particle by at most {worst:.4} m");
+    assert!(heave > 0.1, "the waves heave the water: {heave}");
+    // The quadratic drag holds a body against a mean force F only at the slip √(F/|d_t1|): what is
+    // left (2 cm in 120 s, 0.2 mm/s, about 1e-5 N: the waves' third order and the pitch that the
+    // offset centre of gravity lets them excite) is five orders below the force the old sum gave.
+    assert!(worst < 0.05, "a neutral sphere should move with the water: {worst} m");
+}
+
+#[test]
 fn waves_with_the_same_seed_repeat_and_the_default_sea_is_flat() {
     let run = |waves: Option<WaveConfig>| {
         let mut p = RapierPlant::new(PlantConfig { waves, ..PlantConfig::default() }).unwrap();

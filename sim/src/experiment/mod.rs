@@ -24,14 +24,22 @@ use std::sync::Arc;
 pub fn run_all<P: FnMut(usize, usize)>(
     fmu_path: &Path, specs: &[RunSpec], progress: impl Fn(&RunSpec) -> P + Sync,
 ) -> Result<Vec<RunResult>> {
+    run_each(fmu_path, specs, progress)?.into_iter().collect()
+}
+
+/// [`run_all`] with each run's outcome of its own: a run that fails (a law that diverges, say)
+/// leaves the others' results. Only loading the FMU fails the whole.
+pub fn run_each<P: FnMut(usize, usize)>(
+    fmu_path: &Path, specs: &[RunSpec], progress: impl Fn(&RunSpec) -> P + Sync,
+) -> Result<Vec<Result<RunResult>>> {
     let fmu = Arc::new(Fmu::load(fmu_path)?);
-    specs
+    Ok(specs
         .par_iter()
         .map(|spec| {
             let result = run(fmu.clone(), spec, progress(spec));
             result.with_context(|| format!("run {}", spec.label))
         })
-        .collect()
+        .collect())
 }
 
 /// The `progress` of [`run_all`] that reports nowhere.

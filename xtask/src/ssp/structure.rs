@@ -106,9 +106,9 @@ const SEA_REGION_KAPPA: f64 = 0.16142695888492814;
 /// sea, on the controller FMU's parameters.
 const SEA_TUNING_LAW1: [(&str, Value); 10] = [
     ("fade_band", Value::Real(0.1)),
-    ("K_v[1]", Value::Real(54.0)),
-    ("K_v[2]", Value::Real(54.0)),
-    ("K_v[3]", Value::Real(54.0)),
+    ("K_v[1]", Value::Real(200.0)),
+    ("K_v[2]", Value::Real(200.0)),
+    ("K_v[3]", Value::Real(200.0)),
     ("K_v[4]", Value::Real(1.1)),
     ("K_v[5]", Value::Real(1.1)),
     ("K_v[6]", Value::Real(1.1)),
@@ -926,7 +926,7 @@ mod tests {
         let region = file(&files, "resources/observer_no_fault_region_law1.controller.ssv");
         assert!(region.contains(r#"<ssv:Parameter name="kappa_r"><ssv:Real value="0.16142695888492814"/></ssv:Parameter>"#));
         assert!(region
-            .contains(r#"<ssv:Parameter name="K_v[1]"><ssv:Real value="54"/></ssv:Parameter>"#));
+            .contains(r#"<ssv:Parameter name="K_v[1]"><ssv:Real value="200"/></ssv:Parameter>"#));
         assert!(region.contains(
             r#"<ssv:Parameter name="disturbance_gain[3]"><ssv:Real value="150"/></ssv:Parameter>"#
         ));
