@@ -122,6 +122,19 @@ def test_the_console_odin_sim_runs_from_the_venv(venv):
     assert "--format" in r.stdout and "--duration" in r.stdout
 
 
+def test_the_console_odin_sim_finds_its_packaged_controller_fmu_from_any_folder(venv, tmp_path):
+    # No target/fmu here and no ODIN_CONTROLLER_FMU: the installed odin-sim loads the FMU the wheel
+    # put in its environment, and its run is the repository's odin-sim's run.
+    env = {k: v for k, v in os.environ.items() if k not in ("ODIN_CONTROLLER_FMU", "PYTHONPATH", "VIRTUAL_ENV")}
+    flags = ["--duration", "5", "--fault", "1@2", "--no-images", "--quiet"]
+    r = subprocess.run([str(venv.bin / "odin-sim"), *flags, "--out", str(tmp_path / "w")],
+                       capture_output=True, text=True, cwd=tmp_path, env=env)
+    assert r.returncode == 0, r.stderr
+    repo_odin_sim(tmp_path / "r", *flags)
+    for run in ("no_fault_region", "fault_conventional"):
+        assert (tmp_path / "w" / f"{run}.csv").read_bytes() == (tmp_path / "r" / f"{run}.csv").read_bytes(), run
+
+
 def test_fmu_path_and_ssp_path_are_the_packaged_files_and_bad_arguments_are_named(venv):
     paths = json.loads(in_venv(venv, f"""
 import json, odin_region

@@ -54,13 +54,10 @@ pub struct CampaignArgs {
     /// "metrics"; default: all).
     #[arg(long, requires = "run_json", value_delimiter = ',')]
     pub metrics: Option<Vec<String>>,
-    /// The controller FMU.
-    #[arg(
-        long,
-        default_value = "target/fmu/OdinRegionController.fmu",
-        env = "ODIN_CONTROLLER_FMU"
-    )]
-    pub fmu: PathBuf,
+    /// The controller FMU [default: target/fmu/OdinRegionController.fmu, or the one installed
+    /// with this odin-sim by the Python wheel]
+    #[arg(long, env = "ODIN_CONTROLLER_FMU")]
+    pub fmu: Option<PathBuf>,
 }
 
 #[derive(Subcommand, Clone, Debug)]
@@ -105,7 +102,7 @@ pub fn run(a: &CampaignArgs) -> Result<ExitCode> {
         let metrics = a.metrics.as_ref().unwrap_or(&all);
         return Ok(
             match run_json::serve(
-                &a.fmu,
+                &crate::controller_fmu::resolve(a.fmu.as_deref())?,
                 metrics,
                 std::io::stdin().lock(),
                 std::io::stdout().lock(),
@@ -144,11 +141,9 @@ pub fn run(a: &CampaignArgs) -> Result<ExitCode> {
     if a.threads == Some(0) {
         anyhow::bail!("--threads must be at least 1");
     }
-    if !a.fmu.exists() {
-        anyhow::bail!("{} not found: build it with `cargo xtask fmu`", a.fmu.display());
-    }
+    let fmu = crate::controller_fmu::resolve(a.fmu.as_deref())?;
     let o = runner::Options {
-        fmu: &a.fmu,
+        fmu: &fmu,
         out: &out,
         resume: a.resume,
         retry_failed: !a.skip_failed,

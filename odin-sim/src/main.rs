@@ -5,6 +5,7 @@
 //! the libraries below (`sim`, `campaign`, `render`, `report`) have neither.
 
 mod campaign_cmd;
+mod controller_fmu;
 mod progress;
 mod render_cmd;
 mod report_cmd;

@@ -56,13 +56,10 @@ pub struct RunArgs {
     /// Output folder.
     #[arg(long, default_value = "out")]
     out: PathBuf,
-    /// The controller FMU.
-    #[arg(
-        long,
-        default_value = "target/fmu/OdinRegionController.fmu",
-        env = "ODIN_CONTROLLER_FMU"
-    )]
-    fmu: PathBuf,
+    /// The controller FMU [default: target/fmu/OdinRegionController.fmu, or the one installed
+    /// with this odin-sim by the Python wheel]
+    #[arg(long, env = "ODIN_CONTROLLER_FMU")]
+    fmu: Option<PathBuf>,
     /// Skip the images (plots and 3D scenes).
     #[arg(long)]
     no_images: bool,
@@ -147,9 +144,7 @@ fn parse_record_every(s: &str) -> Result<usize, String> {
 
 pub fn run(args: &RunArgs) -> Result<ExitCode> {
     let scenario = scenario(args)?;
-    if !args.fmu.exists() {
-        anyhow::bail!("{} not found: build it with `cargo xtask fmu` (or run the main job, `scripts/paper.sh`)", args.fmu.display());
-    }
+    let fmu = crate::controller_fmu::resolve(args.fmu.as_deref())?;
     check_fault_times(&scenario, args)?;
     let specs = scenario.runs_with(args.coupling.into(), args.reference.into())?;
     let bars = RunBars::new(!args.quiet);
@@ -157,7 +152,7 @@ pub fn run(args: &RunArgs) -> Result<ExitCode> {
     // is only a baseline: where it fails (the paper's law can diverge on an observer's estimate
     // in a sea) Table 1 says so and the four runs stand.
     let mut outcomes =
-        run_each(&args.fmu, &[specs.clone(), paper_tracking(&specs)].concat(), |spec| {
+        run_each(&fmu, &[specs.clone(), paper_tracking(&specs)].concat(), |spec| {
             bars.start(spec)
         })?;
     let (paper, paper_failed): (Vec<_>, Vec<_>) =

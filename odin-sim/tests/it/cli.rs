@@ -766,3 +766,24 @@ fn a_diverging_paper_tracking_baseline_is_reported_and_the_four_runs_stand() {
     assert_eq!(runs.len(), 4);
     assert!(runs.iter().all(|r| r["total_input_Ns"].as_f64().is_some_and(f64::is_finite)));
 }
+
+#[test]
+fn without_a_controller_fmu_the_error_says_where_it_looked_and_how_to_give_one() {
+    let dir = tempfile::tempdir().unwrap();
+    let o = odin_sim()
+        .args(["run", "--no-images", "--quiet", "--duration", "1", "--out"])
+        .arg(dir.path().join("out"))
+        .env_remove("ODIN_CONTROLLER_FMU")
+        .current_dir(dir.path())
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{stderr}");
+    assert!(
+        stderr.contains("target/fmu/OdinRegionController.fmu")
+            && stderr.contains("--fmu")
+            && stderr.contains("ODIN_CONTROLLER_FMU"),
+        "{stderr}"
+    );
+    assert!(!dir.path().join("out").exists(), "nothing is written");
+}
