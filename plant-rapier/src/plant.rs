@@ -16,8 +16,8 @@ use crate::waves::Waves;
 use nalgebra::UnitQuaternion;
 use rapier3d_f64::math::{Pose, Vector};
 use rapier3d_f64::prelude::{
-    CoefficientCombineRule, ColliderBuilder, ColliderHandle, MassProperties, PhysicsWorld,
-    RigidBodyBuilder, RigidBodyHandle, SharedShape,
+    CoefficientCombineRule, ColliderBuilder, ColliderHandle, IntegrationParameters, MassProperties,
+    PhysicsWorld, RigidBodyBuilder, RigidBodyHandle, SharedShape,
 };
 use vehicle::dynamics::relative_velocity;
 use vehicle::{Mat3, Odin, Thrust, Vec3, Vec6};
@@ -439,6 +439,16 @@ impl RapierPlant {
     #[doc(hidden)]
     pub fn keep_hull_collider_on(&mut self) {
         self.cull_contacts = false;
+    }
+
+    /// rapier's integration parameters, for the bench and the test that measure what each of
+    /// them buys (docs/performance.md, "Rapier settings"): not a supported setting, since the
+    /// defaults are the paper's plant. `dt` is overwritten at every step (from `max_substep`);
+    /// the rest is kept by [`Clone`] and by the fresh world after a refused step, but not by
+    /// [`Self::from_snapshot`], which starts from the defaults like every new plant.
+    #[doc(hidden)]
+    pub fn integration_parameters_mut(&mut self) -> &mut IntegrationParameters {
+        &mut self.world.integration_parameters
     }
 
     /// Whether the hull's collider is on now (None without a seabed or obstacles).

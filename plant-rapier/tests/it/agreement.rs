@@ -78,16 +78,8 @@ fn current_agrees_with_rk4() {
 /// with errors about four times the default's (the plant is first order in the sub-step).
 #[test]
 fn the_coarsest_sub_step_a_scenario_may_ask_for_agrees_with_rk4() {
-    let coarse = config_with_substep(0.01);
-    let profiles: [(&str, PlantConfig, Profile); 6] = [
-        ("constant", coarse.clone(), constant),
-        ("steps", coarse.clone(), steps),
-        ("controller-like + fault", coarse.clone(), controller_like),
-        ("moving start", PlantConfig { nu0: moving_start(), ..coarse.clone() }, steps),
-        ("spin", coarse.clone(), spin),
-        ("current", PlantConfig { current_ned: current(), ..coarse.clone() }, constant),
-    ];
-    for (name, config, profile) in profiles {
+    for (name, config, profile) in agreement_profiles() {
+        let config = PlantConfig { max_substep: 0.01, ..config };
         check(&format!("{name} at 0.01 s"), config.clone(), profile);
         // Coarser than the default, so further from RK4: the sub-step is what is checked.
         let (fine, _, _) = compare(
@@ -256,4 +248,46 @@ fn waves_and_a_varying_current_agree_with_rk4() {
     assert!(max_p < POS_TOL && max_a < ATT_TOL, "{max_p} m, {max_a} rad");
     // It must matter: the same run in a calm sea is elsewhere by far more than the bound.
     assert!(moved > 0.1, "the waves moved the vehicle only {moved} m");
+}
+
+/// rapier's least iteration counts (`least_iterations`: one solver iteration, no internal PGS or
+/// stabilization iteration, CCD off) keep the bound on the fault profile at every sub-step the
+/// bench `settings` times. The default parameters set again through the accessor repeat the
+/// default plant bit for bit, and one solver iteration does move the body (so what is checked
+/// is rapier with the setting, not the default again), also after a clone.
+#[test]
+fn the_least_rapier_iterations_agree_with_rk4_on_the_fault_profile() {
+    let run = |max_substep: f64, tune: fn(&mut rapier3d_f64::prelude::IntegrationParameters)| {
+        let config = PlantConfig { max_substep, ..PlantConfig::default() };
+        compare_tuned(config, controller_like, 60.0, |p| tune(p.integration_parameters_mut()))
+    };
+    let (_, default, _) = run(plant_rapier::DEFAULT_MAX_SUBSTEP, |_| {});
+    let (_, same, _) = run(plant_rapier::DEFAULT_MAX_SUBSTEP, |p| {
+        *p = rapier3d_f64::prelude::IntegrationParameters { dt: p.dt, ..*p }
+    });
+    assert_eq!(same.eta(), default.eta());
+    for max_substep in [plant_rapier::DEFAULT_MAX_SUBSTEP, 0.005, 0.01] {
+        let (a, plant, _) = run(max_substep, least_iterations);
+        println!(
+            "least iterations at {max_substep} s: max |Δp| = {:.3e} m, max |Δangle| = {:.3e} rad",
+            a.max_position, a.max_attitude
+        );
+        assert!(a.max_position < POS_TOL, "{max_substep} s: {} m", a.max_position);
+        assert!(a.max_attitude < ATT_TOL, "{max_substep} s: {} rad", a.max_attitude);
+        if max_substep == plant_rapier::DEFAULT_MAX_SUBSTEP {
+            assert_ne!(plant.eta(), default.eta(), "the setting changed nothing");
+        }
+    }
+    // The setting survives a clone (which builds a fresh rapier world): the clone and the
+    // original step on together bit for bit, where a default plant from the same state would not.
+    let mut tuned = plant_rapier::RapierPlant::new(PlantConfig::default()).unwrap();
+    least_iterations(tuned.integration_parameters_mut());
+    let (f, h) = controller_like(0.0);
+    tuned.set_thrust_command(&f);
+    tuned.set_health(&h);
+    tuned.step(1.0);
+    let mut twin = tuned.clone();
+    tuned.step(1.0);
+    twin.step(1.0);
+    assert_eq!(twin.eta(), tuned.eta());
 }

@@ -5,6 +5,7 @@
 #![allow(dead_code)]
 
 use plant_rapier::{PlantConfig, RapierPlant, Thrust, Vec3, Vec6};
+use rapier3d_f64::prelude::IntegrationParameters;
 use std::f64::consts::PI;
 use vehicle::{Odin, Rk4Integrator, State};
 
@@ -75,7 +76,16 @@ pub struct Agreement {
 pub fn compare(
     config: PlantConfig, profile: Profile, duration: f64,
 ) -> (Agreement, RapierPlant, State) {
+    compare_tuned(config, profile, duration, |_| {})
+}
+
+/// [`compare`] with the plant changed by `tune` before the first step (rapier's integration
+/// parameters, for the settings the bench `settings` and `agreement.rs` measure).
+pub fn compare_tuned(
+    config: PlantConfig, profile: Profile, duration: f64, tune: impl Fn(&mut RapierPlant),
+) -> (Agreement, RapierPlant, State) {
     let mut plant = RapierPlant::new(config.clone()).expect("valid config");
+    tune(&mut plant);
     let mut rk = Rk4Integrator::new(Odin::new(config.params));
     rk.current_ned = config.current_ned;
     let mut s = State { eta: config.eta0, nu: config.nu0 };
@@ -112,4 +122,72 @@ pub fn current() -> Vec3 {
 
 pub fn moving_start() -> Vec6 {
     Vec6::new(0.2, -0.1, 0.05, 0.1, -0.05, 0.2)
+}
+
+/// One choice of rapier's settings for the plant: the sub-step, and what `tune` changes in
+/// rapier's integration parameters (docs/performance.md, "Rapier settings").
+#[derive(Clone, Copy)]
+pub struct RapierSetting {
+    pub name: &'static str,
+    pub max_substep: f64,
+    pub tune: fn(&mut IntegrationParameters),
+}
+
+impl RapierSetting {
+    pub fn config(&self, base: &PlantConfig) -> PlantConfig {
+        PlantConfig { max_substep: self.max_substep, ..base.clone() }
+    }
+
+    /// Applies `tune` to a plant built from [`Self::config`].
+    pub fn apply(&self, plant: &mut RapierPlant) {
+        (self.tune)(plant.integration_parameters_mut());
+    }
+}
+
+/// rapier's defaults but for the least it allows of each iteration count: one solver iteration
+/// (rapier's TGS sub-steps: each integrates the body once, so 0 would divide the step by 0), no
+/// internal PGS or stabilization iteration, and CCD off.
+pub fn least_iterations(p: &mut IntegrationParameters) {
+    p.num_solver_iterations = 1;
+    p.num_internal_pgs_iterations = 0;
+    p.num_internal_stabilization_iterations = 0;
+    p.max_ccd_substeps = 0;
+}
+
+/// The settings the bench `settings` times and checks against RK4, the default first.
+pub fn rapier_settings() -> Vec<RapierSetting> {
+    let d = plant_rapier::DEFAULT_MAX_SUBSTEP;
+    let s = |name, max_substep, tune| RapierSetting { name, max_substep, tune };
+    vec![
+        s("default", d, |_| {}),
+        s("max_substep 0.005", 0.005, |_| {}),
+        s("max_substep 0.01", 0.01, |_| {}),
+        s("2 solver iterations", d, |p| p.num_solver_iterations = 2),
+        s("1 solver iteration", d, |p| p.num_solver_iterations = 1),
+        s("no internal PGS iteration", d, |p| p.num_internal_pgs_iterations = 0),
+        s("no stabilization iteration", d, |p| p.num_internal_stabilization_iterations = 0),
+        s("CCD off (max_ccd_substeps 0)", d, |p| p.max_ccd_substeps = 0),
+        s("no PGS, no stabilization, CCD off", d, |p| {
+            p.num_internal_pgs_iterations = 0;
+            p.num_internal_stabilization_iterations = 0;
+            p.max_ccd_substeps = 0;
+        }),
+        s("least iterations", d, least_iterations),
+        s("least iterations, max_substep 0.005", 0.005, least_iterations),
+        s("least iterations, max_substep 0.01", 0.01, least_iterations),
+    ]
+}
+
+/// The six open-loop profiles of `agreement.rs` (the varying current and the waves have their
+/// own reference runs there), each with its starting configuration.
+pub fn agreement_profiles() -> [(&'static str, PlantConfig, Profile); 6] {
+    let d = PlantConfig::default();
+    [
+        ("constant", d.clone(), constant),
+        ("steps", d.clone(), steps),
+        ("controller-like + fault", d.clone(), controller_like),
+        ("moving start", PlantConfig { nu0: moving_start(), ..d.clone() }, steps),
+        ("spin", d.clone(), spin),
+        ("current", PlantConfig { current_ned: current(), ..d }, constant),
+    ]
 }
