@@ -92,7 +92,9 @@ pub fn controller_parameters(
     tuning.chain(own.iter().cloned()).collect()
 }
 
-/// The observer and which readings it has used.
+/// The observer and which readings it has used. Cloned with the rest of a loop whose state an
+/// FMU saves (closed-loop-fmu's fmi2GetFMUstate).
+#[derive(Clone, Debug)]
 pub struct Navigator {
     observer: Observer,
     counts: [u64; 5],

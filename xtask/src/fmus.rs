@@ -56,16 +56,22 @@ readings at t + h and the thrust the plant was given over [t, t + h]. The observ
 mode; every communication step must have the length of the first (its discretisation is built for it).</p>";
 
 const CLOSED_LOOP_ABOUT: &str = "<p>The paper's <b>whole experiment as one FMU</b>: the ODIN plant (rapier3d-f64, Fossen's \
-hydrodynamics, calm water, ideal sensors) under the adaptive region tracking controller with its fault-tolerant thrust allocation, \
-on scenario.md's circular path, stepped every 0.01 s in the order of <code>odin-sim</code>'s master. Its outputs are \
-<code>odin-sim</code>'s run for the same settings, sample for sample: <code>fmpy simulate OdinClosedLoop.fmu --stop-time 150</code> \
-is the paper's case 1 under region control, without a master loop.</p>\n\
-<h2>How to use it</h2>\n<p>No inputs. Parameters: <code>kappa_r</code> (0.25 region control, 0.001 conventional tracking), \
-<code>law</code>, <code>allocator</code>, and the faults: <code>thruster_fails[i]</code> true makes thruster i fail completely at \
-<code>fault_time</code> (the paper's case 2: [1] and [5] at 120 s; none, the default, is case 1). Outputs: the pose <code>eta</code>, \
-body velocity <code>nu</code>, the path's <code>eta_d</code> with its derivatives, the commands <code>F_th</code>, \
-<code>thruster_health</code>, <code>inside_region</code> and <code>total_input</code>, Table 1's total input (N·s) up to the \
-output's time. A communication step is a whole number of 0.01 s steps.</p>";
+hydrodynamics) in a scenario's ocean, the navigation observer and the adaptive region tracking controller with its fault-tolerant \
+thrust allocation, on scenario.md's circular path, stepped every 0.01 s in the order of <code>odin-sim</code>'s master. Its outputs \
+are <code>odin-sim</code>'s run for the same settings, sample for sample: <code>fmpy simulate OdinClosedLoop.fmu --stop-time 150</code> \
+is the paper's case 1 under region control, without a master loop, and <code>fmpy simulate OdinClosedLoop.fmu --start-values \
+scenario 1 observer 2 law 1 --stop-time 300</code> is <code>odin-sim --scenario scenarios/harbour.toml --law 1 --observer \
+wave_filter</code>'s.</p>\n\
+<h2>How to use it</h2>\n<p>No inputs. Parameters: <code>scenario</code> (0 odin-sim's default: calm water, ideal sensors; 1 \
+scenarios/harbour.toml: seabed, pier piling, varying current, JONSWAP waves, noisy sensors; 2 scenarios/coarse_plant.toml), \
+<code>observer</code> (0 none, 1 kf, 2 wave_filter, as odin-sim's <code>--observer</code>), <code>kappa_r</code> (0.25 region \
+control, 0.001 conventional tracking), <code>law</code>, <code>allocator</code>, and the faults: <code>thruster_fails[i]</code> \
+true makes thruster i fail completely at <code>fault_time</code> (the paper's case 2: [1] and [5] at 120 s; none, the default, is \
+case 1); all apply on top of the scenario, as odin-sim's flags on top of a scenario file. Outputs: the true pose <code>eta</code> \
+and body velocity <code>nu</code>, the pose the controller was given <code>eta_hat</code>, the path's <code>eta_d</code> with its \
+derivatives, the commands <code>F_th</code>, <code>thruster_health</code>, <code>inside_region</code> and \
+<code>total_input</code>, Table 1's total input (N·s) up to the output's time. A communication step is a whole number of 0.01 s \
+steps.</p>";
 
 const DAHLQUIST_ABOUT: &str =
     "<p>The Dahlquist test equation ẋ = −k x, a minimal FMU of the fmi-shell crate for checking \

@@ -4,6 +4,8 @@
 
 use super::variables::{vr, INFO, VARIABLES};
 use crate::run::{Run, Settings};
+use crate::scenarios::{observer_from_i32, observer_index, Scenario};
+use navigation::ObserverKind;
 use std::borrow::Cow;
 
 use fmi_shell::{Model, ModelError, ModelInfo, ModelResult, Start, Variable};
@@ -25,6 +27,8 @@ pub struct ClosedLoopModel {
     law: Law,
     allocator: Allocator,
     fails: [bool; 8],
+    scenario: Scenario,
+    observer: ObserverKind,
     /// Started at exit_initialization.
     run: Option<Run>,
 }
@@ -45,6 +49,8 @@ impl ClosedLoopModel {
             law: self.law,
             allocator: self.allocator,
             faults,
+            scenario: self.scenario,
+            observer: self.observer,
         }
     }
 
@@ -68,6 +74,7 @@ impl ClosedLoopModel {
             _ if in_block(vr::ETA_D_DDOT, 6) => reference.eta_d_ddot[at(vr::ETA_D_DDOT)],
             _ if in_block(vr::F_TH, 8) => run.f_th()[at(vr::F_TH)],
             _ if in_block(vr::THRUSTER_HEALTH, 8) => run.health()[at(vr::THRUSTER_HEALTH)],
+            _ if in_block(vr::ETA_HAT, 6) => run.eta_given()[at(vr::ETA_HAT)],
             _ => run.total_input(),
         }
     }
@@ -122,6 +129,8 @@ impl Model for ClosedLoopModel {
             law: Law::default(),
             allocator: Allocator::default(),
             fails: [false; 8],
+            scenario: Scenario::default(),
+            observer: ObserverKind::None,
             run: None,
         }
     }
@@ -155,6 +164,8 @@ impl Model for ClosedLoopModel {
         match vr {
             vr::LAW => Ok(self.law.index()),
             vr::ALLOCATOR => Ok(self.allocator.index()),
+            vr::SCENARIO => Ok(self.scenario.index()),
+            vr::OBSERVER => Ok(observer_index(self.observer)),
             _ => Err(error(format!("no Integer variable with value reference {vr}"))),
         }
     }
@@ -163,6 +174,8 @@ impl Model for ClosedLoopModel {
         match vr {
             vr::LAW => self.law = Law::from_i32(value).map_err(error)?,
             vr::ALLOCATOR => self.allocator = Allocator::from_i32(value).map_err(error)?,
+            vr::SCENARIO => self.scenario = Scenario::from_i32(value).map_err(error)?,
+            vr::OBSERVER => self.observer = observer_from_i32(value).map_err(error)?,
             _ => return Err(error(format!("Integer variable {vr} cannot be set"))),
         }
         Ok(())
@@ -223,11 +236,18 @@ mod tests {
         assert!(e.starts_with("law"), "{e}");
         let e = m.set_integer(vr::ALLOCATOR, -1).unwrap_err().message;
         assert!(e.starts_with("allocator"), "{e}");
+        let e = m.set_integer(vr::SCENARIO, 9).unwrap_err().message;
+        assert!(e.starts_with("scenario"), "{e}");
+        let e = m.set_integer(vr::OBSERVER, 5).unwrap_err().message;
+        assert!(e.starts_with("observer"), "{e}");
+        let e = m.set_real(vr::ETA_HAT, 1.0).unwrap_err().message;
+        assert!(e.contains("output"), "{e}");
         let e = m.set_real(vr::KAPPA_R, -0.1).unwrap_err().message;
         assert!(e.contains("kappa_r"), "{e}");
         let e = m.set_real(vr::FAULT_TIME, -1.0).unwrap_err().message;
         assert!(e.contains("fault_time"), "{e}");
         assert_eq!((m.law, m.allocator), (Law::Paper, Allocator::Pseudoinverse));
+        assert_eq!((m.scenario, m.observer), (Scenario::Default, ObserverKind::None));
         assert_eq!(m.reals[vr::KAPPA_R as usize], scenario::cases::KAPPA_REGION);
         assert_eq!(m.reals[vr::FAULT_TIME as usize], 120.0);
     }

@@ -2,7 +2,9 @@
 //! references, causality, units and start values, from which `modelDescription.xml` is generated.
 //! Value references start at 1: 0 is the FMI 3.0 face's `time`.
 
+use crate::scenarios::{observer_index, Scenario};
 use fmi_shell::{Causality, Initial, ModelInfo, Start, Table, Unit, Variability, Variable};
+use navigation::ObserverKind;
 use scenario::cases::{DURATION, KAPPA_REGION, STEP};
 use scenario::numbered::range;
 use scenario::{Allocator, Law};
@@ -31,12 +33,17 @@ pub mod vr {
     pub const THRUSTER_FAILS: u32 = 52;
     /// Boolean output: the controller's f ≤ 0.
     pub const INSIDE_REGION: u32 = 60;
+    /// Integer parameters appended after the first table: the scenario and the observer.
+    pub const SCENARIO: u32 = 61;
+    pub const OBSERVER: u32 = 62;
+    /// Real outputs `eta_hat[1..6]`: the pose the controller was given.
+    pub const ETA_HAT: u32 = 63;
     /// One past the largest value reference.
-    pub const N_VR: usize = 61;
+    pub const N_VR: usize = 69;
 
     /// Whether a Real value reference is an output (computed by the loop).
     pub fn is_real_output(vr: u32) -> bool {
-        (ETA..N_REAL as u32).contains(&vr)
+        (ETA..N_REAL as u32).contains(&vr) || (ETA_HAT..ETA_HAT + 6).contains(&vr)
     }
 }
 
@@ -62,9 +69,10 @@ pub static INFO: ModelInfo = ModelInfo {
     model_name: "OdinClosedLoop",
     model_identifier: "OdinClosedLoop",
     guid: GUID,
-    description: "The paper's experiment as one FMU: the ODIN AUV (rapier plant, Fossen hydrodynamics, calm water, ideal sensors) under \
-                  adaptive region tracking control with fault-tolerant thrust allocation on scenario.md's path, stepped every 0.01 s \
-                  in odin-sim's order (its outputs are odin-sim's run); NED / SNAME conventions",
+    description: "The paper's experiment as one FMU: the ODIN AUV (rapier plant, Fossen hydrodynamics; calm water and ideal sensors, or \
+                  odin-sim's harbour with its current, waves, noisy sensors and navigation observer) under adaptive region tracking \
+                  control with fault-tolerant thrust allocation on scenario.md's path, stepped every 0.01 s in odin-sim's order (its \
+                  outputs are odin-sim's run); NED / SNAME conventions",
     author: "odin-region",
     version: env!("CARGO_PKG_VERSION"),
     generation_tool: fmi_shell::GENERATION_TOOL,
@@ -100,6 +108,11 @@ fn scalar(
 fn numbered(name: &str, start: i32, range: std::ops::RangeInclusive<i32>, what: &str) -> Variable {
     let bounds = Some((f64::from(*range.start()), f64::from(*range.end())));
     scalar(name.into(), Causality::Parameter, Start::Integer(Some(start)), bounds, what)
+}
+
+/// The numbers 0..n of an enumeration of n choices.
+fn last(n: usize) -> std::ops::RangeInclusive<i32> {
+    0..=(n as i32 - 1)
 }
 
 fn build() -> Vec<Variable> {
@@ -161,6 +174,24 @@ fn build() -> Vec<Variable> {
         None,
         "True when the controller's region function f <= 0",
     ));
+    t.push(numbered(
+        "scenario",
+        Scenario::default().index(),
+        last(Scenario::ALL.len()),
+        Scenario::DESCRIPTION,
+    ));
+    t.push(numbered(
+        "observer",
+        observer_index(ObserverKind::None),
+        last(ObserverKind::ALL.len()),
+        "What stands between the sensors and the controller, as odin-sim's --observer: 0 = none (the readings as they are), 1 = kf (an EKF filtering noise), 2 = wave_filter (the DP observer: the controller acts on the low-frequency motion, its region shrunk by the wave margin, law 1 with its sea tuning; docs/navigation.md)",
+    ));
+    t.outputs(
+        "eta_hat",
+        6,
+        &POSE_UNITS,
+        "The pose the controller was given at this time: the observer's estimate, or the sensors' reading without one (eta with ideal sensors)",
+    );
     debug_assert_eq!(t.next_vr() as usize, vr::N_VR);
     t.into_vec()
 }
@@ -189,6 +220,10 @@ mod tests {
             ("thruster_fails[1]", vr::THRUSTER_FAILS),
             ("thruster_fails[8]", vr::THRUSTER_FAILS + 7),
             ("inside_region", vr::INSIDE_REGION),
+            ("scenario", vr::SCENARIO),
+            ("observer", vr::OBSERVER),
+            ("eta_hat[1]", vr::ETA_HAT),
+            ("eta_hat[6]", vr::ETA_HAT + 5),
         ];
         let faults = fmi_shell::table::faults(&VARIABLES, &UNITS, &named);
         assert!(faults.is_empty(), "{faults:#?}");
