@@ -14,10 +14,12 @@
 
 pub mod columns;
 pub mod metrics;
+#[cfg(feature = "parquet")]
 pub mod parquet_file;
 
 pub use columns::{read_samples, write_samples, Field, ReadError, Row, COLUMN_GROUPS};
 pub use metrics::{Metrics, MetricsAccumulator, SETTLED_AFTER_S};
+#[cfg(feature = "parquet")]
 pub use parquet_file::write_samples_parquet;
 
 /// Everything known at one communication point.

@@ -62,9 +62,14 @@ pub fn write_every(
     };
     match format {
         RecordFormat::Csv => write_csv(path, samples),
+        #[cfg(feature = "parquet")]
         RecordFormat::Parquet => crate::atomic::write_with(path, |out| {
             Ok(run_record::write_samples_parquet(out, samples)?)
         }),
+        #[cfg(not(feature = "parquet"))]
+        RecordFormat::Parquet => {
+            anyhow::bail!("{}: this build has no Parquet writer (sim's feature parquet)", path.display())
+        }
     }
 }
 
