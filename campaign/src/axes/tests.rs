@@ -1,5 +1,6 @@
 use super::*;
 use std::collections::HashSet;
+use std::path::Path;
 
 /// The ocean of `base` with these values put in, written out by hand for each part: a second
 /// implementation of what the axes' parts do together.
