@@ -152,9 +152,7 @@ pub fn run(args: &RunArgs) -> Result<ExitCode> {
     // is only a baseline: where it fails (the paper's law can diverge on an observer's estimate
     // in a sea) Table 1 says so and the four runs stand.
     let mut outcomes =
-        run_each(&fmu, &[specs.clone(), paper_tracking(&specs)].concat(), |spec| {
-            bars.start(spec)
-        })?;
+        run_each(&fmu, &[specs.clone(), paper_tracking(&specs)].concat(), |spec| bars.start(spec))?;
     let (paper, paper_failed): (Vec<_>, Vec<_>) =
         outcomes.split_off(specs.len()).into_iter().partition(|r| r.is_ok());
     let results = outcomes.into_iter().collect::<Result<Vec<_>>>()?;

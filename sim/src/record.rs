@@ -68,7 +68,10 @@ pub fn write_every(
         }),
         #[cfg(not(feature = "parquet"))]
         RecordFormat::Parquet => {
-            anyhow::bail!("{}: this build has no Parquet writer (sim's feature parquet)", path.display())
+            anyhow::bail!(
+                "{}: this build has no Parquet writer (sim's feature parquet)",
+                path.display()
+            )
         }
     }
 }
