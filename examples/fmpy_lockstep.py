@@ -26,6 +26,12 @@ from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
+# The scenario path (as scenario/src/reference.rs, operation for operation, so that the eta_d inputs
+# are the same doubles the Rust master sets) is the campaign loop's: imported from the clone's
+# python/ folder, so that this script runs without installing the wheel.
+sys.path.insert(0, str(ROOT / "python"))
+from odin_campaign.loop import path_at  # noqa: E402
+
 STEP = 0.01
 STEP_NS = 10_000_000
 FAULT_TIME = 120.0
@@ -34,18 +40,6 @@ FAULTY = (1, 5)  # scenario.md, case 2: thrusters 1 (horizontal) and 5 (vertical
 
 def names(base, n):
     return [f"{base}[{i}]" for i in range(1, n + 1)]
-
-
-def path_at(t):
-    """scenario.md's path with its exact derivatives, operation for operation as ScenarioPath::at,
-    so that the eta_d inputs are the same doubles the Rust master sets."""
-    radius, omega, depth, a, omega_z = 1.5, 2.0 * math.pi / 100.0, -1.2, 0.25, 2.0 * math.pi / 150.0
-    s, c = math.sin(omega * t), math.cos(omega * t)
-    sz, cz = math.sin(omega_z * t), math.cos(omega_z * t)
-    pos = [radius * c, radius * s, depth + a * (1.0 - cz), 0.0, 0.0, 0.0]
-    vel = [-radius * omega * s, radius * omega * c, a * omega_z * sz, 0.0, 0.0, 0.0]
-    acc = [-radius * omega * omega * c, -radius * omega * omega * s, a * omega_z * omega_z * cz, 0.0, 0.0, 0.0]
-    return pos, vel, acc
 
 
 def health_at(case, t):

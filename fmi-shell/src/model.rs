@@ -189,6 +189,28 @@ impl ModelError {
 
 pub type ModelResult<T> = Result<T, ModelError>;
 
+/// [`Model::check_integer`] by a trial on a copy: exactly what `set_integer` would refuse, for a
+/// model whose Integers are parameters (set rarely, so that the copy costs nothing that matters).
+pub fn check_integer_on_copy<M: Model>(model: &M, vr: u32, value: i32) -> ModelResult<()> {
+    model.clone().set_integer(vr, value)
+}
+
+/// [`Model::info`] and [`Model::variables`] of a model whose description and table are statics
+/// (`$info` a [`ModelInfo`], `$variables` anything that derefs to `[Variable]`), written inside
+/// its `impl Model`.
+#[macro_export]
+macro_rules! model_statics {
+    ($info:path, $variables:path) => {
+        fn info() -> &'static $crate::ModelInfo {
+            &$info
+        }
+
+        fn variables() -> &'static [$crate::Variable] {
+            &$variables
+        }
+    };
+}
+
 /// A model core. Value references passed in are guaranteed by the adapter to be in
 /// [`Model::variables`] with the matching type; Reals are finite.
 pub trait Model: Clone + Send + 'static {

@@ -147,6 +147,40 @@ impl Table {
     }
 }
 
+/// The Real start values by value reference, in `n` slots (0 where no Real has a start: the
+/// outputs', and the value references of other types): the vector a model keeps its Reals in.
+pub fn real_starts(vars: &[Variable], n: usize) -> Vec<f64> {
+    let mut reals = vec![0.0; n];
+    for v in vars {
+        if let Start::Real(Some(s)) = v.start {
+            reals[v.value_reference as usize] = s;
+        }
+    }
+    reals
+}
+
+/// An Integer variable for [`Table::push`]: a parameter is fixed with an exact start, any other
+/// causality (an input) discrete; no unit, and no output depends on it directly.
+pub fn integer(
+    name: impl Into<String>, causality: Causality, start: i32, min: Option<f64>, max: Option<f64>,
+    description: impl Into<String>,
+) -> Variable {
+    let parameter = causality == Causality::Parameter;
+    Variable {
+        name: name.into(),
+        value_reference: 0,
+        causality,
+        variability: if parameter { Variability::Fixed } else { Variability::Discrete },
+        initial: parameter.then_some(Initial::Exact),
+        start: Start::Integer(Some(start)),
+        unit: None,
+        min,
+        max,
+        description: description.into(),
+        feedthrough: false,
+    }
+}
+
 /// What is wrong with a model's table against its value-reference constants: each `(name, vr)`
 /// of `named` must be the variable `name` with that value reference, and every unit a variable
 /// uses must be declared in `units`. One line per fault; empty when the table agrees. For the
@@ -169,6 +203,20 @@ pub fn faults(vars: &[Variable], units: &[Unit], named: &[(&str, u32)]) -> Vec<S
         }
     }
     faults
+}
+
+/// Panics, listing them, on the [`faults`] of `named` and when the value references are not
+/// `0..n_vr` in table order but for `reserved` (those a published FMU gave to something outside
+/// the table, see [`Table::reserve`]). The FMU crates' tests state their constants with this.
+pub fn assert_agrees(
+    vars: &[Variable], units: &[Unit], named: &[(&str, u32)], n_vr: usize, reserved: &[u32],
+) {
+    let mut faults = faults(vars, units, named);
+    let expected = (0..n_vr as u32).filter(|r| !reserved.contains(r));
+    if !vars.iter().map(|v| v.value_reference).eq(expected) {
+        faults.push(format!("value references are not 0..{n_vr} in order but for {reserved:?}"));
+    }
+    assert!(faults.is_empty(), "{faults:#?}");
 }
 
 #[cfg(test)]
@@ -226,5 +274,62 @@ mod tests {
             faults(&vars, &mn, &[("x[2]", 0), ("z", 3)]),
             ["x[2]: value reference 1, the constant says 0", "no variable z"]
         );
+    }
+
+    #[test]
+    fn real_starts_put_each_real_start_at_its_value_reference() {
+        let mut t = Table::new(true);
+        t.inputs("x", &[1.5, -2.0], &[], "");
+        t.push(integer("i", Causality::Parameter, 7, None, None, ""));
+        t.outputs("y", 1, &[], "");
+        t.parameters("p", &[4.0], &[], "");
+        assert_eq!(real_starts(&t.into_vec(), 6), [1.5, -2.0, 0.0, 0.0, 4.0, 0.0]);
+    }
+
+    #[test]
+    fn an_integer_parameter_is_fixed_and_exact_an_integer_input_discrete() {
+        let p = integer("p", Causality::Parameter, 2, Some(1.0), Some(3.0), "d");
+        assert_eq!(
+            (p.variability, p.initial, p.start),
+            (Variability::Fixed, Some(Initial::Exact), Start::Integer(Some(2)))
+        );
+        assert_eq!(
+            (p.name.as_str(), p.min, p.max, p.unit, p.feedthrough),
+            ("p", Some(1.0), Some(3.0), None, false)
+        );
+        let u = integer(String::from("u"), Causality::Input, 0, None, None, String::from("e"));
+        assert_eq!(
+            (u.variability, u.initial, u.description.as_str()),
+            (Variability::Discrete, None, "e")
+        );
+    }
+
+    /// A table of `x` (vr 0), a reserved vr 1, and `y` (vr 2), with the unit it uses declared.
+    fn gapped() -> (Vec<Variable>, [Unit; 1]) {
+        let mut t = Table::new(true);
+        t.inputs("x", &[0.0], &["m"], "");
+        t.reserve();
+        t.outputs("y", 1, &[], "");
+        (t.into_vec(), [Unit { name: "m", m: 1, ..Unit::default() }])
+    }
+
+    #[test]
+    fn assert_agrees_accepts_a_table_dense_but_for_its_reserved_references() {
+        let (vars, m) = gapped();
+        assert_agrees(&vars, &m, &[("x", 0), ("y", 2)], 3, &[1]);
+    }
+
+    #[test]
+    #[should_panic(expected = "value references are not 0..3 in order but for []")]
+    fn assert_agrees_refuses_a_gap_it_was_not_told_of() {
+        let (vars, m) = gapped();
+        assert_agrees(&vars, &m, &[("x", 0), ("y", 2)], 3, &[]);
+    }
+
+    #[test]
+    #[should_panic(expected = "y: value reference 2, the constant says 1")]
+    fn assert_agrees_refuses_a_wrong_constant() {
+        let (vars, m) = gapped();
+        assert_agrees(&vars, &m, &[("y", 1)], 3, &[1]);
     }
 }

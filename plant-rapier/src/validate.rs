@@ -23,6 +23,15 @@ fn positive(what: &'static str, x: f64) -> Result<(), PlantError> {
     }
 }
 
+/// `x` finite and >= 0, else an error naming `what` (NaN is `NotFinite`, a negative `OutOfRange`).
+fn non_negative(what: &'static str, x: f64) -> Result<(), PlantError> {
+    if finite(what, x)? >= 0.0 {
+        Ok(())
+    } else {
+        Err(PlantError::OutOfRange { what, value: x, expected: ">= 0" })
+    }
+}
+
 impl PlantConfig {
     /// Every check `RapierPlant::new` makes; also usable on its own (the FMU calls it when it
     /// leaves initialization mode).
@@ -76,13 +85,7 @@ impl PlantConfig {
             });
         }
         positive("f_max", self.f_max)?;
-        if finite("time_constant", self.time_constant)? < 0.0 {
-            return Err(PlantError::OutOfRange {
-                what: "time_constant",
-                value: self.time_constant,
-                expected: ">= 0",
-            });
-        }
+        non_negative("time_constant", self.time_constant)?;
         positive("max_substep", self.max_substep)?;
         if let Some(c) = &self.current_process {
             c.validate()?;
@@ -95,13 +98,7 @@ impl PlantConfig {
         }
         if let Some(b) = &self.seabed {
             finite("seabed depth", b.depth)?;
-            if finite("seabed friction", b.friction)? < 0.0 {
-                return Err(PlantError::OutOfRange {
-                    what: "seabed friction",
-                    value: b.friction,
-                    expected: ">= 0",
-                });
-            }
+            non_negative("seabed friction", b.friction)?;
             if !(0.0..=1.0).contains(&finite("seabed restitution", b.restitution)?) {
                 return Err(PlantError::OutOfRange {
                     what: "seabed restitution",

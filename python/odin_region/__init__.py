@@ -12,6 +12,7 @@
 The Dask campaign runner is the wheel's second top-level package, under its own name:
 `import odin_campaign`, `python -m odin_campaign FILE`.
 """
+import importlib
 import importlib.metadata
 import json
 import os
@@ -75,14 +76,16 @@ def odin_sim_path() -> pathlib.Path:
     return pathlib.Path(found)
 
 
-def _pandas():
+def _extra(extra: str, user: str, provides: str, *modules: str):
+    """The first of `modules`, imported with the others. They are imported only when `user` (the
+    part of odin_region that needs them) runs, so that the package works without its extras; when
+    one is missing, the ImportError says which extra to install."""
     try:
-        import pandas
-        import pyarrow  # noqa: F401  (pandas.read_parquet's engine)
+        imported = [importlib.import_module(m) for m in modules]
     except ImportError as e:
-        hint = _EXTRAS_HINT["pandas"]
-        raise ImportError(f"odin_region.run needs the extra 'pandas' (pandas and pyarrow): {hint} ({e})") from e
-    return pandas
+        hint = _EXTRAS_HINT[extra]
+        raise ImportError(f"odin_region.{user} needs the extra '{extra}' ({provides}): {hint} ({e})") from e
+    return imported[0]
 
 
 def _records(out: pathlib.Path) -> list:
@@ -117,7 +120,8 @@ def run(out, *args):
     ODIN_CONTROLLER_FMU says otherwise. Returns (summary, runs): summary.json as a DataFrame, one
     row per run, and {run name: DataFrame of its Parquet file}, the names as summary.json's
     (`no_fault_region`, ...)."""
-    pandas = _pandas()
+    # pyarrow is pandas.read_parquet's engine.
+    pandas = _extra("pandas", "run", "pandas and pyarrow", "pandas", "pyarrow")
     args = [str(a) for a in args]
     for flag in _RUN_OWNS:
         if any(a == flag or a.startswith(flag + "=") for a in args):

@@ -27,7 +27,7 @@ import time
 
 import numpy as np
 
-from . import _EXTRAS_HINT, _records, _run_file
+from . import _extra, _records, _run_file
 
 RRD_NAME = "run.rrd"
 TIMELINE = "t"
@@ -147,21 +147,12 @@ def _log_plots(rr, rec, name, cols):
         rec.send_columns(f"plots/{name}/{key}", indexes=times, columns=rr.Scalars.columns(scalars=values))
 
 
-def _rerun():
-    try:
-        import rerun
-    except ImportError as e:
-        hint = _EXTRAS_HINT["rerun"]
-        raise ImportError(f"odin_region.rerun needs the extra 'rerun' (rerun-sdk): {hint} ({e})") from e
-    return rerun
-
-
 def export(out, rrd=None):
     """Writes the run folder `out` as one Rerun recording to `rrd` (default OUT/run.rrd) and
     returns its path. Refused, naming the file: a folder without summary.json or with an
     incomplete manifest, a summary entry without κ_r or a run file, a run file without a column
     the export draws. Run files are CSV or Parquet, as odin-sim wrote them."""
-    rr = _rerun()
+    rr = _extra("rerun", "rerun", "rerun-sdk", "rerun")
     out = pathlib.Path(out)
     records = _records(out)
     files = [out / _run_file(out, r, k) for k, r in enumerate(records)]

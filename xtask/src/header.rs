@@ -65,24 +65,14 @@ struct Interface {
 
 fn interface(fmi: Fmi) -> Interface {
     use fmi_shell::{fmi2, fmi3};
-    match fmi {
-        Fmi::V2 => Interface {
-            include: "fmi2Functions.h",
-            dir: "include",
-            version: "2.0",
-            own_functions: &fmi2::types::FUNCTION_NAMES,
-            other_functions: &fmi3::types::FUNCTION_NAMES,
-            typedefs: fmi2::types::TYPEDEF_NAMES,
-        },
-        Fmi::V3 => Interface {
-            include: "fmi3Functions.h",
-            dir: "include3",
-            version: "3.0",
-            own_functions: &fmi3::types::FUNCTION_NAMES,
-            other_functions: &fmi2::types::FUNCTION_NAMES,
-            typedefs: fmi3::types::TYPEDEF_NAMES,
-        },
-    }
+    // One row per interface; a library exporting both also contains the other's functions.
+    let (v2, v3): (&'static [&str], &'static [&str]) =
+        (&fmi2::types::FUNCTION_NAMES, &fmi3::types::FUNCTION_NAMES);
+    let (include, dir, version, own_functions, other_functions, typedefs) = match fmi {
+        Fmi::V2 => ("fmi2Functions.h", "include", "2.0", v2, v3, fmi2::types::TYPEDEF_NAMES),
+        Fmi::V3 => ("fmi3Functions.h", "include3", "3.0", v3, v2, fmi3::types::TYPEDEF_NAMES),
+    };
+    Interface { include, dir, version, own_functions, other_functions, typedefs }
 }
 
 fn config(fmu: &Fmu, i: &Interface) -> cbindgen::Config {

@@ -3,7 +3,7 @@
 //! sees the new inputs) and integrates θ̂ over each communication step.
 
 use super::variables::{vr, INFO, VARIABLES};
-use fmi_shell::{Message, Model, ModelError, ModelInfo, ModelResult, Start, Status, Variable};
+use fmi_shell::{Message, Model, ModelError, ModelResult, Status};
 use region_control::allocation::{validate_f_max, AllocationStatus, Allocator, AllocatorKind};
 use region_control::controller::{Controller, Inputs, ReferenceSource};
 use region_control::law::{Gains, LawKind, RobustGains};
@@ -170,8 +170,51 @@ impl ControllerModel {
         self.messages.push(Message { status: msg_status, category, text });
         self.reported_status = status;
     }
+}
 
-    fn check_input(vr: u32, value: f64) -> ModelResult<()> {
+impl Model for ControllerModel {
+    fmi_shell::model_statics!(INFO, VARIABLES);
+
+    fn fmi3_time_value_reference() -> Option<u32> {
+        Some(vr::FMI3_TIME)
+    }
+
+    fn new() -> Self {
+        Self {
+            // Indexed by value reference; the slots of the Integer and Boolean variables stay unused.
+            reals: fmi_shell::table::real_starts(&VARIABLES, vr::N_VR),
+            reference: 0,
+            allocator: 0,
+            law: LawKind::default(),
+            allocation_status: 0,
+            inside_region: false,
+            time: 0.0,
+            controller: None,
+            outputs_stale: true,
+            reported_status: AllocationStatus::Ok,
+            messages: Vec::new(),
+        }
+    }
+
+    fn get_real(&mut self, vr: u32) -> ModelResult<f64> {
+        if vr::is_real_output(vr) {
+            self.refresh_outputs()?;
+        }
+        Ok(self.reals[vr as usize])
+    }
+
+    fn set_real(&mut self, vr: u32, value: f64) -> ModelResult<()> {
+        self.check_real(vr, value)?;
+        self.reals[vr as usize] = value;
+        if vr::is_real_parameter(vr) {
+            // A parameter (only settable before initialization ends): rebuild on demand.
+            self.controller = None;
+        }
+        self.outputs_stale = true;
+        Ok(())
+    }
+
+    fn check_real(&self, vr: u32, value: f64) -> ModelResult<()> {
         // η, ν and η_d with its derivatives (the 30 values a master sets every step) may be any
         // finite number, which the shell has checked: skip the tests below for them.
         if vr < vr::REGION_SCALE {
@@ -218,69 +261,9 @@ impl ControllerModel {
         }
         Ok(())
     }
-}
 
-impl Model for ControllerModel {
-    fn info() -> &'static ModelInfo {
-        &INFO
-    }
-
-    fn variables() -> &'static [Variable] {
-        &VARIABLES
-    }
-
-    fn fmi3_time_value_reference() -> Option<u32> {
-        Some(vr::FMI3_TIME)
-    }
-
-    fn new() -> Self {
-        // Indexed by value reference; the slots of the Integer and Boolean variables stay unused.
-        let mut reals = vec![0.0; vr::N_VR];
-        for v in VARIABLES.iter() {
-            if let Start::Real(Some(s)) = v.start {
-                reals[v.value_reference as usize] = s;
-            }
-        }
-        Self {
-            reals,
-            reference: 0,
-            allocator: 0,
-            law: LawKind::default(),
-            allocation_status: 0,
-            inside_region: false,
-            time: 0.0,
-            controller: None,
-            outputs_stale: true,
-            reported_status: AllocationStatus::Ok,
-            messages: Vec::new(),
-        }
-    }
-
-    fn get_real(&mut self, vr: u32) -> ModelResult<f64> {
-        if vr::is_real_output(vr) {
-            self.refresh_outputs()?;
-        }
-        Ok(self.reals[vr as usize])
-    }
-
-    fn set_real(&mut self, vr: u32, value: f64) -> ModelResult<()> {
-        Self::check_input(vr, value)?;
-        self.reals[vr as usize] = value;
-        if vr::is_real_parameter(vr) {
-            // A parameter (only settable before initialization ends): rebuild on demand.
-            self.controller = None;
-        }
-        self.outputs_stale = true;
-        Ok(())
-    }
-
-    fn check_real(&self, vr: u32, value: f64) -> ModelResult<()> {
-        Self::check_input(vr, value)
-    }
-
-    /// Integers are set rarely (parameters): a trial on a copy checks exactly what set_integer does.
     fn check_integer(&self, vr: u32, value: i32) -> ModelResult<()> {
-        self.clone().set_integer(vr, value)
+        fmi_shell::check_integer_on_copy(self, vr, value)
     }
 
     fn max_step_size(&self) -> f64 {

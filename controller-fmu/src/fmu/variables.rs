@@ -1,6 +1,7 @@
 //! The controller FMU's variables: this table is the single source of truth for value
 //! references, causality, units and start values, from which `modelDescription.xml` is generated.
 
+use fmi_shell::table::integer;
 use fmi_shell::{Causality, Initial, ModelInfo, Start, Table, Unit, Variability, Variable};
 use region_control::allocation::F_MAX_DEFAULT;
 use region_control::law::{default_theta_hat_start, Gains, LawKind};
@@ -217,35 +218,23 @@ fn build() -> Vec<Variable> {
     ] {
         t.bound(first, n, Some(min), max);
     }
-    t.push(Variable {
-        name: "reference".into(),
-        value_reference: vr::REFERENCE,
-        causality: Causality::Parameter,
-        variability: Variability::Fixed,
-        initial: Some(Initial::Exact),
-        start: Start::Integer(Some(0)),
-        unit: None,
-        min: Some(0.0),
-        max: Some(1.0),
-        description:
-            "Source of the reference: 0 = the eta_d inputs, 1 = the scenario path built in".into(),
-        feedthrough: false,
-    });
-    t.push(Variable {
-        name: "allocator".into(),
-        value_reference: vr::ALLOCATOR,
-        causality: Causality::Parameter,
-        variability: Variability::Fixed,
-        initial: Some(Initial::Exact),
-        start: Start::Integer(Some(0)),
-        unit: None,
-        min: Some(0.0),
-        max: Some(3.0),
-        description: "Thrust allocation: 0 = weighted pseudoinverse (paper eq. 20), 1 = saturation-weighted (Remark 4), \
-                      2 = l-infinity minimax (Remark 2), 3 = box-constrained least squares |F_i| <= F_max (docs/allocation.md)"
-            .into(),
-        feedthrough: false,
-    });
+    t.push(integer(
+        "reference",
+        Causality::Parameter,
+        0,
+        Some(0.0),
+        Some(1.0),
+        "Source of the reference: 0 = the eta_d inputs, 1 = the scenario path built in",
+    ));
+    t.push(integer(
+        "allocator",
+        Causality::Parameter,
+        0,
+        Some(0.0),
+        Some(3.0),
+        "Thrust allocation: 0 = weighted pseudoinverse (paper eq. 20), 1 = saturation-weighted (Remark 4), \
+         2 = l-infinity minimax (Remark 2), 3 = box-constrained least squares |F_i| <= F_max (docs/allocation.md)",
+    ));
     t.push(Variable {
         name: "allocation_status".into(),
         value_reference: vr::ALLOCATION_STATUS,
@@ -273,19 +262,14 @@ fn build() -> Vec<Variable> {
         feedthrough: true,
     });
     let laws = region_control::numbered::range::<LawKind>();
-    t.push(Variable {
-        name: "law".into(),
-        value_reference: vr::LAW,
-        causality: Causality::Parameter,
-        variability: Variability::Fixed,
-        initial: Some(Initial::Exact),
-        start: Start::Integer(Some(LawKind::default().index())),
-        unit: None,
-        min: Some(f64::from(*laws.start())),
-        max: Some(f64::from(*laws.end())),
-        description: LawKind::description(),
-        feedthrough: false,
-    });
+    t.push(integer(
+        "law",
+        Causality::Parameter,
+        LawKind::default().index(),
+        Some(f64::from(*laws.start())),
+        Some(f64::from(*laws.end())),
+        LawKind::description(),
+    ));
     t.parameters(
         "fade_band",
         &[rg.fade_band],
@@ -358,61 +342,3 @@ fn build() -> Vec<Variable> {
 }
 
 pub static VARIABLES: LazyLock<Vec<Variable>> = LazyLock::new(build);
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn value_reference_constants_name_the_right_variables() {
-        let named = [
-            ("eta[1]", vr::ETA),
-            ("nu[1]", vr::NU),
-            ("eta_d[1]", vr::ETA_D),
-            ("eta_d_dot[1]", vr::ETA_D_DOT),
-            ("eta_d_ddot[1]", vr::ETA_D_DDOT),
-            ("region_scale[1]", vr::REGION_SCALE),
-            ("region_scale_dot[1]", vr::REGION_SCALE_DOT),
-            ("region_scale_ddot[1]", vr::REGION_SCALE_DDOT),
-            ("thruster_health[1]", vr::THRUSTER_HEALTH),
-            ("kappa_r", vr::KAPPA_R),
-            ("k_p", vr::K_P),
-            ("alpha", vr::ALPHA),
-            ("K_v[1]", vr::K_V),
-            ("L_d[1]", vr::L_D),
-            ("theta_hat_start[1]", vr::THETA_HAT_START),
-            ("F_max", vr::F_MAX),
-            ("allocation_wrench_error", vr::ALLOCATION_WRENCH_ERROR),
-            ("allocator", vr::ALLOCATOR),
-            ("F_th[1]", vr::F_TH),
-            ("tau[1]", vr::TAU),
-            ("tau_alloc[1]", vr::TAU_ALLOC),
-            ("region_f", vr::REGION_F),
-            ("theta_hat[1]", vr::THETA_HAT),
-            ("theta_hat[8]", vr::THETA_HAT + 7),
-            ("reference", vr::REFERENCE),
-            ("allocation_status", vr::ALLOCATION_STATUS),
-            ("inside_region", vr::INSIDE_REGION),
-            ("law", vr::LAW),
-            ("fade_band", vr::FADE_BAND),
-            ("region_error_max", vr::REGION_ERROR_MAX),
-            ("theta_min[1]", vr::THETA_MIN),
-            ("theta_max[1]", vr::THETA_MAX),
-            ("disturbance_gain[1]", vr::DISTURBANCE_GAIN),
-            ("disturbance_max", vr::DISTURBANCE_MAX),
-            ("disturbance_band", vr::DISTURBANCE_BAND),
-            ("disturbance_hat[1]", vr::DISTURBANCE_HAT),
-            ("disturbance_hat[3]", vr::DISTURBANCE_HAT + 2),
-            ("region_margin", vr::REGION_MARGIN),
-            ("approach_deceleration", vr::APPROACH_DECELERATION),
-        ];
-        let faults = fmi_shell::table::faults(&VARIABLES, &UNITS, &named);
-        assert!(faults.is_empty(), "{faults:#?}");
-        // Dense and sorted but for the FMI 3.0 face's time.
-        let expected = (0..vr::N_VR as u32).filter(|&r| r != vr::FMI3_TIME);
-        assert!(
-            VARIABLES.iter().map(|v| v.value_reference).eq(expected),
-            "value references are dense and sorted"
-        );
-    }
-}

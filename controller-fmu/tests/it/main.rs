@@ -7,3 +7,4 @@ mod fuzz_controller_abi;
 mod fuzz_controller_abi3;
 mod model_description;
 mod reset;
+mod variables;

@@ -12,6 +12,30 @@ macro_rules! __fmi2_api_of_exports {
     };
 }
 
+/// FMI 2.0's Get and Set functions of the four value types: `function name(values pointer)`,
+/// each `(c, vr, nvr, value)` passed on to the generic function.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __fmi2_value_exports {
+    ($($to:ident $name:ident($values:ty)),* $(,)?) => {
+        $crate::__forward_exports! {$(
+            $name(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: $values)
+                -> fmi2Status => $to;
+        )*}
+    };
+}
+
+/// FMI 2.0's five status queries: `function name(value type)`, each `(c, s, value)`.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __fmi2_status_exports {
+    ($($to:ident $name:ident($value:ty)),* $(,)?) => {
+        $crate::__forward_exports! {$(
+            $name(c: fmi2Component, s: fmi2StatusKind, value: *mut $value) -> fmi2Status => $to;
+        )*}
+    };
+}
+
 #[macro_export]
 macro_rules! export_fmi2 {
     ($model:ty) => {
@@ -41,230 +65,64 @@ macro_rules! export_fmi2 {
             pub extern "C" fn fmi2GetVersion() -> *const c_char {
                 f::get_version()
             }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetDebugLogging(
-                c: fmi2Component, loggingOn: fmi2Boolean, nCategories: usize,
-                categories: *const fmi2String,
-            ) -> fmi2Status {
-                f::set_debug_logging::<M>(c, loggingOn, nCategories, categories)
+            $crate::__set_debug_logging_export!(
+                fmi2SetDebugLogging(c: fmi2Component, fmi2Boolean, fmi2String) -> fmi2Status
+            );
+            $crate::__forward_exports! {
+                fmi2Instantiate(
+                    instanceName: fmi2String, fmuType: fmi2Type, fmuGUID: fmi2String,
+                    fmuResourceLocation: fmi2String, functions: *const fmi2CallbackFunctions,
+                    visible: fmi2Boolean, loggingOn: fmi2Boolean,
+                ) -> fmi2Component => instantiate;
+                fmi2SetupExperiment(
+                    c: fmi2Component, toleranceDefined: fmi2Boolean, tolerance: fmi2Real,
+                    startTime: fmi2Real, stopTimeDefined: fmi2Boolean, stopTime: fmi2Real,
+                ) -> fmi2Status => setup_experiment;
+                fmi2FreeInstance(c: fmi2Component) => free_instance;
+                fmi2GetDirectionalDerivative(
+                    c: fmi2Component, vUnknown_ref: *const fmi2ValueReference, nUnknown: usize,
+                    vKnown_ref: *const fmi2ValueReference, nKnown: usize,
+                    dvKnown: *const fmi2Real, dvUnknown: *mut fmi2Real,
+                ) -> fmi2Status => get_directional_derivative;
+                fmi2SetRealInputDerivatives(
+                    c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize,
+                    order: *const fmi2Integer, value: *const fmi2Real,
+                ) -> fmi2Status => set_real_input_derivatives;
+                fmi2GetRealOutputDerivatives(
+                    c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize,
+                    order: *const fmi2Integer, value: *mut fmi2Real,
+                ) -> fmi2Status => get_real_output_derivatives;
+                fmi2DoStep(
+                    c: fmi2Component, currentCommunicationPoint: fmi2Real,
+                    communicationStepSize: fmi2Real,
+                    noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
+                ) -> fmi2Status => do_step;
             }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2Instantiate(
-                instanceName: fmi2String, fmuType: fmi2Type, fmuGUID: fmi2String,
-                fmuResourceLocation: fmi2String, functions: *const fmi2CallbackFunctions,
-                visible: fmi2Boolean, loggingOn: fmi2Boolean,
-            ) -> fmi2Component {
-                f::instantiate::<M>(
-                    instanceName,
-                    fmuType,
-                    fmuGUID,
-                    fmuResourceLocation,
-                    functions,
-                    visible,
-                    loggingOn,
-                )
+            $crate::__instance_exports! { c: fmi2Component, fmi2Status;
+                fmi2EnterInitializationMode => enter_initialization_mode,
+                fmi2ExitInitializationMode => exit_initialization_mode,
+                fmi2Terminate => terminate, fmi2Reset => reset, fmi2CancelStep => cancel_step,
             }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-                f::free_instance::<M>(c)
+            $crate::__fmi2_value_exports! {
+                get_real fmi2GetReal(*mut fmi2Real), set_real fmi2SetReal(*const fmi2Real),
+                get_integer fmi2GetInteger(*mut fmi2Integer),
+                set_integer fmi2SetInteger(*const fmi2Integer),
+                get_boolean fmi2GetBoolean(*mut fmi2Boolean),
+                set_boolean fmi2SetBoolean(*const fmi2Boolean),
+                get_string fmi2GetString(*mut fmi2String),
+                set_string fmi2SetString(*const fmi2String),
             }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetupExperiment(
-                c: fmi2Component, toleranceDefined: fmi2Boolean, tolerance: fmi2Real,
-                startTime: fmi2Real, stopTimeDefined: fmi2Boolean, stopTime: fmi2Real,
-            ) -> fmi2Status {
-                f::setup_experiment::<M>(
-                    c,
-                    toleranceDefined,
-                    tolerance,
-                    startTime,
-                    stopTimeDefined,
-                    stopTime,
-                )
+            $crate::__fmi2_status_exports! {
+                get_status fmi2GetStatus(fmi2Status), get_real_status fmi2GetRealStatus(fmi2Real),
+                get_integer_status fmi2GetIntegerStatus(fmi2Integer),
+                get_boolean_status fmi2GetBooleanStatus(fmi2Boolean),
+                get_string_status fmi2GetStringStatus(fmi2String),
             }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
-                f::enter_initialization_mode::<M>(c)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
-                f::exit_initialization_mode::<M>(c)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
-                f::terminate::<M>(c)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
-                f::reset::<M>(c)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetReal(
-                c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Real,
-            ) -> fmi2Status {
-                f::get_real::<M>(c, vr, nvr, value)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetInteger(
-                c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize,
-                value: *mut fmi2Integer,
-            ) -> fmi2Status {
-                f::get_integer::<M>(c, vr, nvr, value)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetBoolean(
-                c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize,
-                value: *mut fmi2Boolean,
-            ) -> fmi2Status {
-                f::get_boolean::<M>(c, vr, nvr, value)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetString(
-                c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2String,
-            ) -> fmi2Status {
-                f::get_string::<M>(c, vr, nvr, value)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetReal(
-                c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Real,
-            ) -> fmi2Status {
-                f::set_real::<M>(c, vr, nvr, value)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetInteger(
-                c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize,
-                value: *const fmi2Integer,
-            ) -> fmi2Status {
-                f::set_integer::<M>(c, vr, nvr, value)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetBoolean(
-                c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize,
-                value: *const fmi2Boolean,
-            ) -> fmi2Status {
-                f::set_boolean::<M>(c, vr, nvr, value)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetString(
-                c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize,
-                value: *const fmi2String,
-            ) -> fmi2Status {
-                f::set_string::<M>(c, vr, nvr, value)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetFMUstate(
-                c: fmi2Component, FMUstate: *mut fmi2FMUstate,
-            ) -> fmi2Status {
-                f::get_fmu_state::<M>(c, FMUstate)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetFMUstate(
-                c: fmi2Component, FMUstate: fmi2FMUstate,
-            ) -> fmi2Status {
-                f::set_fmu_state::<M>(c, FMUstate)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2FreeFMUstate(
-                c: fmi2Component, FMUstate: *mut fmi2FMUstate,
-            ) -> fmi2Status {
-                f::free_fmu_state::<M>(c, FMUstate)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
-                c: fmi2Component, FMUstate: fmi2FMUstate, size: *mut usize,
-            ) -> fmi2Status {
-                f::serialized_fmu_state_size::<M>(c, FMUstate, size)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SerializeFMUstate(
-                c: fmi2Component, FMUstate: fmi2FMUstate, serializedState: *mut fmi2Byte,
-                size: usize,
-            ) -> fmi2Status {
-                f::serialize_fmu_state::<M>(c, FMUstate, serializedState, size)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
-                c: fmi2Component, serializedState: *const fmi2Byte, size: usize,
-                FMUstate: *mut fmi2FMUstate,
-            ) -> fmi2Status {
-                f::de_serialize_fmu_state::<M>(c, serializedState, size, FMUstate)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
-                c: fmi2Component, vUnknown_ref: *const fmi2ValueReference, nUnknown: usize,
-                vKnown_ref: *const fmi2ValueReference, nKnown: usize, dvKnown: *const fmi2Real,
-                dvUnknown: *mut fmi2Real,
-            ) -> fmi2Status {
-                f::get_directional_derivative::<M>(
-                    c,
-                    vUnknown_ref,
-                    nUnknown,
-                    vKnown_ref,
-                    nKnown,
-                    dvKnown,
-                    dvUnknown,
-                )
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
-                c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize,
-                order: *const fmi2Integer, value: *const fmi2Real,
-            ) -> fmi2Status {
-                f::set_real_input_derivatives::<M>(c, vr, nvr, order, value)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
-                c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize,
-                order: *const fmi2Integer, value: *mut fmi2Real,
-            ) -> fmi2Status {
-                f::get_real_output_derivatives::<M>(c, vr, nvr, order, value)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2DoStep(
-                c: fmi2Component, currentCommunicationPoint: fmi2Real,
-                communicationStepSize: fmi2Real, noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
-            ) -> fmi2Status {
-                f::do_step::<M>(
-                    c,
-                    currentCommunicationPoint,
-                    communicationStepSize,
-                    noSetFMUStatePriorToCurrentPoint,
-                )
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
-                f::cancel_step::<M>(c)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetStatus(
-                c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Status,
-            ) -> fmi2Status {
-                f::get_status::<M>(c, s, value)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetRealStatus(
-                c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Real,
-            ) -> fmi2Status {
-                f::get_real_status::<M>(c, s, value)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetIntegerStatus(
-                c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Integer,
-            ) -> fmi2Status {
-                f::get_integer_status::<M>(c, s, value)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetBooleanStatus(
-                c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Boolean,
-            ) -> fmi2Status {
-                f::get_boolean_status::<M>(c, s, value)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetStringStatus(
-                c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2String,
-            ) -> fmi2Status {
-                f::get_string_status::<M>(c, s, value)
-            }
+            $crate::__fmu_state_exports!(
+                c: fmi2Component, FMUstate: fmi2FMUstate, fmi2Byte, fmi2Status;
+                fmi2GetFMUstate, fmi2SetFMUstate, fmi2FreeFMUstate, fmi2SerializedFMUstateSize,
+                fmi2SerializeFMUstate, fmi2DeSerializeFMUstate => de_serialize_fmu_state
+            );
         }
     };
 }

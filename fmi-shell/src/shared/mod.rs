@@ -9,6 +9,7 @@
 //! resolves ([`Fmi`]), the description's version-specific elements.
 
 pub mod checks;
+mod exports;
 pub mod ffi;
 pub(crate) mod fmu_state;
 pub(crate) mod guard;

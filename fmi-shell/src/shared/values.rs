@@ -139,6 +139,58 @@ pub(crate) unsafe fn set_values<M: Model, V: Fmi, T: Copy, C: Copy>(
     })
 }
 
+/// The numbers the models take: FMI 2.0's Real and Integer, FMI 3.0's Float64 and Int32 (the
+/// same C types in both), with what a Set of them checks and calls.
+pub(crate) trait Number: Copy {
+    const TYPE: VarType;
+    /// The check of a value from C against its variable.
+    fn from_c(v: &Variable, x: Self) -> CallResult<Self>;
+    fn check<M: Model>(m: &M, vr: u32, x: Self) -> ModelResult<()>;
+    fn set<M: Model>(m: &mut M, vr: u32, x: Self) -> ModelResult<()>;
+}
+
+macro_rules! number {
+    ($t:ty, $type:ident, $from_c:ident, $check:ident, $set:ident) => {
+        impl Number for $t {
+            const TYPE: VarType = VarType::$type;
+            fn from_c(v: &Variable, x: $t) -> CallResult<$t> {
+                $from_c(v, x)
+            }
+            fn check<M: Model>(m: &M, vr: u32, x: $t) -> ModelResult<()> {
+                m.$check(vr, x)
+            }
+            fn set<M: Model>(m: &mut M, vr: u32, x: $t) -> ModelResult<()> {
+                m.$set(vr, x)
+            }
+        }
+    };
+}
+number!(f64, Real, real_from_c, check_real, set_real);
+number!(i32, Integer, integer_from_c, check_integer, set_integer);
+
+/// A Set of [`Number`]s: [`set_values`] with the type's checks and the model's setter.
+///
+/// # Safety
+/// As [`set_values`].
+pub(crate) unsafe fn set_numbers<M: Model, V: Fmi, T: Number>(
+    c: *mut c_void, function: &str, call: V::Call, vr: *const u32, nvr: usize, values: *const T,
+    n_values: usize,
+) -> Status {
+    set_values::<M, V, T, T>(
+        c,
+        function,
+        call,
+        vr,
+        nvr,
+        values,
+        n_values,
+        T::TYPE,
+        T::from_c,
+        T::check::<M>,
+        T::set::<M>,
+    )
+}
+
 /// A Real from C: finite and within the variable's `[min, max]`.
 pub(crate) fn real_from_c(v: &Variable, x: f64) -> CallResult<f64> {
     if !x.is_finite() {

@@ -9,7 +9,7 @@
 //! state; a later step of another length is refused.
 
 use super::variables::{vr, INFO, VARIABLES};
-use fmi_shell::{Model, ModelError, ModelInfo, ModelResult, Start, Variable};
+use fmi_shell::{Model, ModelError, ModelResult};
 use navigation::axis::AxisWave;
 use navigation::observer::SNAPSHOT_LEN;
 use navigation::{
@@ -176,21 +176,10 @@ impl NavigationModel {
 const FIXED_BYTES: usize = 8 * vr::N_REAL + 4 * 5 + 4 * 5 + 4 + 1 + 8 + 1;
 
 impl Model for NavigationModel {
-    fn info() -> &'static ModelInfo {
-        &INFO
-    }
-
-    fn variables() -> &'static [Variable] {
-        &VARIABLES
-    }
+    fmi_shell::model_statics!(INFO, VARIABLES);
 
     fn new() -> Self {
-        let mut reals = vec![0.0; vr::N_REAL];
-        for v in VARIABLES.iter() {
-            if let Start::Real(Some(s)) = v.start {
-                reals[v.value_reference as usize] = s;
-            }
-        }
+        let reals = fmi_shell::table::real_starts(&VARIABLES, vr::N_REAL);
         Self { reals, counts: [0; 5], used: [0; 5], kind: 2, step: None, observer: None }
     }
 
@@ -206,7 +195,7 @@ impl Model for NavigationModel {
     }
 
     fn set_real(&mut self, vr: u32, value: f64) -> ModelResult<()> {
-        Self::check_input(vr, value)?;
+        self.check_real(vr, value)?;
         self.reals[vr as usize] = value;
         Ok(())
     }
@@ -216,7 +205,7 @@ impl Model for NavigationModel {
     }
 
     fn check_integer(&self, vr: u32, value: i32) -> ModelResult<()> {
-        self.clone().set_integer(vr, value)
+        fmi_shell::check_integer_on_copy(self, vr, value)
     }
 
     fn max_step_size(&self) -> f64 {

@@ -1,7 +1,8 @@
 //! The navigation FMU's variables: this table is the single source of truth for value
 //! references, causality, units and start values, from which `modelDescription.xml` is generated.
 
-use fmi_shell::{Causality, Initial, ModelInfo, Start, Table, Unit, Variability, Variable};
+use fmi_shell::table::integer;
+use fmi_shell::{Causality, ModelInfo, Table, Unit, Variable};
 use navigation::observer::{OUTPUT_GAIN, Q_BIAS, Q_CURRENT, Q_VELOCITY, WAVE_ZETA};
 use std::sync::LazyLock;
 
@@ -88,26 +89,6 @@ pub static INFO: ModelInfo = ModelInfo {
     can_serialize_fmu_state: true,
     fmi3_model_identifier: Some("OdinNavigation3"),
 };
-
-fn integer(
-    name: String, causality: Causality, start: i32, min: Option<f64>, max: Option<f64>,
-    description: &str,
-) -> Variable {
-    let parameter = causality == Causality::Parameter;
-    Variable {
-        name,
-        value_reference: 0,
-        causality,
-        variability: if parameter { Variability::Fixed } else { Variability::Discrete },
-        initial: parameter.then_some(Initial::Exact),
-        start: Start::Integer(Some(start)),
-        unit: None,
-        min,
-        max,
-        description: description.into(),
-        feedthrough: false,
-    }
-}
 
 fn build() -> Vec<Variable> {
     // The outputs are the observer's state after each step: no direct feedthrough (the master
@@ -230,7 +211,7 @@ fn build() -> Vec<Variable> {
         ));
     }
     t.push(integer(
-        "observer".into(),
+        "observer",
         Causality::Parameter,
         2,
         Some(1.0),
@@ -242,45 +223,3 @@ fn build() -> Vec<Variable> {
 }
 
 pub static VARIABLES: LazyLock<Vec<Variable>> = LazyLock::new(build);
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn value_reference_constants_name_the_right_variables() {
-        let named = [
-            ("eta_measured[1]", vr::ETA_MEASURED),
-            ("nu_measured[1]", vr::NU_MEASURED),
-            ("F_th[1]", vr::F_TH),
-            ("thruster_health[1]", vr::THRUSTER_HEALTH),
-            ("sensor_sigma[1]", vr::SENSOR_SIGMA),
-            ("gyro_rate", vr::GYRO_RATE),
-            ("gyro_bias_walk", vr::GYRO_BIAS_WALK),
-            ("q_velocity", vr::Q_VELOCITY),
-            ("q_current", vr::Q_CURRENT),
-            ("q_bias", vr::Q_BIAS),
-            ("output_gain", vr::OUTPUT_GAIN),
-            ("wave_omega0", vr::WAVE_OMEGA0),
-            ("wave_zeta", vr::WAVE_ZETA),
-            ("wave_sigma[1]", vr::WAVE_SIGMA),
-            ("eta_hat[1]", vr::ETA_HAT),
-            ("nu_hat[1]", vr::NU_HAT),
-            ("current_hat[1]", vr::CURRENT_HAT),
-            ("wave_position[1]", vr::WAVE_POSITION),
-            ("wave_velocity[1]", vr::WAVE_VELOCITY),
-            ("sd_position[1]", vr::SD_POSITION),
-            ("sd_velocity[1]", vr::SD_VELOCITY),
-            ("sd_attitude[3]", vr::SD_ATTITUDE + 2),
-            ("sensor_count[1]", vr::SENSOR_COUNT),
-            ("sensor_count[5]", vr::SENSOR_COUNT + 4),
-            ("observer", vr::OBSERVER),
-        ];
-        let faults = fmi_shell::table::faults(&VARIABLES, &UNITS, &named);
-        assert!(faults.is_empty(), "{faults:#?}");
-        assert!(
-            VARIABLES.iter().map(|v| v.value_reference).eq(0..vr::N_VR as u32),
-            "value references are dense and sorted"
-        );
-    }
-}

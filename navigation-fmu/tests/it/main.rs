@@ -3,3 +3,4 @@
 mod c_abi;
 mod fuzz_navigation_abi;
 mod observer_model;
+mod variables;

@@ -4,7 +4,7 @@
 
 use super::super::variables::VARIABLES;
 use super::ControllerModel;
-use fmi_shell::{Causality, ModelError, ModelResult, VarType};
+use fmi_shell::{Causality, Model, ModelError, ModelResult, VarType};
 use region_control::allocation::AllocatorKind;
 use region_control::controller::Inputs;
 
@@ -13,7 +13,7 @@ fn restored_error(what: String) -> ModelError {
 }
 
 /// Every Real of the table finite; every input and parameter within its `[min, max]` and
-/// accepted by [`ControllerModel::check_input`] (health in [0, 1], region_scale > 0, F_max > 0,
+/// accepted by `check_real` (health in [0, 1], region_scale > 0, F_max > 0,
 /// ...); the clock and the named vectors (θ̂, the allocator's memory) finite; the Integer
 /// parameters valid. A state that fails is refused by name instead of being restored: a NaN
 /// health once made the next fmi2GetReal loop forever in the allocator's SVD.
@@ -36,8 +36,7 @@ pub(super) fn restored(m: &ControllerModel, vectors: &[(&str, &[f64])]) -> Model
                 v.max.unwrap_or(f64::INFINITY)
             )));
         }
-        ControllerModel::check_input(v.value_reference, x)
-            .map_err(|e| restored_error(e.message))?;
+        m.check_real(v.value_reference, x).map_err(|e| restored_error(e.message))?;
     }
     if !m.time.is_finite() {
         return Err(restored_error(format!("time = {} is not finite", m.time)));

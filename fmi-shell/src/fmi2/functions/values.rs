@@ -6,7 +6,7 @@
 use crate::fmi2::instance::Fmi2;
 use crate::fmi2::state::Call;
 use crate::fmi2::types::*;
-use crate::shared::values::{get_values, integer_from_c, no_such_type, real_from_c, set_values};
+use crate::shared::values::{get_values, no_such_type, set_numbers, set_values};
 use crate::{Model, VarType};
 
 /// The time of the FMI 3.0 face; an FMI 2.0 value reference never resolves to it.
@@ -83,20 +83,7 @@ pub unsafe fn get_boolean<M: Model>(
 pub unsafe fn set_real<M: Model>(
     c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Real,
 ) -> fmi2Status {
-    set_values::<M, Fmi2, f64, fmi2Real>(
-        c,
-        "fmi2SetReal",
-        Call::Set,
-        vr,
-        nvr,
-        value,
-        nvr,
-        VarType::Real,
-        real_from_c,
-        M::check_real,
-        M::set_real,
-    )
-    .into()
+    set_numbers::<M, Fmi2, _>(c, "fmi2SetReal", Call::Set, vr, nvr, value, nvr).into()
 }
 
 /// # Safety
@@ -104,20 +91,7 @@ pub unsafe fn set_real<M: Model>(
 pub unsafe fn set_integer<M: Model>(
     c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Integer,
 ) -> fmi2Status {
-    set_values::<M, Fmi2, i32, fmi2Integer>(
-        c,
-        "fmi2SetInteger",
-        Call::Set,
-        vr,
-        nvr,
-        value,
-        nvr,
-        VarType::Integer,
-        integer_from_c,
-        M::check_integer,
-        M::set_integer,
-    )
-    .into()
+    set_numbers::<M, Fmi2, _>(c, "fmi2SetInteger", Call::Set, vr, nvr, value, nvr).into()
 }
 
 /// Any non-zero fmi2Boolean is true (the C convention).

@@ -11,7 +11,7 @@
 use crate::fmi3::instance::Fmi3;
 use crate::fmi3::state::Call;
 use crate::fmi3::types::*;
-use crate::shared::values::{get_values, integer_from_c, real_from_c, set_values};
+use crate::shared::values::{get_values, set_numbers, set_values};
 use crate::{Model, VarType};
 
 /// `time` is a Float64: [`Fmi3`]'s `resolve` refuses it for the other types.
@@ -92,20 +92,7 @@ pub unsafe fn set_float64<M: Model>(
     c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3Float64,
     n_values: usize,
 ) -> fmi3Status {
-    set_values::<M, Fmi3, f64, fmi3Float64>(
-        c,
-        "fmi3SetFloat64",
-        Call::Set,
-        vr,
-        nvr,
-        values,
-        n_values,
-        VarType::Real,
-        real_from_c,
-        M::check_real,
-        M::set_real,
-    )
-    .into()
+    set_numbers::<M, Fmi3, _>(c, "fmi3SetFloat64", Call::Set, vr, nvr, values, n_values).into()
 }
 
 /// # Safety
@@ -114,20 +101,7 @@ pub unsafe fn set_int32<M: Model>(
     c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3Int32,
     n_values: usize,
 ) -> fmi3Status {
-    set_values::<M, Fmi3, i32, fmi3Int32>(
-        c,
-        "fmi3SetInt32",
-        Call::Set,
-        vr,
-        nvr,
-        values,
-        n_values,
-        VarType::Integer,
-        integer_from_c,
-        M::check_integer,
-        M::set_integer,
-    )
-    .into()
+    set_numbers::<M, Fmi3, _>(c, "fmi3SetInt32", Call::Set, vr, nvr, values, n_values).into()
 }
 
 /// Any non-zero byte is true (read as `u8`, see [`crate::fmi3::types`]).
