@@ -186,14 +186,39 @@ def test_the_harbour_is_not_the_calm_default(fmu_dir, odin_sim_harbour):
     assert np.abs(eta - eta_sim[: len(eta)]).max() > 1e-3
 
 
+# fmpy's simulate_fmu raises on a refused start value without freeing the instance, and the
+# logger it was given is collected while fmpy's logging proxy still holds it: a later FMU in the
+# same process that logs then calls a dead callback (seen as a segfault in another test file's
+# fmi2GetReal). So a refused run runs in a Python of its own, which the leak dies with.
+_REFUSED_RUN = """
+import json, sys
+from fmpy import simulate_fmu
+messages = []
+logger = lambda *args: messages.append(" ".join(a.decode() if isinstance(a, bytes) else str(a) for a in args))
+try:
+    simulate_fmu(sys.argv[1], stop_time=1.0, output_interval=0.01, start_values=json.loads(sys.argv[2]),
+                 logger=logger, debug_logging=True)
+except Exception:
+    print(json.dumps({"raised": True, "messages": messages}))
+else:
+    print(json.dumps({"raised": False, "messages": messages}))
+"""
+
+
+def _refused_run_messages(path, start_values):
+    """The log of a simulate_fmu run with `start_values`, which must raise."""
+    r = subprocess.run([sys.executable, "-c", _REFUSED_RUN, path, json.dumps(start_values)],
+                       capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr
+    out = json.loads(r.stdout.strip().splitlines()[-1])
+    assert out["raised"], f"{start_values} was accepted: {out['messages']}"
+    return out["messages"]
+
+
 @pytest.mark.parametrize("name", ["OdinClosedLoop", "OdinClosedLoop3"])
 @pytest.mark.parametrize("variable, value", [("scenario", 9), ("observer", 5)])
 def test_a_refused_scenario_or_observer_names_it(fmu_dir, name, variable, value):
-    messages = []
-    logger = lambda *args: messages.append(" ".join(a.decode() if isinstance(a, bytes) else str(a) for a in args))
-    with pytest.raises(Exception):
-        simulate_fmu(_fmu(fmu_dir, name), stop_time=1.0, output_interval=STEP, start_values={variable: value},
-                     logger=logger, debug_logging=True)
+    messages = _refused_run_messages(_fmu(fmu_dir, name), {variable: value})
     refusals = [m for m in messages if "logStatusError" in m and f"({variable})" in m and str(value) in m]
     assert len(refusals) == 1, messages
 
@@ -207,11 +232,7 @@ def test_conventional_tracking_is_kappa_r_0_001(fmu_dir, odin_sim_run):
 
 @pytest.mark.parametrize("name", ["OdinClosedLoop", "OdinClosedLoop3"])
 def test_a_refused_law_fails_the_simulation_naming_law(fmu_dir, name):
-    messages = []
-    logger = lambda *args: messages.append(" ".join(a.decode() if isinstance(a, bytes) else str(a) for a in args))
-    with pytest.raises(Exception):
-        simulate_fmu(_fmu(fmu_dir, name), stop_time=1.0, output_interval=STEP, start_values={"law": 7},
-                     logger=logger, debug_logging=True)
+    messages = _refused_run_messages(_fmu(fmu_dir, name), {"law": 7})
     # The shell refuses it against the description's range before the model sees it.
     refusals = [m for m in messages if "logStatusError" in m and "(law)" in m and "7" in m]
     assert len(refusals) == 1, messages
