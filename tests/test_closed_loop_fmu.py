@@ -1,5 +1,5 @@
 """OdinClosedLoop.fmu (FMI 2.0) and OdinClosedLoop3.fmu (FMI 3.0), the whole experiment in one FMU,
-against odin-sim's own run of the same settings: `fmpy.simulate_fmu` over 150 s at the 0.01 s
+against odin-sim's own run of the same settings: `fmpy.simulate_fmu` over 300 s at the 0.01 s
 step gives odin-sim's pose sample for sample (its CSV, written with round-trip decimals) and, at
 the end, its Table 1 total input (summary.json's total_input_Ns), with no fault and with the
 paper's case 2. The FMU steps the libraries in process where odin-sim drives the controller FMU
@@ -26,9 +26,9 @@ from fmpy import extract, read_model_description, simulate_fmu
 from fmpy.fmi2 import FMU2Slave
 from fmpy.validation import validate_fmu
 
-DURATION = 150.0
+DURATION = 300.0
 STEP = 0.01
-SAMPLES = 15001
+SAMPLES = 30001
 FAILS = {"thruster_fails[1]": True, "thruster_fails[5]": True}  # odin-sim's case 2, at 120 s
 
 
@@ -59,7 +59,7 @@ def _odin_sim(debug_bins, fmu_dir, out, *flags):
 
 @pytest.fixture(scope="module")
 def odin_sim_run(debug_bins, fmu_dir, tmp_path_factory):
-    """odin-sim's four runs of 150 s with its defaults."""
+    """odin-sim's four runs of 300 s with its defaults (the paper's experiment)."""
     out = tmp_path_factory.mktemp("odin_sim") / "out"
     return _odin_sim(debug_bins, fmu_dir, out, "--duration", str(DURATION))
 
