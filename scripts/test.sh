@@ -32,14 +32,16 @@ timed cargo fmt --all --check
 timed cargo clippy --workspace --all-targets --quiet -- -D warnings
 
 # The FMUs the Python tests and the closed-loop Rust tests load. Built with the test profile, so
-# their dependencies are the ones `cargo test` compiles anyway (opt-level 3 for dependencies).
+# their dependencies are the ones `cargo test` compiles anyway (optimised: Cargo.toml's profiles).
 timed cargo xtask fmu --debug
 
 # The FMUs for every platform (release libraries, what scripts/release.sh ships), apart in
 # target/fmu-platforms: tests/test_platforms.py runs them under wine and qemu-user and checks the
-# macOS ones statically. About 8 minutes of the suite's time on 2 cores.
+# macOS ones statically. Only the packages it checks: the closed-loop and navigation FMUs would
+# add 3 minutes of the suite's time on 2 cores to the 8 these take.
 timed scripts/cross-toolchains.sh
-timed cargo xtask fmu --debug --platforms all --out target/fmu-platforms
+timed cargo xtask fmu --debug --platforms all --out target/fmu-platforms \
+  --packages controller-fmu,plant-fmu,dahlquist-fmu
 export ODIN_REQUIRE_PLATFORMS=1
 
 timed cargo test --workspace

@@ -26,9 +26,11 @@ NEEDS = {
     "ecospy": f"{_VENV}; its runtime libtbb12 comes from scripts/system-packages.sh",
     "rerun-sdk": _VENV,
     "fmus": "cargo xtask fmu",
-    "platform-fmus": "cargo xtask fmu --platforms all --out target/fmu-platforms",
+    "platform-fmus": "cargo xtask fmu --platforms all --out target/fmu-platforms"
+                     " --packages controller-fmu,plant-fmu,dahlquist-fmu",
     "binutils": "Debian binutils: scripts/system-packages.sh",
     "wine": "Debian wine: scripts/system-packages.sh",
+    "mingw": "Debian gcc-mingw-w64-x86-64: scripts/system-packages.sh",
     "qemu-user": "Debian qemu-user: scripts/system-packages.sh",
     "aarch64-libc": "Debian libc6-arm64-cross: scripts/system-packages.sh",
     "ziglang": "scripts/cross-toolchains.sh",
@@ -43,7 +45,7 @@ OPTIONAL = {
 
 # The cross-platform checks (tests/test_platforms.py): their FMUs take 12-15 minutes to build and
 # the emulators are Debian packages, so a developer's run may skip them; the test command may not.
-PLATFORMS = ("platform-fmus", "binutils", "wine", "qemu-user", "aarch64-libc", "ziglang")
+PLATFORMS = ("platform-fmus", "binutils", "wine", "mingw", "qemu-user", "aarch64-libc", "ziglang")
 
 
 def skip(need, why):

@@ -266,6 +266,17 @@ def _zig_cc(target, source, out, *extra):
     return out
 
 
+def _mingw_cc(source, out, *extra):
+    # The Windows programs come from Debian's mingw-w64 gcc (the DLLs' linker, already installed),
+    # not zig: zig builds the whole mingw-w64 C runtime from source on its first Windows target,
+    # about 160 s of a fresh machine's suite.
+    gcc = _tool("x86_64-w64-mingw32-gcc", "mingw")
+    # mingw-w64's own C99 printf, not msvcrt's: the driver prints %llx.
+    subprocess.run([gcc, "-O2", "-D__USE_MINGW_ANSI_STDIO=1", "-o", str(out), str(source), *extra], check=True,
+                   capture_output=True, cwd=out.parent)
+    return out
+
+
 def _script(path, plant_vars, controller_vars):
     lines = ["steps 15000", "h 0.01", f"controller_int {controller_vars['reference']} 1"]
     for i in range(1, 7):
@@ -320,10 +331,10 @@ def test_the_windows_dll_under_wine_gives_the_linux_bits(loop, native, extracted
     wine = _tool("wine", "wine")
     win = work / "win"
     win.mkdir(exist_ok=True)
-    exe = _zig_cc("x86_64-windows-gnu", DRIVER, win / "closed_loop.exe")
+    exe = _mingw_cc(DRIVER, win / "closed_loop.exe")
     # Only the test prefix gets ProcessPrng (wine 8.0 lacks it; Rust's std links it): the DLLs
     # are copied unchanged from the FMUs.
-    _zig_cc("x86_64-windows-gnu", PRNG_SHIM, win / "bcryptprimitives.dll", "-shared", "-ladvapi32")
+    _mingw_cc(PRNG_SHIM, win / "bcryptprimitives.dll", "-shared", "-ladvapi32")
     for name in ("OdinPlant", "OdinRegionController"):
         shutil.copy(extracted[name] / "binaries" / "win64" / f"{name}.dll", win / f"{name}.dll")
     env = dict(os.environ, WINEPREFIX=str(work / "wineprefix"), WINEDEBUG="-all", WINEDLLOVERRIDES="mscoree,mshtml=")

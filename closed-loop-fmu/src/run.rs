@@ -77,11 +77,6 @@ pub struct Run {
 
 /// Table 1's per-sample figures: ‖(F_1..F_4)‖₂ and ‖(F_5..F_8)‖₂, as run_record's metrics
 /// compute them (their sums times h are the horizontal and vertical total inputs).
-fn group_norms(f: &[f64; 8]) -> [f64; 2] {
-    let norm = |g: &[f64]| g.iter().map(|x| x * x).sum::<f64>().sqrt();
-    [norm(&f[..4]), norm(&f[4..])]
-}
-
 /// Sets one of the controller FMU's Real parameters by its name in that FMU's model
 /// description, as the master sets a scenario's `[controller]` table and the sea tuning: the
 /// names those use. Another name is refused, naming it.
@@ -209,7 +204,7 @@ impl Run {
         }
         self.f_th = forces;
         self.inside = out.law.region.inside();
-        let [h, v] = group_norms(&forces);
+        let [h, v] = run_record::thruster_group_norms(&forces);
         self.sums = [self.sums[0] + h, self.sums[1] + v];
         Ok(())
     }
@@ -286,12 +281,6 @@ mod tests {
             scenario: Scenario::Default,
             observer: ObserverKind::None,
         }
-    }
-
-    #[test]
-    fn group_norms_are_the_two_groups_euclidean_norms() {
-        let [h, v] = group_norms(&[3.0, 0.0, -4.0, 0.0, 1.0, 2.0, 2.0, -4.0]);
-        assert_eq!((h, v), (5.0, 5.0));
     }
 
     #[test]

@@ -18,7 +18,7 @@ pub mod metrics;
 pub mod parquet_file;
 
 pub use columns::{read_samples, write_samples, Field, ReadError, Row, COLUMN_GROUPS};
-pub use metrics::{Metrics, MetricsAccumulator, SETTLED_AFTER_S};
+pub use metrics::{thruster_group_norms, Metrics, MetricsAccumulator, SETTLED_AFTER_S};
 #[cfg(feature = "parquet")]
 pub use parquet_file::write_samples_parquet;
 

@@ -119,6 +119,12 @@ fn group_norm(f: &[f64; 8], group: &[usize; 4]) -> f64 {
     group.iter().map(|&i| f[i] * f[i]).sum::<f64>().sqrt()
 }
 
+/// The Euclidean norms of the horizontal (1–4) and the vertical (5–8) thrusters' commands: one
+/// sample's term of Table 1's two sums (the closed-loop FMU's `total_input` adds the same terms).
+pub fn thruster_group_norms(f: &[f64; 8]) -> [f64; 2] {
+    [group_norm(f, &HORIZONTAL), group_norm(f, &VERTICAL)]
+}
+
 /// The region scaling s (the controller FMU's `region_scale`) the true region is scored with: its
 /// default, 1 on every axis, which no master (sim, the Python loop, the system structures) sets.
 pub const REGION_SCALE: [f64; 6] = [1.0; 6];
@@ -287,8 +293,9 @@ impl MetricsAccumulator {
 
     /// The next sample of the run.
     pub fn push(&mut self, s: &Sample) {
-        self.horizontal += group_norm(&s.f_th, &HORIZONTAL);
-        self.vertical += group_norm(&s.f_th, &VERTICAL);
+        let [h, v] = thruster_group_norms(&s.f_th);
+        self.horizontal += h;
+        self.vertical += v;
         let f = s.region_f_true(self.kappa_r, &REGION_SCALE);
         self.truth.push(s.t, f, f <= 0.0, s.error(), self.fault_time);
         self.seen.push(s.t, s.region_f, s.inside, s.error_measured(), self.fault_time);

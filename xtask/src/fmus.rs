@@ -196,3 +196,36 @@ impl Fmu {
         }
     }
 }
+
+/// `--packages`: the FMU packages a comma-separated list names, each checked against [`FMUS`].
+pub fn packages(list: &str) -> crate::Result<Vec<String>> {
+    let mut known: Vec<&str> = Vec::new();
+    for f in FMUS {
+        if !known.contains(&f.package) {
+            known.push(f.package);
+        }
+    }
+    list.split(',')
+        .map(str::trim)
+        .map(|p| {
+            if known.contains(&p) {
+                Ok(p.to_string())
+            } else {
+                Err(format!("--packages: unknown FMU package {p:?} (known: {})", known.join(", ")))
+            }
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn packages_names_an_unknown_package() {
+        assert_eq!(
+            super::packages("plant-fmu, dahlquist-fmu").unwrap(),
+            ["plant-fmu", "dahlquist-fmu"]
+        );
+        let e = super::packages("plant-fmu,plant").unwrap_err();
+        assert!(e.contains("\"plant\"") && e.contains("controller-fmu"), "{e}");
+    }
+}

@@ -42,12 +42,15 @@ impl Paths {
     }
 }
 
-const USAGE: &str = "usage: cargo xtask fmu [--debug] [--platforms host|all|LIST] [--out DIR]
+const USAGE: &str =
+    "usage: cargo xtask fmu [--debug] [--platforms host|all|LIST] [--out DIR] [--packages PKGS]
            build, package target/fmu/*.fmu (or DIR/*.fmu) and the headers. LIST: comma-separated
            x86_64-linux, x86_64-windows, x86_64-darwin, aarch64-darwin, aarch64-linux; their
            libraries are always release builds (scripts/release.sh installs the toolchains and
            builds --platforms all); --debug builds the host in the test profile (its libraries
-           ship only without --platforms; its description binaries write modelDescription.xml)
+           ship only without --platforms; its description binaries write modelDescription.xml).
+           PKGS: comma-separated FMU packages (controller-fmu, plant-fmu, ...), the only ones
+           built for the platforms and packaged; the SSP package needs them all and is left out
        cargo xtask header [--debug]  build, generate target/fmu/include/*.h
        cargo xtask ssp [--out DIR]   write the SSP package and ssp/ from the FMUs already packaged
            in target/fmu (or DIR), as `fmu` does last";
@@ -57,6 +60,7 @@ fn run(args: &[String]) -> Result<()> {
     let mut release = true;
     let mut selection = platforms::Selection::Host;
     let mut paths = Paths::new();
+    let mut only: Option<Vec<String>> = None;
     let mut flags = flags.iter();
     while let Some(f) = flags.next() {
         match f.as_str() {
@@ -71,17 +75,30 @@ fn run(args: &[String]) -> Result<()> {
                 let dir = flags.next().ok_or_else(|| format!("--out needs a folder\n{USAGE}"))?;
                 paths.fmu = std::env::current_dir().map_err(|e| format!("--out: {e}"))?.join(dir);
             }
+            "--packages" => {
+                let list = flags
+                    .next()
+                    .ok_or_else(|| format!("--packages needs a comma-separated list\n{USAGE}"))?;
+                only = Some(fmus::packages(list)?);
+            }
             other => return Err(format!("unknown option {other}\n{USAGE}")),
         }
     }
     match command.as_str() {
         "fmu" => {
-            let ready = build::build_ready(&paths, release)?;
+            let mut ready = build::build_ready(&paths, release)?;
+            if let Some(only) = &only {
+                ready.retain(|f| only.iter().any(|p| p == f.package));
+            }
             let binaries = package::Binaries::build(&paths, &ready, &selection)?;
             for fmu in &ready {
                 package::package(&paths, fmu, release, &binaries)?;
             }
             header::headers(&paths, &ready)?;
+            if only.is_some() {
+                println!("--packages: no SSP package (it needs every FMU)");
+                return Ok(());
+            }
             ssp::write(&paths)
         }
         "ssp" => ssp::write(&paths),

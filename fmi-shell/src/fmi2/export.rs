@@ -68,17 +68,39 @@ macro_rules! export_fmi2 {
             $crate::__set_debug_logging_export!(
                 fmi2SetDebugLogging(c: fmi2Component, fmi2Boolean, fmi2String) -> fmi2Status
             );
+            // In the order of the FMI 2.0 standard's sections (2.1.5 to 2.1.8, 4.2), the order
+            // the C headers list them in.
             $crate::__forward_exports! {
                 fmi2Instantiate(
                     instanceName: fmi2String, fmuType: fmi2Type, fmuGUID: fmi2String,
                     fmuResourceLocation: fmi2String, functions: *const fmi2CallbackFunctions,
                     visible: fmi2Boolean, loggingOn: fmi2Boolean,
                 ) -> fmi2Component => instantiate;
+                fmi2FreeInstance(c: fmi2Component) => free_instance;
                 fmi2SetupExperiment(
                     c: fmi2Component, toleranceDefined: fmi2Boolean, tolerance: fmi2Real,
                     startTime: fmi2Real, stopTimeDefined: fmi2Boolean, stopTime: fmi2Real,
                 ) -> fmi2Status => setup_experiment;
-                fmi2FreeInstance(c: fmi2Component) => free_instance;
+            }
+            $crate::__instance_exports! { c: fmi2Component, fmi2Status;
+                fmi2EnterInitializationMode => enter_initialization_mode,
+                fmi2ExitInitializationMode => exit_initialization_mode,
+                fmi2Terminate => terminate, fmi2Reset => reset,
+            }
+            $crate::__fmi2_value_exports! {
+                get_real fmi2GetReal(*mut fmi2Real), get_integer fmi2GetInteger(*mut fmi2Integer),
+                get_boolean fmi2GetBoolean(*mut fmi2Boolean),
+                get_string fmi2GetString(*mut fmi2String), set_real fmi2SetReal(*const fmi2Real),
+                set_integer fmi2SetInteger(*const fmi2Integer),
+                set_boolean fmi2SetBoolean(*const fmi2Boolean),
+                set_string fmi2SetString(*const fmi2String),
+            }
+            $crate::__fmu_state_exports!(
+                c: fmi2Component, FMUstate: fmi2FMUstate, fmi2Byte, fmi2Status;
+                fmi2GetFMUstate, fmi2SetFMUstate, fmi2FreeFMUstate, fmi2SerializedFMUstateSize,
+                fmi2SerializeFMUstate, fmi2DeSerializeFMUstate => de_serialize_fmu_state
+            );
+            $crate::__forward_exports! {
                 fmi2GetDirectionalDerivative(
                     c: fmi2Component, vUnknown_ref: *const fmi2ValueReference, nUnknown: usize,
                     vKnown_ref: *const fmi2ValueReference, nKnown: usize,
@@ -99,18 +121,7 @@ macro_rules! export_fmi2 {
                 ) -> fmi2Status => do_step;
             }
             $crate::__instance_exports! { c: fmi2Component, fmi2Status;
-                fmi2EnterInitializationMode => enter_initialization_mode,
-                fmi2ExitInitializationMode => exit_initialization_mode,
-                fmi2Terminate => terminate, fmi2Reset => reset, fmi2CancelStep => cancel_step,
-            }
-            $crate::__fmi2_value_exports! {
-                get_real fmi2GetReal(*mut fmi2Real), set_real fmi2SetReal(*const fmi2Real),
-                get_integer fmi2GetInteger(*mut fmi2Integer),
-                set_integer fmi2SetInteger(*const fmi2Integer),
-                get_boolean fmi2GetBoolean(*mut fmi2Boolean),
-                set_boolean fmi2SetBoolean(*const fmi2Boolean),
-                get_string fmi2GetString(*mut fmi2String),
-                set_string fmi2SetString(*const fmi2String),
+                fmi2CancelStep => cancel_step,
             }
             $crate::__fmi2_status_exports! {
                 get_status fmi2GetStatus(fmi2Status), get_real_status fmi2GetRealStatus(fmi2Real),
@@ -118,11 +129,6 @@ macro_rules! export_fmi2 {
                 get_boolean_status fmi2GetBooleanStatus(fmi2Boolean),
                 get_string_status fmi2GetStringStatus(fmi2String),
             }
-            $crate::__fmu_state_exports!(
-                c: fmi2Component, FMUstate: fmi2FMUstate, fmi2Byte, fmi2Status;
-                fmi2GetFMUstate, fmi2SetFMUstate, fmi2FreeFMUstate, fmi2SerializedFMUstateSize,
-                fmi2SerializeFMUstate, fmi2DeSerializeFMUstate => de_serialize_fmu_state
-            );
         }
     };
 }

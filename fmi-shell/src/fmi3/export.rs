@@ -79,6 +79,8 @@ macro_rules! export_fmi3 {
             pub extern "C" fn fmi3GetVersion() -> *const c_char {
                 f::get_version()
             }
+            // In the order of the FMI 3.0 standard's fmi3Functions.h, the order the C headers list
+            // them in.
             $crate::__set_debug_logging_export!(
                 fmi3SetDebugLogging(instance: fmi3Instance, fmi3Boolean, fmi3String) -> fmi3Status
             );
@@ -112,17 +114,17 @@ macro_rules! export_fmi3 {
                     instance: fmi3Instance, toleranceDefined: fmi3Boolean, tolerance: fmi3Float64,
                     startTime: fmi3Float64, stopTimeDefined: fmi3Boolean, stopTime: fmi3Float64,
                 ) -> fmi3Status => enter_initialization_mode;
-                fmi3DoStep(
-                    instance: fmi3Instance, currentCommunicationPoint: fmi3Float64,
-                    communicationStepSize: fmi3Float64,
-                    noSetFMUStatePriorToCurrentPoint: fmi3Boolean,
-                    eventHandlingNeeded: *mut fmi3Boolean, terminateSimulation: *mut fmi3Boolean,
-                    earlyReturn: *mut fmi3Boolean, lastSuccessfulTime: *mut fmi3Float64,
-                ) -> fmi3Status => do_step;
             }
             $crate::__instance_exports! { instance: fmi3Instance, fmi3Status;
-                fmi3ExitInitializationMode => exit_initialization_mode, fmi3Terminate => terminate,
-                fmi3Reset => reset, fmi3EnterStepMode => enter_step_mode,
+                fmi3ExitInitializationMode => exit_initialization_mode,
+            }
+            $crate::__fmi3_refused_exports! {
+                NO_EVENT_MODE {
+                    fmi3EnterEventMode();
+                }
+            }
+            $crate::__instance_exports! { instance: fmi3Instance, fmi3Status;
+                fmi3Terminate => terminate, fmi3Reset => reset,
             }
             $crate::__fmi3_value_exports! { mut no_such_type_get:
                 fmi3GetFloat32(fmi3Float32) "Float32", fmi3GetFloat64(fmi3Float64) get_float64,
@@ -132,6 +134,12 @@ macro_rules! export_fmi3 {
                 fmi3GetInt64(fmi3Int64) "Int64", fmi3GetUInt64(fmi3UInt64) "UInt64",
                 fmi3GetBoolean(fmi3Boolean) get_boolean, fmi3GetString(fmi3String) "String",
             }
+            $crate::__fmi3_value_exports!(@refuse no_such_type_get fmi3GetBinary "Binary" (
+                valueSizes: *mut usize, values: *mut fmi3Binary, nValues: usize
+            ));
+            $crate::__fmi3_value_exports!(
+                @refuse no_such_type_get fmi3GetClock "Clock" (values: *mut fmi3Clock)
+            );
             $crate::__fmi3_value_exports! { const no_such_type_set:
                 fmi3SetFloat32(fmi3Float32) "Float32", fmi3SetFloat64(fmi3Float64) set_float64,
                 fmi3SetInt8(fmi3Int8) "Int8", fmi3SetUInt8(fmi3UInt8) "UInt8",
@@ -140,22 +148,11 @@ macro_rules! export_fmi3 {
                 fmi3SetInt64(fmi3Int64) "Int64", fmi3SetUInt64(fmi3UInt64) "UInt64",
                 fmi3SetBoolean(fmi3Boolean) set_boolean, fmi3SetString(fmi3String) "String",
             }
-            $crate::__fmi3_value_exports!(@refuse no_such_type_get fmi3GetBinary "Binary" (
-                valueSizes: *mut usize, values: *mut fmi3Binary, nValues: usize
-            ));
             $crate::__fmi3_value_exports!(@refuse no_such_type_set fmi3SetBinary "Binary" (
                 valueSizes: *const usize, values: *const fmi3Binary, nValues: usize
             ));
             $crate::__fmi3_value_exports!(
-                @refuse no_such_type_get fmi3GetClock "Clock" (values: *mut fmi3Clock)
-            );
-            $crate::__fmi3_value_exports!(
                 @refuse no_such_type_set fmi3SetClock "Clock" (values: *const fmi3Clock)
-            );
-            $crate::__fmu_state_exports!(
-                instance: fmi3Instance, FMUState: fmi3FMUState, fmi3Byte, fmi3Status;
-                fmi3GetFMUState, fmi3SetFMUState, fmi3FreeFMUState, fmi3SerializedFMUStateSize,
-                fmi3SerializeFMUState, fmi3DeserializeFMUState => deserialize_fmu_state
             );
             $crate::__fmi3_refused_exports! {
                 NO_DEPENDENCIES {
@@ -169,6 +166,13 @@ macro_rules! export_fmi3 {
                         dependencyKinds: *mut fmi3DependencyKind, nDependencies: usize,
                     );
                 }
+            }
+            $crate::__fmu_state_exports!(
+                instance: fmi3Instance, FMUState: fmi3FMUState, fmi3Byte, fmi3Status;
+                fmi3GetFMUState, fmi3SetFMUState, fmi3FreeFMUState, fmi3SerializedFMUStateSize,
+                fmi3SerializeFMUState, fmi3DeserializeFMUState => deserialize_fmu_state
+            );
+            $crate::__fmi3_refused_exports! {
                 NO_DIRECTIONAL {
                     fmi3GetDirectionalDerivative(
                         unknowns: *const fmi3ValueReference, nUnknowns: usize,
@@ -225,7 +229,6 @@ macro_rules! export_fmi3 {
                     );
                 }
                 NO_EVENT_MODE {
-                    fmi3EnterEventMode();
                     fmi3EvaluateDiscreteStates();
                     fmi3UpdateDiscreteStates(
                         discreteStatesNeedUpdate: *mut fmi3Boolean,
@@ -260,12 +263,28 @@ macro_rules! export_fmi3 {
                     fmi3GetNumberOfEventIndicators(nEventIndicators: *mut usize);
                     fmi3GetNumberOfContinuousStates(nContinuousStates: *mut usize);
                 }
+            }
+            $crate::__instance_exports! { instance: fmi3Instance, fmi3Status;
+                fmi3EnterStepMode => enter_step_mode,
+            }
+            $crate::__fmi3_refused_exports! {
                 NO_OUTPUT_DERIVATIVES {
                     fmi3GetOutputDerivatives(
                         valueReferences: *const fmi3ValueReference, nValueReferences: usize,
                         orders: *const fmi3Int32, values: *mut fmi3Float64, nValues: usize,
                     );
                 }
+            }
+            $crate::__forward_exports! {
+                fmi3DoStep(
+                    instance: fmi3Instance, currentCommunicationPoint: fmi3Float64,
+                    communicationStepSize: fmi3Float64,
+                    noSetFMUStatePriorToCurrentPoint: fmi3Boolean,
+                    eventHandlingNeeded: *mut fmi3Boolean, terminateSimulation: *mut fmi3Boolean,
+                    earlyReturn: *mut fmi3Boolean, lastSuccessfulTime: *mut fmi3Float64,
+                ) -> fmi3Status => do_step;
+            }
+            $crate::__fmi3_refused_exports! {
                 NO_SCHEDULED_EXECUTION {
                     fmi3ActivateModelPartition(
                         clockReference: fmi3ValueReference, activationTime: fmi3Float64,

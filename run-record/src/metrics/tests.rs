@@ -244,3 +244,10 @@ fn serde_names(m: &Metrics) -> Vec<String> {
     let text = String::from_utf8(w.into_inner().unwrap()).unwrap();
     text.lines().next().unwrap().split(',').map(String::from).collect()
 }
+
+#[test]
+fn thruster_group_norms_are_the_two_groups_euclidean_norms() {
+    // 3-4-5 horizontally, 1-2-2-4 (√25) vertically.
+    let [h, v] = thruster_group_norms(&[3.0, 0.0, -4.0, 0.0, 1.0, 2.0, 2.0, -4.0]);
+    assert_eq!((h, v), (5.0, 5.0));
+}
