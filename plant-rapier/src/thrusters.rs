@@ -78,11 +78,16 @@ impl Yoerger {
 
     /// The checks [`crate::PlantConfig::validate`] makes, naming each parameter.
     pub fn validate(&self) -> Result<(), PlantError> {
-        check("thruster alpha", self.alpha, self.alpha > 0.0, "> 0")?;
-        check("thruster k_forward", self.k_forward, self.k_forward > 0.0, "> 0")?;
-        check("thruster k_reverse", self.k_reverse, self.k_reverse > 0.0, "> 0")?;
-        check("thruster dead_zone", self.dead_zone, self.dead_zone >= 0.0, ">= 0")
+        Self::ALPHA.check("thruster alpha", self.alpha)?;
+        THRUST_COEFFICIENT.check("thruster k_forward", self.k_forward)?;
+        THRUST_COEFFICIENT.check("thruster k_reverse", self.k_reverse)?;
+        Self::DEAD_ZONE.check("thruster dead_zone", self.dead_zone)
     }
+
+    /// α: the rotor's rate gain.
+    pub const ALPHA: Bound = Bound::above(0.0, "> 0");
+    /// |Ω| below which there is no thrust.
+    pub const DEAD_ZONE: Bound = Bound::at_least(0.0, ">= 0");
 
     /// The rotor in [`HeldRotor`]'s form for the command's (Ω|Ω|, |Ω|) of [`Self::steady_for`].
     fn held(&self, (steady, speed): (f64, f64)) -> HeldRotor {
@@ -228,6 +233,48 @@ fn full_thrust_is_finite(
 }
 
 /// A parameter's check: finite, and `ok`, else an error naming it.
+/// Where a rotor parameter must lie, stated once: [`Yoerger::validate`] and [`Bessa::validate`]
+/// check it, and the plant FMU's variable table takes its min or max and its check on set from it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Bound {
+    pub kind: BoundKind,
+    pub at: f64,
+    /// The bound in words, for the messages: "> 0".
+    pub words: &'static str,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BoundKind {
+    Above,
+    AtLeast,
+    AtMost,
+}
+
+impl Bound {
+    pub const fn above(at: f64, words: &'static str) -> Self {
+        Self { kind: BoundKind::Above, at, words }
+    }
+    pub const fn at_least(at: f64, words: &'static str) -> Self {
+        Self { kind: BoundKind::AtLeast, at, words }
+    }
+    pub const fn at_most(at: f64, words: &'static str) -> Self {
+        Self { kind: BoundKind::AtMost, at, words }
+    }
+    pub fn holds(&self, x: f64) -> bool {
+        match self.kind {
+            BoundKind::Above => x > self.at,
+            BoundKind::AtLeast => x >= self.at,
+            BoundKind::AtMost => x <= self.at,
+        }
+    }
+    fn check(&self, what: &'static str, x: f64) -> Result<(), PlantError> {
+        check(what, x, self.holds(x), self.words)
+    }
+}
+
+/// Thrust per Ω|Ω|, forward and in reverse (Yoerger's k, Bessa's k_r and k_l).
+pub const THRUST_COEFFICIENT: Bound = Bound::above(0.0, "> 0");
+
 fn check(what: &'static str, x: f64, ok: bool, expected: &'static str) -> Result<(), PlantError> {
     if !x.is_finite() {
         Err(PlantError::NotFinite(what))
@@ -339,32 +386,36 @@ impl Bessa {
         }
     }
 
+    /// J_msp.
+    pub const INERTIA: Bound = Bound::above(0.0, "> 0");
+    /// K_v1 and K_v2, each (and [`Self::drags`] for the two).
+    pub const FRICTION: Bound = Bound::at_least(0.0, ">= 0");
+    /// δ_r and δ_l: the dead zone holds Ω|Ω| = 0.
+    pub const DELTA_FORWARD: Bound = Bound::at_least(0.0, ">= 0");
+    pub const DELTA_REVERSE: Bound = Bound::at_most(0.0, "<= 0");
+
+    /// Whether the rotor has some drag: without any it never settles, its speed winding up
+    /// without bound.
+    pub fn drags(k_v1: f64, k_v2: f64) -> bool {
+        k_v1 + k_v2 > 0.0
+    }
+
     /// The checks [`crate::PlantConfig::validate`] makes, naming each parameter.
     pub fn validate(&self) -> Result<(), PlantError> {
-        check("thruster inertia (Bessa's J_msp)", self.inertia, self.inertia > 0.0, "> 0")?;
-        check("thruster k_v1 (Bessa's K_v1)", self.k_v1, self.k_v1 >= 0.0, ">= 0")?;
-        check("thruster k_v2 (Bessa's K_v2)", self.k_v2, self.k_v2 >= 0.0, ">= 0")?;
-        // Without any drag the rotor never settles: its speed would wind up without bound.
+        Self::INERTIA.check("thruster inertia (Bessa's J_msp)", self.inertia)?;
+        Self::FRICTION.check("thruster k_v1 (Bessa's K_v1)", self.k_v1)?;
+        Self::FRICTION.check("thruster k_v2 (Bessa's K_v2)", self.k_v2)?;
         check(
             "thruster k_v1 + k_v2 (Bessa's K_v1 + K_v2)",
             self.k_v1 + self.k_v2,
-            self.k_v1 + self.k_v2 > 0.0,
+            Self::drags(self.k_v1, self.k_v2),
             "> 0 (some drag)",
         )?;
-        check("thruster k_forward (Bessa's k_r)", self.k_forward, self.k_forward > 0.0, "> 0")?;
-        check("thruster k_reverse (Bessa's k_l)", self.k_reverse, self.k_reverse > 0.0, "> 0")?;
-        check(
-            "thruster delta_forward (Bessa's delta_r)",
-            self.delta_forward,
-            self.delta_forward >= 0.0,
-            ">= 0",
-        )?;
-        check(
-            "thruster delta_reverse (Bessa's delta_l)",
-            self.delta_reverse,
-            self.delta_reverse <= 0.0,
-            "<= 0",
-        )
+        THRUST_COEFFICIENT.check("thruster k_forward (Bessa's k_r)", self.k_forward)?;
+        THRUST_COEFFICIENT.check("thruster k_reverse (Bessa's k_l)", self.k_reverse)?;
+        Self::DELTA_FORWARD
+            .check("thruster delta_forward (Bessa's delta_r)", self.delta_forward)?;
+        Self::DELTA_REVERSE.check("thruster delta_reverse (Bessa's delta_l)", self.delta_reverse)
     }
 }
 

@@ -181,6 +181,16 @@ impl Param {
     pub const fn min(self, min: f64, check: Check) -> Self {
         self.bounds(Some(min), None, check)
     }
+    /// A bound the plant states ([`plant_rapier::thrusters::Bound`]): its min or max, refused on
+    /// set as `> min`, `>= min` or `<= max`.
+    pub const fn plant_bound(self, b: plant_rapier::thrusters::Bound) -> Self {
+        use plant_rapier::thrusters::BoundKind;
+        match b.kind {
+            BoundKind::Above => self.min(b.at, ABOVE),
+            BoundKind::AtLeast => self.min(b.at, MUST_BE),
+            BoundKind::AtMost => self.bounds(None, Some(b.at), MUST_BE),
+        }
+    }
     pub const fn first_bounded(self) -> Self {
         Self { bounded: 1, ..self }
     }

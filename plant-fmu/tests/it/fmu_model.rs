@@ -1083,3 +1083,108 @@ fn bad_sensor_options_are_refused_naming_the_variable() {
     fast.set_real(VR_SENSOR_RATE, 5.0).unwrap();
     assert!(fast.check_real(VR_USBL_LATENCY, 0.3).unwrap_err().message.contains("usbl_latency"));
 }
+
+/// Each rotor parameter's bound is the plant's, stated once (plant_rapier::thrusters): the FMU
+/// refuses on set exactly what the plant's own validate refuses, at the bound and either side of
+/// it, and its model description carries that bound.
+#[test]
+fn the_rotor_bounds_are_the_plants() {
+    use plant_rapier::thrusters::{Bound, Yoerger, THRUST_COEFFICIENT};
+    let yoerger = Yoerger { alpha: 0.05, k_forward: 1e-3, k_reverse: 5e-4, dead_zone: 0.0 };
+    let bessa = Bessa {
+        inertia: 0.01,
+        k_v1: 0.01,
+        k_v2: 5e-4,
+        k_forward: 1e-3,
+        k_reverse: 5e-4,
+        delta_forward: 100.0,
+        delta_reverse: -100.0,
+    };
+    let y = |f: fn(&mut Yoerger, f64)| {
+        move |x| {
+            let mut m = yoerger;
+            f(&mut m, x);
+            m.validate().is_ok()
+        }
+    };
+    let b = |f: fn(&mut Bessa, f64)| {
+        move |x| {
+            let mut m = bessa;
+            f(&mut m, x);
+            m.validate().is_ok()
+        }
+    };
+    // Whether the plant's validate accepts the parameter at x, the others at their defaults.
+    type Accepts = Box<dyn Fn(f64) -> bool>;
+    let rows: [(u32, &str, Bound, Accepts); 11] = [
+        (VR_THRUSTER_ALPHA, "thruster_alpha", Yoerger::ALPHA, Box::new(y(|m, x| m.alpha = x))),
+        (
+            VR_THRUSTER_K_FORWARD,
+            "thruster_k_forward",
+            THRUST_COEFFICIENT,
+            Box::new(y(|m, x| m.k_forward = x)),
+        ),
+        (
+            VR_THRUSTER_K_REVERSE,
+            "thruster_k_reverse",
+            THRUST_COEFFICIENT,
+            Box::new(y(|m, x| m.k_reverse = x)),
+        ),
+        (
+            VR_THRUSTER_DEAD_ZONE,
+            "thruster_dead_zone",
+            Yoerger::DEAD_ZONE,
+            Box::new(y(|m, x| m.dead_zone = x)),
+        ),
+        (
+            VR_THRUSTER_INERTIA,
+            "thruster_inertia",
+            Bessa::INERTIA,
+            Box::new(b(|m, x| m.inertia = x)),
+        ),
+        (VR_THRUSTER_K_V1, "thruster_k_v1", Bessa::FRICTION, Box::new(b(|m, x| m.k_v1 = x))),
+        (VR_THRUSTER_K_V2, "thruster_k_v2", Bessa::FRICTION, Box::new(b(|m, x| m.k_v2 = x))),
+        (
+            VR_THRUSTER_K_FORWARD,
+            "thruster_k_forward",
+            THRUST_COEFFICIENT,
+            Box::new(b(|m, x| m.k_forward = x)),
+        ),
+        (
+            VR_THRUSTER_K_REVERSE,
+            "thruster_k_reverse",
+            THRUST_COEFFICIENT,
+            Box::new(b(|m, x| m.k_reverse = x)),
+        ),
+        (
+            VR_THRUSTER_DELTA_FORWARD,
+            "thruster_delta_forward",
+            Bessa::DELTA_FORWARD,
+            Box::new(b(|m, x| m.delta_forward = x)),
+        ),
+        (
+            VR_THRUSTER_DELTA_REVERSE,
+            "thruster_delta_reverse",
+            Bessa::DELTA_REVERSE,
+            Box::new(b(|m, x| m.delta_reverse = x)),
+        ),
+    ];
+    let fresh = PlantModel::new();
+    let variables = PlantModel::variables();
+    for (vr, name, bound, plant_accepts) in rows {
+        for x in [bound.at - 1e-9, bound.at, bound.at + 1e-9] {
+            let fmu = fresh.check_real(vr, x);
+            assert_eq!(fmu.is_ok(), plant_accepts(x), "{name} = {x}: the FMU says {fmu:?}");
+            if let Err(e) = fmu {
+                assert!(e.message.contains(name), "{name}: {}", e.message);
+            }
+        }
+        let v = variables.iter().find(|v| v.name == name).expect(name);
+        assert!(
+            v.min == Some(bound.at) || v.max == Some(bound.at),
+            "{name}: {:?} {:?}",
+            v.min,
+            v.max
+        );
+    }
+}

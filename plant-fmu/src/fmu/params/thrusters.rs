@@ -2,10 +2,10 @@
 //! Bessa's thruster) and the rotors' numbers. Bessa's came after the first serialized layout:
 //! their block is in the state's extension.
 
-use super::{integer, real, Block, Param, ABOVE, MUST_BE};
+use super::{integer, real, Block, Param};
 use crate::fmu::variables::*;
 use fmi_shell::{ModelError, ModelResult};
-use plant_rapier::thrusters::{Bessa, ThrusterDynamics, Yoerger};
+use plant_rapier::thrusters::{Bessa, ThrusterDynamics, Yoerger, THRUST_COEFFICIENT};
 
 /// The thrusters' dynamics as the FMU holds them.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -64,7 +64,7 @@ pub(super) const BLOCK: Block = Block {
             |_| "Yoerger's rotor: d(Omega)/dt = alpha (F/k - Omega |Omega|); > 0".into(),
         )
         .units(&["rad-1"])
-        .min(0.0, ABOVE)
+        .plant_bound(Yoerger::ALPHA)
         .at(1),
         Param::real(
             "thruster_k_forward",
@@ -74,7 +74,7 @@ pub(super) const BLOCK: Block = Block {
             |_| "thrust k Omega |Omega| for Omega >= 0; > 0".into(),
         )
         .units(&["N.s2/rad2"])
-        .min(0.0, ABOVE)
+        .plant_bound(THRUST_COEFFICIENT)
         .at(2),
         Param::real(
             "thruster_k_reverse",
@@ -84,7 +84,7 @@ pub(super) const BLOCK: Block = Block {
             |_| "thrust k Omega |Omega| for Omega < 0; > 0".into(),
         )
         .units(&["N.s2/rad2"])
-        .min(0.0, ABOVE)
+        .plant_bound(THRUST_COEFFICIENT)
         .at(3),
         Param::real(
             "thruster_dead_zone",
@@ -94,7 +94,7 @@ pub(super) const BLOCK: Block = Block {
             |_| "no thrust while |Omega| is below this; >= 0".into(),
         )
         .units(&["rad/s"])
-        .min(0.0, MUST_BE)
+        .plant_bound(Yoerger::DEAD_ZONE)
         .at(4),
     ],
     refusal: Some("thruster_model is not 0, 1 or 2, or a thruster parameter is NaN"),
@@ -107,28 +107,28 @@ pub(super) const BESSA: Block = Block {
             "Bessa's thruster (thruster_model = 2): J_msp, the motor, shaft and propeller's inertia in J dOmega/dt = (K_t/R_m) V - K_v1 Omega - K_v2 Omega |Omega|; > 0".into()
         })
         .units(&["kg.m2"])
-        .min(0.0, ABOVE),
+        .plant_bound(Bessa::INERTIA),
         Param::real("thruster_k_v1", VR_THRUSTER_K_V1, 1, real!(|p, _| p.thrusters.k_v1), |_| {
             "Bessa's thruster: K_v1, the motor's linear friction; >= 0 (thruster_k_v1 + thruster_k_v2 > 0)".into()
         })
         .units(&["N.m.s/rad"])
-        .min(0.0, MUST_BE)
+        .plant_bound(Bessa::FRICTION)
         .at(1),
         Param::real("thruster_k_v2", VR_THRUSTER_K_V2, 1, real!(|p, _| p.thrusters.k_v2), |_| "Bessa's thruster: K_v2, the propeller's quadratic drag; >= 0".into())
             .units(&["N.m.s2/rad2"])
-            .min(0.0, MUST_BE)
+            .plant_bound(Bessa::FRICTION)
             .at(2),
         Param::real("thruster_delta_forward", VR_THRUSTER_DELTA_FORWARD, 1, real!(|p, _| p.thrusters.delta_forward), |_| {
             "Bessa's thruster: delta_r, the dead zone's forward edge: thrust thruster_k_forward (Omega |Omega| - delta_r) above it; >= 0".into()
         })
         .units(&["rad2/s2"])
-        .min(0.0, MUST_BE)
+        .plant_bound(Bessa::DELTA_FORWARD)
         .at(3),
         Param::real("thruster_delta_reverse", VR_THRUSTER_DELTA_REVERSE, 1, real!(|p, _| p.thrusters.delta_reverse), |_| {
             "Bessa's thruster: delta_l, the dead zone's reverse edge: thrust thruster_k_reverse (Omega |Omega| - delta_l) below it, 0 between the edges; <= 0".into()
         })
         .units(&["rad2/s2"])
-        .bounds(None, Some(0.0), MUST_BE)
+        .plant_bound(Bessa::DELTA_REVERSE)
         .at(4),
     ],
     refusal: Some("a parameter of Bessa's thruster is NaN"),
@@ -160,7 +160,7 @@ impl ThrusterParams {
                 ] {
                     p.check_real(vr, p.real(vr).unwrap_or(f64::NAN))?;
                 }
-                if self.k_v1 + self.k_v2 <= 0.0 {
+                if !Bessa::drags(self.k_v1, self.k_v2) {
                     return Err(ModelError::error(format!(
                         "thruster_k_v1 + thruster_k_v2 must be > 0 for Bessa's thruster (without drag its rotor never settles), got {} + {}",
                         self.k_v1, self.k_v2
