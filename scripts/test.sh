@@ -38,7 +38,7 @@ timed cargo xtask fmu --debug
 # The FMUs for every platform (release libraries, what scripts/release.sh ships), apart in
 # target/fmu-platforms: tests/test_platforms.py runs them under wine and qemu-user and checks the
 # macOS ones statically. Only the packages it checks: the closed-loop and navigation FMUs would
-# add 3 minutes of the suite's time on 2 cores to the 8 these take.
+# add 3 minutes of the suite's time on 2 cores to the 8 these take (docs/fmi.md, "Cost").
 timed scripts/cross-toolchains.sh
 timed cargo xtask fmu --debug --platforms all --out target/fmu-platforms \
   --packages controller-fmu,plant-fmu,dahlquist-fmu

@@ -29,9 +29,7 @@ impl Binaries {
                 packages.push(f.package);
             }
         }
-        for p in list {
-            platforms::build(paths, p, &packages)?;
-        }
+        platforms::build(paths, list, &packages)?;
         Ok(Self { cross: list.clone() })
     }
 

@@ -141,37 +141,56 @@ fn with_venv(cmd: &mut Command, root: &Path) {
     }
 }
 
-/// Builds the release libraries of `packages` for `platform`.
-pub fn build(paths: &Paths, platform: &Platform, packages: &[&str]) -> Result<()> {
+/// Builds the release libraries of `packages` for `platforms`: the zig ones in one cargo
+/// invocation with a `--target` each, so that the two cores build one platform's rapier while the
+/// other's links (built one by one, each spent half its time on the rapier → plant-fmu chain
+/// alone); the others (Windows: Debian's mingw-w64 linker) one invocation each.
+pub fn build(paths: &Paths, platforms: &[&Platform], packages: &[&str]) -> Result<()> {
+    let zig: Vec<&Platform> =
+        platforms.iter().copied().filter(|p| matches!(p.builder, Builder::Zig(_))).collect();
+    for p in platforms.iter().filter(|p| p.builder == Builder::Cargo) {
+        build_one_invocation(paths, &[p], packages)?;
+    }
+    if !zig.is_empty() {
+        build_one_invocation(paths, &zig, packages)?;
+    }
+    Ok(())
+}
+
+/// One `cargo build` (or `cargo zigbuild`) for `platforms`, which share a builder.
+fn build_one_invocation(paths: &Paths, platforms: &[&Platform], packages: &[&str]) -> Result<()> {
     let mut cmd = cargo();
     cmd.current_dir(&paths.root);
     with_venv(&mut cmd, &paths.root);
-    let target = match platform.builder {
-        Builder::Cargo => {
-            cmd.arg("build");
-            platform.triple
+    cmd.arg(match platforms[0].builder {
+        Builder::Cargo => "build",
+        Builder::Zig(_) => "zigbuild",
+    });
+    cmd.args(["--release", "--lib"]);
+    for platform in platforms {
+        let target = match platform.builder {
+            Builder::Cargo => platform.triple,
+            Builder::Zig(t) => t,
+        };
+        cmd.args(["--target", target]);
+        if platform.triple.contains("linux") {
+            // portable-math's definitions of sin, exp, ... must bind inside the library: without
+            // this the dynamic loader resolves them to the host process's libm, loaded first.
+            let var = format!("CARGO_TARGET_{}_RUSTFLAGS", platform.triple.replace('-', "_"));
+            cmd.env(var.to_uppercase(), "-C link-arg=-Wl,-Bsymbolic");
         }
-        Builder::Zig(t) => {
-            cmd.arg("zigbuild");
-            t
+        if platform.triple.ends_with("apple-darwin") {
+            cmd.env("MACOSX_DEPLOYMENT_TARGET", MACOSX_DEPLOYMENT_TARGET);
         }
-    };
-    cmd.args(["--release", "--lib", "--target", target]);
+    }
     for p in packages {
         cmd.args(["-p", p, "--features", &format!("{p}/portable-math")]);
     }
-    if platform.triple.contains("linux") {
-        // portable-math's definitions of sin, exp, ... must bind inside the library: without
-        // this the dynamic loader resolves them to the host process's libm, loaded first.
-        cmd.env("RUSTFLAGS", "-C link-arg=-Wl,-Bsymbolic");
-    }
-    if platform.triple.ends_with("apple-darwin") {
-        cmd.env("MACOSX_DEPLOYMENT_TARGET", MACOSX_DEPLOYMENT_TARGET);
-    }
-    println!("building {} ({target})", platform.name);
+    let names: Vec<&str> = platforms.iter().map(|p| p.name).collect();
+    println!("building {}", names.join(", "));
     run_checked(
         &mut cmd,
-        &format!("the {} build (scripts/release.sh installs its toolchain)", platform.name),
+        &format!("the {} build (scripts/release.sh installs its toolchain)", names.join(", ")),
     )
 }
 
