@@ -178,6 +178,10 @@ fn build_one_invocation(paths: &Paths, platforms: &[&Platform], packages: &[&str
             // this the dynamic loader resolves them to the host process's libm, loaded first.
             let var = format!("CARGO_TARGET_{}_RUSTFLAGS", platform.triple.replace('-', "_"));
             cmd.env(var.to_uppercase(), "-C link-arg=-Wl,-Bsymbolic");
+            // A RUSTFLAGS (or its encoded form) in the caller's environment would take the place
+            // of the per-target flags and drop -Bsymbolic silently; as when this build set
+            // RUSTFLAGS itself, the caller's do not reach it.
+            cmd.env_remove("RUSTFLAGS").env_remove("CARGO_ENCODED_RUSTFLAGS");
         }
         if platform.triple.ends_with("apple-darwin") {
             cmd.env("MACOSX_DEPLOYMENT_TARGET", MACOSX_DEPLOYMENT_TARGET);
