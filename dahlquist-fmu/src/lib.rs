@@ -22,14 +22,10 @@ static INFO: ModelInfo = ModelInfo {
     guid: "{8c4e810f-3df3-4a00-8276-176fa3c9f000}",
     description:
         "Dahlquist test equation x' = -k x + u, integrated exactly with u held over each step",
-    author: "odin-region",
     version: "0.1.0",
-    generation_tool: fmi_shell::GENERATION_TOOL,
     units: &[Unit { name: "1/s", kg: 0, m: 0, s: -1, rad: 0, display: None }],
     default_experiment: (0.0, 10.0, 0.1),
-    can_get_and_set_fmu_state: true,
-    can_serialize_fmu_state: true,
-    fmi3_model_identifier: None,
+    ..ModelInfo::WORKSPACE
 };
 
 fn var(

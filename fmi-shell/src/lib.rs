@@ -15,6 +15,7 @@ pub mod logging;
 pub mod model;
 pub mod shared;
 pub mod table;
+pub mod units;
 pub mod xml;
 pub mod xml3;
 

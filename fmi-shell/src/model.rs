@@ -156,6 +156,26 @@ pub struct ModelInfo {
 }
 
 impl ModelInfo {
+    /// What the FMUs of this workspace declare alike, the base of each one's struct update
+    /// (`ModelInfo { model_name: "...", ..ModelInfo::WORKSPACE }`): the author, fmi-shell's
+    /// generationTool, FMU state get/set and serialization, a 300 s experiment at 0.01 s, the
+    /// FMI 3.0 identifier the FMI 2.0 one. The name, identifier, GUID, description, version and
+    /// units are empty here: each FMU states its own.
+    pub const WORKSPACE: ModelInfo = ModelInfo {
+        model_name: "",
+        model_identifier: "",
+        guid: "",
+        description: "",
+        author: "odin-region",
+        version: "",
+        generation_tool: GENERATION_TOOL,
+        units: &[],
+        default_experiment: (0.0, 300.0, 0.01),
+        can_get_and_set_fmu_state: true,
+        can_serialize_fmu_state: true,
+        fmi3_model_identifier: None,
+    };
+
     /// The FMI 3.0 `modelIdentifier`.
     pub fn fmi3_identifier(&self) -> &'static str {
         self.fmi3_model_identifier.unwrap_or(self.model_identifier)

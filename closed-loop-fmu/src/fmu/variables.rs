@@ -3,6 +3,7 @@
 //! Value references start at 1: 0 is the FMI 3.0 face's `time`.
 
 use crate::scenarios::{observer_index, Scenario};
+use fmi_shell::units;
 use fmi_shell::{Causality, Initial, ModelInfo, Start, Table, Unit, Variability, Variable};
 use navigation::ObserverKind;
 use scenario::cases::{DURATION, KAPPA_REGION, STEP};
@@ -49,21 +50,11 @@ pub mod vr {
 
 pub const GUID: &str = "{3c0f6d8e-2b7a-4e15-9c4d-81a5f0e7b962}";
 
-const POSE_UNITS: [&str; 6] = ["m", "m", "m", "rad", "rad", "rad"];
-const VELOCITY_UNITS: [&str; 6] = ["m/s", "m/s", "m/s", "rad/s", "rad/s", "rad/s"];
-const ACCELERATION_UNITS: [&str; 6] = ["m/s2", "m/s2", "m/s2", "rad/s2", "rad/s2", "rad/s2"];
-
-static UNITS: [Unit; 9] = [
-    Unit::si("m", 0, 1, 0, 0),
-    Unit::degrees("rad", 0, "deg"),
-    Unit::si("m/s", 0, 1, -1, 0),
-    Unit::degrees("rad/s", -1, "deg/s"),
-    Unit::si("m/s2", 0, 1, -2, 0),
-    Unit::degrees("rad/s2", -2, "deg/s2"),
-    Unit::si("N", 1, 1, -2, 0),
-    Unit::si("N.s", 1, 1, -1, 0),
-    Unit::si("s", 0, 0, 1, 0),
-];
+static UNITS: [Unit; 9] = units::concat(&[
+    &units::POSE_AND_VELOCITY,
+    &units::ACCELERATIONS,
+    &[units::NEWTON, Unit::si("N.s", 1, 1, -1, 0), Unit::si("s", 0, 0, 1, 0)],
+]);
 
 pub static INFO: ModelInfo = ModelInfo {
     model_name: "OdinClosedLoop",
@@ -73,17 +64,15 @@ pub static INFO: ModelInfo = ModelInfo {
                   odin-sim's harbour with its current, waves, noisy sensors and navigation observer) under adaptive region tracking \
                   control with fault-tolerant thrust allocation on scenario.md's path, stepped every 0.01 s in odin-sim's order (its \
                   outputs are odin-sim's run); NED / SNAME conventions",
-    author: "odin-region",
     version: env!("CARGO_PKG_VERSION"),
-    generation_tool: fmi_shell::GENERATION_TOOL,
     units: &UNITS,
     default_experiment: (0.0, DURATION, STEP),
     // A state is a clone of the loop (plant-rapier's plant rebuilds its world from the body's
     // state); serializing it would need the plant's, the controller's and the allocator's layouts
     // in one format, which nothing asks for yet.
-    can_get_and_set_fmu_state: true,
     can_serialize_fmu_state: false,
     fmi3_model_identifier: Some("OdinClosedLoop3"),
+    ..ModelInfo::WORKSPACE
 };
 
 fn scalar(
@@ -129,18 +118,18 @@ fn build() -> Vec<Variable> {
     t.outputs(
         "eta",
         6,
-        &POSE_UNITS,
+        &units::POSE,
         "The vehicle's pose [x, y, z, phi, theta, psi] (NED, ZYX Euler angles)",
     );
-    t.outputs("nu", 6, &VELOCITY_UNITS, "The vehicle's body velocity [u, v, w, p, q, r]");
+    t.outputs("nu", 6, &units::VELOCITY, "The vehicle's body velocity [u, v, w, p, q, r]");
     t.outputs(
         "eta_d",
         6,
-        &POSE_UNITS,
+        &units::POSE,
         "The region's reference point on scenario.md's path, as the controller is given it",
     );
-    t.outputs("eta_d_dot", 6, &VELOCITY_UNITS, "Time derivative of eta_d");
-    t.outputs("eta_d_ddot", 6, &ACCELERATION_UNITS, "Second time derivative of eta_d");
+    t.outputs("eta_d_dot", 6, &units::VELOCITY, "Time derivative of eta_d");
+    t.outputs("eta_d_ddot", 6, &units::ACCELERATION, "Second time derivative of eta_d");
     t.outputs(
         "F_th",
         8,
@@ -189,7 +178,7 @@ fn build() -> Vec<Variable> {
     t.outputs(
         "eta_hat",
         6,
-        &POSE_UNITS,
+        &units::POSE,
         "The pose the controller was given at this time: the observer's estimate, or the sensors' reading without one (eta with ideal sensors)",
     );
     debug_assert_eq!(t.next_vr() as usize, vr::N_VR);

@@ -2,6 +2,7 @@
 //! references, causality, units and start values, from which `modelDescription.xml` is generated.
 
 use fmi_shell::table::integer;
+use fmi_shell::units;
 use fmi_shell::{Causality, Initial, ModelInfo, Start, Table, Unit, Variability, Variable};
 use region_control::allocation::F_MAX_DEFAULT;
 use region_control::law::{default_theta_hat_start, Gains, LawKind};
@@ -80,33 +81,28 @@ pub mod vr {
 
 pub const GUID: &str = "{5f1c2a9e-7d43-4b8e-9a61-0d2e4c6b8a10}";
 
-const POSE_UNITS: [&str; 6] = ["m", "m", "m", "rad", "rad", "rad"];
-const VELOCITY_UNITS: [&str; 6] = ["m/s", "m/s", "m/s", "rad/s", "rad/s", "rad/s"];
-const ACCELERATION_UNITS: [&str; 6] = ["m/s2", "m/s2", "m/s2", "rad/s2", "rad/s2", "rad/s2"];
 const FORCE_UNITS: [&str; 6] = ["N", "N", "N", "N.m", "N.m", "N.m"];
 const K_V_UNITS: [&str; 6] = ["N.s/m", "N.s/m", "N.s/m", "N.m.s/rad", "N.m.s/rad", "N.m.s/rad"];
 /// Units of θ = [m + X_u̇, m z_G, I, |d_t1|, |d_r1|, |d_r2|, W − B, z_G W].
 const THETA_UNITS: [&str; 8] = ["kg", "kg.m", "kg.m2", "kg/m", "kg.m2", "kg.m2/s", "N", "N.m"];
 
-static UNITS: [Unit; 17] = [
-    Unit::si("m", 0, 1, 0, 0),
-    Unit::degrees("rad", 0, "deg"),
-    Unit::si("m/s", 0, 1, -1, 0),
-    Unit::degrees("rad/s", -1, "deg/s"),
-    Unit::si("m/s2", 0, 1, -2, 0),
-    Unit::degrees("rad/s2", -2, "deg/s2"),
-    Unit::si("s-1", 0, 0, -1, 0),
-    Unit::si("s-2", 0, 0, -2, 0),
-    Unit::si("N", 1, 1, -2, 0),
-    Unit::si("N.m", 1, 2, -2, 0),
-    Unit::si("N.s/m", 1, 0, -1, 0),
-    Unit::si("N.m.s/rad", 1, 2, -1, -1),
-    Unit::si("kg", 1, 0, 0, 0),
-    Unit::si("kg.m", 1, 1, 0, 0),
-    Unit::si("kg.m2", 1, 2, 0, 0),
-    Unit::si("kg/m", 1, -1, 0, 0),
-    Unit::si("kg.m2/s", 1, 2, -1, 0),
-];
+static UNITS: [Unit; 17] = units::concat(&[
+    &units::POSE_AND_VELOCITY,
+    &units::ACCELERATIONS,
+    &[
+        Unit::si("s-1", 0, 0, -1, 0),
+        Unit::si("s-2", 0, 0, -2, 0),
+        Unit::si("N", 1, 1, -2, 0),
+        Unit::si("N.m", 1, 2, -2, 0),
+        Unit::si("N.s/m", 1, 0, -1, 0),
+        Unit::si("N.m.s/rad", 1, 2, -1, -1),
+        Unit::si("kg", 1, 0, 0, 0),
+        Unit::si("kg.m", 1, 1, 0, 0),
+        Unit::si("kg.m2", 1, 2, 0, 0),
+        Unit::si("kg/m", 1, -1, 0, 0),
+        Unit::si("kg.m2/s", 1, 2, -1, 0),
+    ],
+]);
 
 pub static INFO: ModelInfo = ModelInfo {
     model_name: "OdinRegionController",
@@ -115,14 +111,10 @@ pub static INFO: ModelInfo = ModelInfo {
     description:
         "Adaptive region tracking control with fault-tolerant thrust allocation for the ODIN AUV \
                   (Ismail, Faudzi, Dunnigan 2014), NED / SNAME conventions",
-    author: "odin-region",
     version: env!("CARGO_PKG_VERSION"),
-    generation_tool: fmi_shell::GENERATION_TOOL,
     units: &UNITS,
-    default_experiment: (0.0, 300.0, 0.01),
-    can_get_and_set_fmu_state: true,
-    can_serialize_fmu_state: true,
     fmi3_model_identifier: Some("OdinRegionController3"),
+    ..ModelInfo::WORKSPACE
 };
 
 fn build() -> Vec<Variable> {
@@ -134,23 +126,23 @@ fn build() -> Vec<Variable> {
     t.inputs(
         "eta",
         &[0.0; 6],
-        &POSE_UNITS,
+        &units::POSE,
         "Measured pose [x, y, z, phi, theta, psi] in NED, ZYX Euler angles",
     );
-    t.inputs("nu", &[0.0; 6], &VELOCITY_UNITS, "Measured body velocity [u, v, w, p, q, r]");
+    t.inputs("nu", &[0.0; 6], &units::VELOCITY, "Measured body velocity [u, v, w, p, q, r]");
     t.inputs(
         "eta_d",
         &[0.0; 6],
-        &POSE_UNITS,
+        &units::POSE,
         "Reference point of the region (used when reference = 0)",
     );
     t.inputs(
         "eta_d_dot",
         &[0.0; 6],
-        &VELOCITY_UNITS,
+        &units::VELOCITY,
         "Time derivative of eta_d (earth frame rates)",
     );
-    t.inputs("eta_d_ddot", &[0.0; 6], &ACCELERATION_UNITS, "Second time derivative of eta_d");
+    t.inputs("eta_d_ddot", &[0.0; 6], &units::ACCELERATION, "Second time derivative of eta_d");
     t.inputs("region_scale", &[1.0; 6], &[], "Diagonal of the region scaling B(t), each > 0");
     t.inputs("region_scale_dot", &[0.0; 6], &["s-1"; 6], "Time derivative of region_scale");
     t.inputs("region_scale_ddot", &[0.0; 6], &["s-2"; 6], "Second time derivative of region_scale");

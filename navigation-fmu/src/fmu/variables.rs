@@ -2,6 +2,7 @@
 //! references, causality, units and start values, from which `modelDescription.xml` is generated.
 
 use fmi_shell::table::integer;
+use fmi_shell::units;
 use fmi_shell::{Causality, ModelInfo, Table, Unit, Variable};
 use navigation::observer::{OUTPUT_GAIN, Q_BIAS, Q_CURRENT, Q_VELOCITY, WAVE_ZETA};
 use std::sync::LazyLock;
@@ -58,21 +59,18 @@ pub const GYRO_BIAS_WALK: f64 = 1e-4;
 pub const WAVE_OMEGA0: f64 = 1.5758;
 pub const WAVE_SIGMA: [f64; 3] = [0.0684, 0.0395, 0.0790];
 
-const POSE_UNITS: [&str; 6] = ["m", "m", "m", "rad", "rad", "rad"];
-const VELOCITY_UNITS: [&str; 6] = ["m/s", "m/s", "m/s", "rad/s", "rad/s", "rad/s"];
 const SIGMA_UNITS: [&str; 5] = ["m", "m", "rad", "m/s", "rad/s"];
 
-static UNITS: [Unit; 9] = [
-    Unit::si("m", 0, 1, 0, 0),
-    Unit::degrees("rad", 0, "deg"),
-    Unit::si("m/s", 0, 1, -1, 0),
-    Unit::degrees("rad/s", -1, "deg/s"),
-    Unit::si("N", 1, 1, -2, 0),
-    Unit::si("Hz", 0, 0, -1, 0),
-    Unit::si("s-1", 0, 0, -1, 0),
-    Unit::si("m2/s3", 0, 2, -3, 0),
-    Unit::si("m2/s5", 0, 2, -5, 0),
-];
+static UNITS: [Unit; 9] = units::concat(&[
+    &units::POSE_AND_VELOCITY,
+    &[
+        units::NEWTON,
+        Unit::si("Hz", 0, 0, -1, 0),
+        Unit::si("s-1", 0, 0, -1, 0),
+        Unit::si("m2/s3", 0, 2, -3, 0),
+        Unit::si("m2/s5", 0, 2, -5, 0),
+    ],
+]);
 
 pub static INFO: ModelInfo = ModelInfo {
     model_name: "OdinNavigation",
@@ -80,25 +78,21 @@ pub static INFO: ModelInfo = ModelInfo {
     guid: GUID,
     description: "DP-style navigation observer for the ODIN AUV (Fossen 2021, ch. 13): per-axis EKF with drag, current, a slow force \
                   and a wave model (wave filtering), attitude with gyro bias, multi-rate sensor updates; NED / SNAME conventions",
-    author: "odin-region",
     version: env!("CARGO_PKG_VERSION"),
-    generation_tool: fmi_shell::GENERATION_TOOL,
     units: &UNITS,
-    default_experiment: (0.0, 300.0, 0.01),
-    can_get_and_set_fmu_state: true,
-    can_serialize_fmu_state: true,
     fmi3_model_identifier: Some("OdinNavigation3"),
+    ..ModelInfo::WORKSPACE
 };
 
 fn build() -> Vec<Variable> {
     // The outputs are the observer's state after each step: no direct feedthrough (the master
     // steps the observer after the plant, with the readings at the step's end).
     let mut t = Table::new(false);
-    t.inputs("eta_measured", &[0.0; 6], &POSE_UNITS, "The plant's measured pose [x, y, z, phi, theta, psi] (NED, ZYX Euler angles): OdinPlant's eta_measured");
+    t.inputs("eta_measured", &[0.0; 6], &units::POSE, "The plant's measured pose [x, y, z, phi, theta, psi] (NED, ZYX Euler angles): OdinPlant's eta_measured");
     t.inputs(
         "nu_measured",
         &[0.0; 6],
-        &VELOCITY_UNITS,
+        &units::VELOCITY,
         "The plant's measured body velocity [u, v, w, p, q, r]: OdinPlant's nu_measured",
     );
     t.inputs(
@@ -158,8 +152,8 @@ fn build() -> Vec<Variable> {
         &["m/s"; 3],
         "Wave model: standard deviation of the wave-induced velocity (north, east, down), >= 0; all three 0: no wave model (noise filtering only). The default is the harbour's sea (see wave_omega0)",
     );
-    t.outputs("eta_hat", 6, &POSE_UNITS, "The pose to give the controller: the low-frequency position (consistent with nu_hat), the estimated angles");
-    t.outputs("nu_hat", 6, &VELOCITY_UNITS, "The body velocity to give the controller: the low-frequency velocity, the bias-corrected rates");
+    t.outputs("eta_hat", 6, &units::POSE, "The pose to give the controller: the low-frequency position (consistent with nu_hat), the estimated angles");
+    t.outputs("nu_hat", 6, &units::VELOCITY, "The body velocity to give the controller: the low-frequency velocity, the bias-corrected rates");
     t.outputs("current_hat", 3, &["m/s"; 3], "Estimated current (earth frame: north, east, down)");
     t.outputs(
         "wave_position",

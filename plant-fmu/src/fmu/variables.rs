@@ -3,9 +3,8 @@
 //! ([`crate::fmu::params`]), merged in value-reference order.
 
 use super::params;
-use fmi_shell::{
-    Causality, DisplayUnit, Element, ModelInfo, Table, Unit, Variability, Variable, DEGREES,
-};
+use fmi_shell::units;
+use fmi_shell::{Causality, Element, ModelInfo, Table, Unit, Variability, Variable};
 use plant_rapier::config::{PlantConfig, DEFAULT_F_MAX};
 use vehicle::N_THRUSTERS;
 
@@ -116,15 +115,13 @@ pub(crate) static INFO: ModelInfo = ModelInfo {
     guid: "{5b0d7c2e-8f41-4a9e-b3d6-0d1e2a7f6c45}",
     description:
         "ODIN AUV (Ismail et al. 2014, appendix) as a rapier3d-f64 rigid body with Fossen's damping, restoring forces, added mass and 8 thrusters (saturation, lag, health)",
-    author: "odin-region",
     version: "0.1.0",
-    generation_tool: fmi_shell::GENERATION_TOOL,
     units: &[
-        Unit { name: "m", kg: 0, m: 1, s: 0, rad: 0, display: None },
-        Unit { name: "m/s", kg: 0, m: 1, s: -1, rad: 0, display: None },
-        Unit { name: "rad", kg: 0, m: 0, s: 0, rad: 1, display: Some(DisplayUnit { name: "deg", factor: DEGREES }) },
-        Unit { name: "rad/s", kg: 0, m: 0, s: -1, rad: 1, display: Some(DisplayUnit { name: "deg/s", factor: DEGREES }) },
-        Unit { name: "N", kg: 1, m: 1, s: -2, rad: 0, display: None },
+        units::METRE,
+        units::METRE_PER_SECOND,
+        units::RADIAN,
+        units::RADIAN_PER_SECOND,
+        units::NEWTON,
         Unit { name: "s", kg: 0, m: 0, s: 1, rad: 0, display: None },
         Unit { name: "m-1", kg: 0, m: -1, s: 0, rad: 0, display: None },
         Unit { name: "rad-1", kg: 0, m: 0, s: 0, rad: -1, display: None },
@@ -134,16 +131,12 @@ pub(crate) static INFO: ModelInfo = ModelInfo {
         Unit { name: "N.m.s/rad", kg: 1, m: 2, s: -1, rad: -1, display: None },
         Unit { name: "N.m.s2/rad2", kg: 1, m: 2, s: 0, rad: -2, display: None },
         Unit { name: "rad2/s2", kg: 0, m: 0, s: -2, rad: 2, display: None },
-        Unit { name: "m/s2", kg: 0, m: 1, s: -2, rad: 0, display: None },
+        units::METRE_PER_SECOND2,
     ],
-    default_experiment: (0.0, 300.0, 0.01),
-    can_get_and_set_fmu_state: true,
-    can_serialize_fmu_state: true,
     fmi3_model_identifier: Some("OdinPlant3"),
+    ..ModelInfo::WORKSPACE
 };
 
-const ETA_UNITS: [&str; 6] = ["m", "m", "m", "rad", "rad", "rad"];
-const NU_UNITS: [&str; 6] = ["m/s", "m/s", "m/s", "rad/s", "rad/s", "rad/s"];
 const ETA_NAMES: [&str; 6] =
     ["x (north)", "y (east)", "z (down)", "roll phi", "pitch theta", "yaw psi"];
 const NU_NAMES: [&str; 6] =
@@ -234,10 +227,10 @@ fn model_variables() -> Vec<Variable> {
                 ETA_NAMES[i]
             )
         };
-        t.reals("eta", Output, Continuous, (0..6).map(|i| el(None, Some(ETA_UNITS[i]), words(i))));
-        t.reals("nu", Output, Continuous, (0..6).map(|i| el(None, Some(NU_UNITS[i]), format!("body-frame velocity of the body origin: {}", NU_NAMES[i]))));
-        t.reals("eta_start", Parameter, Fixed, (0..6).map(|i| el(Some(d.eta0[i]), Some(ETA_UNITS[i]), format!("initial pose: {}", ETA_NAMES[i]))));
-        t.reals("nu_start", Parameter, Fixed, (0..6).map(|i| el(Some(d.nu0[i]), Some(NU_UNITS[i]), format!("initial velocity: {}", NU_NAMES[i]))));
+        t.reals("eta", Output, Continuous, (0..6).map(|i| el(None, Some(units::POSE[i]), words(i))));
+        t.reals("nu", Output, Continuous, (0..6).map(|i| el(None, Some(units::VELOCITY[i]), format!("body-frame velocity of the body origin: {}", NU_NAMES[i]))));
+        t.reals("eta_start", Parameter, Fixed, (0..6).map(|i| el(Some(d.eta0[i]), Some(units::POSE[i]), format!("initial pose: {}", ETA_NAMES[i]))));
+        t.reals("nu_start", Parameter, Fixed, (0..6).map(|i| el(Some(d.nu0[i]), Some(units::VELOCITY[i]), format!("initial velocity: {}", NU_NAMES[i]))));
         t.reals("F_max", Parameter, Fixed, [el(Some(DEFAULT_F_MAX), Some("N"), "saturation of every thruster, |F| <= F_max (> 0)".into())]);
         t.reals("thruster_time_constant", Parameter, Fixed, [el(Some(d.time_constant), Some("s"), "first-order lag of the thrusters; 0 = none".into())]);
         t.bound(VR_F_MAX - VR_ETA, 2, Some(0.0), None);
@@ -268,7 +261,7 @@ fn model_variables() -> Vec<Variable> {
             (0..6).map(|i| {
                 el(
                     None,
-                    Some(ETA_UNITS[i]),
+                    Some(units::POSE[i]),
                     format!("measured pose: {} (the sensors' held reading)", ETA_NAMES[i]),
                 )
             }),
@@ -280,7 +273,7 @@ fn model_variables() -> Vec<Variable> {
             (0..6).map(|i| {
                 el(
                     None,
-                    Some(NU_UNITS[i]),
+                    Some(units::VELOCITY[i]),
                     format!("measured velocity: {} (the sensors' held reading)", NU_NAMES[i]),
                 )
             }),
