@@ -80,25 +80,32 @@ pub fn header() -> Vec<String> {
 }
 
 /// Writes the header and one row per sample. Numbers are Rust's `Display` of the f64 (the
-/// shortest text that reads back to the same double), `inside_region` is 0 or 1.
+/// shortest text that reads back to the same double, [`crate::decimal`]), `inside_region` is 0 or
+/// 1. No field needs CSV quoting (names and numbers have no comma, quote or line break).
 pub fn write_samples(out: impl std::io::Write, samples: &[Sample]) -> Result<(), csv::Error> {
-    let mut w = csv::Writer::from_writer(out);
-    let header = header();
-    w.write_record(&header)?;
-    let mut row: Vec<String> = Vec::with_capacity(header.len());
+    use std::io::Write;
+    let mut out = std::io::BufWriter::with_capacity(1 << 16, out);
+    out.write_all(header().join(",").as_bytes())?;
+    out.write_all(b"\n")?;
+    let mut row: Vec<u8> = Vec::with_capacity(2048);
     for s in samples {
         row.clear();
         for (field, _, _) in COLUMN_GROUPS {
             match field {
-                Field::T => row.push(s.t.to_string()),
-                Field::InsideRegion => row.push((s.inside as u8).to_string()),
-                Field::RegionF => row.push(s.region_f.to_string()),
-                _ => row.extend(values_of(s, field).iter().map(|v| v.to_string())),
+                Field::InsideRegion => row.push(if s.inside { b'1' } else { b'0' }),
+                _ => values_of(s, field).iter().enumerate().for_each(|(i, &v)| {
+                    if i > 0 {
+                        row.push(b',');
+                    }
+                    crate::decimal::push_f64(&mut row, v);
+                }),
             }
+            row.push(b',');
         }
-        w.write_record(&row)?;
+        *row.last_mut().expect("a row has columns") = b'\n';
+        out.write_all(&row)?;
     }
-    w.flush()?;
+    out.flush()?;
     Ok(())
 }
 

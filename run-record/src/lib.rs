@@ -13,6 +13,7 @@
 //! and its test fails when the checked-in copy differs).
 
 pub mod columns;
+pub mod decimal;
 pub mod metrics;
 #[cfg(feature = "parquet")]
 pub mod parquet_file;
