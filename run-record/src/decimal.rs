@@ -32,7 +32,12 @@ pub fn push_f64(out: &mut Vec<u8>, x: f64) {
     }
     let mut buffer = ryu::Buffer::new();
     let text = buffer.format_finite(x).as_bytes();
-    // ryu writes `[-]int[.frac][e[-]exp]`; the value is 0.DIGITS × 10^point once the digits are
+    if !text.contains(&b'e') {
+        // ryu's decimal form (1e-5 ≤ |x| < 1e16): Display's, but for the ".0" of an integer.
+        out.extend_from_slice(text.strip_suffix(b".0").unwrap_or(text));
+        return;
+    }
+    // Otherwise ryu writes `[-]d[.ddd]e[-]exp`; the value is 0.DIGITS × 10^point once the digits are
     // gathered without the point and stripped of zeros at both ends.
     let (negative, text) = match text.split_first() {
         Some((b'-', rest)) => (true, rest),
