@@ -109,8 +109,8 @@ pub fn write_samples(out: impl std::io::Write, samples: &[Sample]) -> Result<(),
     Ok(())
 }
 
-/// The values of a vector group of a sample.
-pub(crate) fn values_of(s: &Sample, field: Field) -> &[f64] {
+/// The values of a group of a sample (one value for `t` and `region_f`; not `inside_region`).
+pub fn values_of(s: &Sample, field: Field) -> &[f64] {
     match field {
         Field::Eta => &s.eta,
         Field::Nu => &s.nu,
