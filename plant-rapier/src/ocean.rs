@@ -183,6 +183,22 @@ pub struct CurrentProcess {
 /// Numbers in a snapshot: V, β, α and the noise stream's word position.
 pub const CURRENT_SNAPSHOT_LEN: usize = 4;
 
+/// The processes' own sampling interval (s): they draw at the instants k·Δ of this grid, whatever
+/// sub-step the plant integrates with, so a scenario's current is the same current at every
+/// `max_substep` (and at libcosim's clock, whose 0.010000000000000002 s steps would otherwise
+/// change every exponential). 2.5 ms, the default sub-step when the grid came in (so a default
+/// plant draws once a sub-step, as it did, and its bits did not change); it is deliberately not
+/// `DEFAULT_MAX_SUBSTEP`, so that a new default sub-step would leave every current as it is.
+pub const CURRENT_SAMPLE_INTERVAL: f64 = 0.0025;
+
+/// The number of sample instants k·Δ (k ≥ 1) at or before t, with the plant's relative slack
+/// of 1e-9 so that a time an ulp short of an instant counts it (sub-step ends are computed as
+/// t0 + k·h and step ends as t0 + dt, which may differ by ulps).
+fn samples_by(t: f64) -> u64 {
+    let ratio = t / CURRENT_SAMPLE_INTERVAL;
+    (ratio + 1e-9 * ratio.max(1.0)).floor().max(0.0) as u64
+}
+
 impl CurrentProcess {
     /// Starts at the means.
     pub fn new(config: CurrentProcessConfig) -> Result<Self, PlantError> {
@@ -204,7 +220,16 @@ impl CurrentProcess {
         self.x
     }
 
-    /// Advances by h (s).
+    /// Advances over the plant's sub-step (t0, t1] (s): one draw of [`CURRENT_SAMPLE_INTERVAL`]
+    /// for every instant of the sample grid in it (none in a sub-step shorter than the interval
+    /// that passes none; several in a longer one).
+    pub fn advance_over(&mut self, t0: f64, t1: f64) {
+        for _ in samples_by(t0)..samples_by(t1) {
+            self.step(CURRENT_SAMPLE_INTERVAL);
+        }
+    }
+
+    /// Advances by h (s): one exact draw (the stationary statistics hold for any h).
     pub fn step(&mut self, h: f64) {
         let c = &self.config;
         // NaN, the first cache, equals no h.
@@ -235,7 +260,7 @@ impl CurrentProcess {
     }
 
     pub fn snapshot(&self) -> [f64; CURRENT_SNAPSHOT_LEN] {
-        // Word positions stay far below 2^53 (three draws a sub-step), so an f64 holds them exactly.
+        // Word positions stay far below 2^53 (three draws a sample), so an f64 holds them exactly.
         let pos = self.rng.get_word_pos();
         [self.x[0], self.x[1], self.x[2], pos as f64]
     }

@@ -211,8 +211,12 @@ impl RapierPlant {
         for k in 0..n {
             let start = self.sensors.is_some().then(|| (self.time, truth(&self.eta, &self.nu)));
             let before = (self.rotation_matrix(), self.nu);
+            let sub_start = self.time;
             self.substep(h)?;
             self.time = t0 + (k + 1) as f64 * h;
+            if let Some(p) = &mut self.current_process {
+                p.advance_over(sub_start, self.time);
+            }
             self.substeps += 1;
             self.specific_force = self.specific_force_since(&before, h);
             if let (Some(s), Some((t_start, start))) = (&mut self.sensors, start) {

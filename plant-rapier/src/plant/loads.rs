@@ -19,14 +19,11 @@ impl RapierPlant {
 
         // Body frame, about the origin: thrust E·F and damping −D(ν_r)ν_r.
         // The water's velocity over this sub-step: the constant current, plus the varying part
-        // at the vehicle's depth (which then moves on by h).
-        let current = match &mut self.current_process {
+        // at the vehicle's depth as it is at the sub-step's start (it moves on after the
+        // sub-step, on its own sample grid: `substeps_from`).
+        let current = match &self.current_process {
             None => self.current,
-            Some(p) => {
-                let c = self.current + p.velocity_at(eta[2]);
-                p.step(h);
-                c
-            }
+            Some(p) => self.current + p.velocity_at(eta[2]),
         };
         // Waves: the orbital velocity adds to the current, and the water's acceleration (Dv/Dt,
         // waves.rs) pushes with the Froude–Krylov and added-mass force (ρ∇ + X_u̇) a_w at the origin.

@@ -187,6 +187,45 @@ fn a_varying_current_agrees_with_rk4_and_replays_from_its_snapshot() {
     assert_eq!(again.nu(), plant.nu());
 }
 
+/// The varying current is one current whatever the plant integrates with: the processes draw on
+/// their own grid (`CURRENT_SAMPLE_INTERVAL`), so plants that differ only in `max_substep`
+/// (finer, coarser, or not dividing the grid) or that step with libcosim's 0.010000000000000002 s
+/// hold the same process state, bit for bit, at every step; and it does vary.
+#[test]
+fn the_varying_current_is_the_same_at_every_sub_step() {
+    use plant_rapier::ocean::CURRENT_SNAPSHOT_LEN;
+    let run = |max_substep: f64, dt: f64| -> Vec<Vec<f64>> {
+        let config = PlantConfig {
+            current_process: Some(varying_current()),
+            max_substep,
+            ..PlantConfig::default()
+        };
+        let mut plant = plant_rapier::RapierPlant::new(config).unwrap();
+        (0..3000)
+            .map(|k| {
+                let (f, health) = controller_like(k as f64 * 0.01);
+                plant.set_thrust_command(&f);
+                plant.set_health(&health);
+                plant.step(dt);
+                let at = plant_rapier::SNAPSHOT_LEN;
+                plant.snapshot()[at..at + CURRENT_SNAPSHOT_LEN].to_vec()
+            })
+            .collect()
+    };
+    let reference = run(plant_rapier::DEFAULT_MAX_SUBSTEP, 0.01);
+    for max_substep in [0.00125, 0.004, 0.005, 0.01] {
+        assert!(run(max_substep, 0.01) == reference, "max_substep {max_substep}: another current");
+    }
+    assert!(
+        run(plant_rapier::DEFAULT_MAX_SUBSTEP, 0.010000000000000002) == reference,
+        "libcosim's step: another current"
+    );
+    let speeds: Vec<f64> = reference.iter().map(|s| s[0]).collect();
+    let spread = speeds.iter().cloned().fold(f64::NEG_INFINITY, f64::max)
+        - speeds.iter().cloned().fold(f64::INFINITY, f64::min);
+    assert!(spread > 0.01, "the current's speed moved only {spread} m/s in 30 s");
+}
+
 #[test]
 fn waves_and_a_varying_current_agree_with_rk4() {
     use plant_rapier::ocean::CurrentProcess;
