@@ -74,3 +74,47 @@ def test_odin_campaign_is_installed_not_found_through_the_path():
                        cwd="/", env=env, capture_output=True, text=True)
     assert r.returncode == 0, f"odin_campaign is not installed (pip install -e python): {r.stderr}"
     assert pathlib.Path(r.stdout.strip()).resolve() == ROOT / "python" / "odin_campaign" / "__init__.py"
+
+
+def test_ten_thousand_rows_in_seconds_with_the_worst_of_each_pair(tmp_path):
+    """A Monte Carlo campaign's size (10,000 rows, every single and pair fault, two kappa_r): the
+    summary takes seconds, and each cell is the worst of its runs as a plain loop over the rows
+    finds it."""
+    import random
+    import time
+    from odin_campaign import summary
+    rng = random.Random(1)
+    faults = [str(i) for i in range(1, 9)] + [f"{i}+{j}" for i in range(1, 9) for j in range(i + 1, 9)]
+    cols = COLS[:9] + ["total_input_Ns", "max_region_f", "fraction_outside", "max_region_f_after_fault",
+                       "fraction_outside_after_fault", "status", "wall_time_s"]
+    rows = []
+    for n in range(10_000):
+        f = rng.choice(faults + ["none"])
+        rows.append([f"r{n}", f, "" if f == "none" else "120", rng.choice(["0.25", "0.001"]), "0.85",
+                     str(rng.choice([0.0, 0.1, 0.2])), "0", "100", "false", repr(rng.uniform(700, 2000)),
+                     repr(rng.uniform(-0.3, 0.3)), repr(rng.random() * 0.5),
+                     "NaN" if f == "none" else repr(rng.uniform(-0.3, 0.3)),
+                     "NaN" if f == "none" else repr(rng.random() * 0.3), "ok", "0.4"])
+    with open(tmp_path / "results.csv", "w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(cols)
+        w.writerows(rows)
+    start = time.perf_counter()
+    matrices, bad = summary.write(tmp_path)
+    seconds = time.perf_counter() - start
+    assert seconds < 20, f"the summary of 10,000 rows took {seconds:.1f} s"
+    worst = {}
+    for r in rows:
+        if r[1] == "none":
+            continue
+        ts = sorted(int(t) - 1 for t in r[1].split("+"))
+        cell = (r[3], ts[0], ts[-1])
+        e, u = float(r[12]), float(r[9])
+        old = worst.get(cell, (-math.inf, -math.inf))
+        worst[cell] = (max(old[0], e), max(old[1], u))
+    assert len(worst) == 2 * 36
+    for (kappa, i, j), (e, u) in worst.items():
+        f_m, u_m = matrices[kappa]
+        assert (f_m[i, j], f_m[j, i], u_m[i, j], u_m[j, i]) == (e, e, u, u), (kappa, i, j)
+    assert len(bad) == sum(1 for r in rows if r[1] != "none" and float(r[13]) > 0)
+    print(f"summary of 10,000 rows: {seconds:.2f} s")
