@@ -191,12 +191,11 @@ pub const CURRENT_SNAPSHOT_LEN: usize = 4;
 /// `DEFAULT_MAX_SUBSTEP`, so that a new default sub-step would leave every current as it is.
 pub const CURRENT_SAMPLE_INTERVAL: f64 = 0.0025;
 
-/// The number of sample instants k·Δ (k ≥ 1) at or before t, with the plant's relative slack
-/// of 1e-9 so that a time an ulp short of an instant counts it (sub-step ends are computed as
-/// t0 + k·h and step ends as t0 + dt, which may differ by ulps).
+/// The number of sample instants k·Δ (k ≥ 1) at or before t, a time a rounding error short of
+/// an instant counting it, as the sensors count their readings ([`crate::sensors::due_by`]): sub-step
+/// ends are computed as t0 + k·h and step ends as t0 + dt, which may differ by ulps.
 fn samples_by(t: f64) -> u64 {
-    let ratio = t / CURRENT_SAMPLE_INTERVAL;
-    (ratio + 1e-9 * ratio.max(1.0)).floor().max(0.0) as u64
+    (crate::sensors::due_by(t) / CURRENT_SAMPLE_INTERVAL).floor().max(0.0) as u64
 }
 
 impl CurrentProcess {

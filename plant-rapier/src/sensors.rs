@@ -257,8 +257,9 @@ fn noisy(rng: &mut ChaCha8Rng, bias: &mut f64, step: f64, sigma: f64, truth: f64
 
 /// The end of the readings due by t1: a reading a rounding error after t1 (t1 summed from
 /// steps, n / rate divided) is taken now rather than a sub-step late; relative slack of 1e-9,
-/// as the plant's sub-step count.
-fn due_by(t1: f64) -> f64 {
+/// as the plant's sub-step count. The varying current's sample grid counts its instants by it
+/// too (`ocean::CURRENT_SAMPLE_INTERVAL`).
+pub(crate) fn due_by(t1: f64) -> f64 {
     t1 + 1e-9 * t1.abs().max(1.0)
 }
 

@@ -37,55 +37,31 @@ pub fn push_f64(out: &mut Vec<u8>, x: f64) {
         out.extend_from_slice(text.strip_suffix(b".0").unwrap_or(text));
         return;
     }
-    // Otherwise ryu writes `[-]d[.ddd]e[-]exp`; the value is 0.DIGITS × 10^point once the digits are
-    // gathered without the point and stripped of zeros at both ends.
+    // Otherwise ryu writes `[-]d[.ddd]e[-]exp`, for |x| < 1e-5 or ≥ 1e16: the shortest digits
+    // (the first nonzero, none of them a trailing zero), the decimal point 1 + exp places after the
+    // first. Display writes them as 0.000ddd or as ddd000.
     let (negative, text) = match text.split_first() {
         Some((b'-', rest)) => (true, rest),
         _ => (false, text),
     };
-    let (mantissa, exponent) = match text.iter().position(|&c| c == b'e') {
-        Some(e) => (&text[..e], parse_exponent(&text[e + 1..])),
-        None => (text, 0),
-    };
-    let mut digits = [0u8; 32];
+    let e = text.iter().position(|&c| c == b'e').expect("ryu's exponent form has an e");
+    let point = 1 + parse_exponent(&text[e + 1..]);
+    let mut digits = [0u8; 17];
     let mut n = 0;
-    let mut point = exponent;
-    let mut before_point = true;
-    for &c in mantissa {
-        if c == b'.' {
-            before_point = false;
-        } else if n == 0 && c == b'0' {
-            // A leading zero: 0.00123 has the point three places before the first digit.
-            if !before_point {
-                point -= 1;
-            }
-        } else {
-            digits[n] = c;
-            n += 1;
-            if before_point {
-                point += 1;
-            }
-        }
+    for &c in text[..e].iter().filter(|&&c| c != b'.') {
+        digits[n] = c;
+        n += 1;
     }
-    while n > 0 && digits[n - 1] == b'0' {
-        n -= 1;
-    }
+    let digits = &digits[..n];
     if negative {
         out.push(b'-');
     }
-    let digits = &digits[..n];
-    if digits.is_empty() {
-        out.push(b'0');
-    } else if point <= 0 {
+    if point <= 0 {
         out.extend_from_slice(b"0.");
         out.extend(std::iter::repeat_n(b'0', point.unsigned_abs() as usize));
         out.extend_from_slice(digits);
-    } else if (point as usize) < digits.len() {
-        let (int, frac) = digits.split_at(point as usize);
-        out.extend_from_slice(int);
-        out.push(b'.');
-        out.extend_from_slice(frac);
     } else {
+        // point ≥ 17 ≥ the number of digits: an integer.
         out.extend_from_slice(digits);
         out.extend(std::iter::repeat_n(b'0', point as usize - digits.len()));
     }
