@@ -7,6 +7,9 @@
 # Prints CPU-s (user+sys) per run and max RSS per round, the means and after / before, then the
 # max RSS of one calm run of 300 s and of 3000 s on one thread in each build (a run that keeps
 # its time series grows with its duration; one that folds its metrics in as it goes does not).
+# Each campaign is also timed with `--check` alone (the plan expanded, nothing run): the noisy
+# one expands montecarlo.toml's 75,460 combinations to draw its 4, a cost shared by the runs of a
+# campaign whatever its sample, so "net" per run is (campaign - plan) / runs.
 # The results.csv of the two builds are compared but for wall_time_s (a difference is reported).
 #
 # Usage: bench/campaign_run_cost.sh BEFORE_ODIN_SIM [ROUNDS=3]   (or ODIN_SIM_BEFORE=...; after
@@ -41,8 +44,15 @@ time_campaign() {
   echo "$wall $(echo "$user + $sys" | bc) $((rss / 1024))"
 }
 
+# time_check BINARY FILE: the CPU-s of expanding FILE's plan (`--check`).
+time_check() {
+  /usr/bin/time -f "%U %S" -o "$work/time" "$1" campaign "$2" --check >/dev/null
+  read -r user sys <"$work/time"
+  echo "$user + $sys" | bc
+}
+
 echo "load average before: $(cut -d' ' -f1-3 /proc/loadavg)"
-echo "round campaign build wall_s cpu_s cpu_s_per_run max_rss_MB"
+echo "round campaign build wall_s cpu_s cpu_s_per_run max_rss_MB plan_cpu_s"
 for r in $(seq "$rounds"); do
   for c in calm noisy; do
     order="before after"
@@ -50,7 +60,8 @@ for r in $(seq "$rounds"); do
     for b in $order; do
       bin="$sim"; [[ $b == before ]] && bin="$before"
       read -r wall cpu rss < <(time_campaign "$b" "$bin" "$work/$c.toml" "$c-$b")
-      echo "$r $c $b $wall $cpu $(echo "scale=3; $cpu / $runs" | bc) $rss" | tee -a "$work/rows"
+      plan=$(time_check "$bin" "$work/$c.toml")
+      echo "$r $c $b $wall $cpu $(echo "scale=3; $cpu / $runs" | bc) $rss $plan" | tee -a "$work/rows"
     done
     # The same results but for the wall times (the last column).
     if ! cmp -s <(awk -F, '{NF--; print}' OFS=, "$work/$c-before/results.csv" | sort) \
@@ -61,14 +72,16 @@ for r in $(seq "$rounds"); do
 done
 echo "load average after: $(cut -d' ' -f1-3 /proc/loadavg)"
 awk -v runs="$runs" '
-  { key = $2 " " $3; cpu[key] += $5; k[key]++ }
+  { key = $2 " " $3; cpu[key] += $5; plan[key] += $8; k[key]++ }
   END {
-    printf "campaign mean_cpu_s_per_run_before mean_cpu_s_per_run_after after/before\n"
+    printf "campaign per_run_before per_run_after after/before plan_before plan_after net_per_run_before net_per_run_after net_after/before\n"
     split("calm noisy", cs, " ")
     for (i = 1; i <= 2; i++) {
-      b = cpu[cs[i] " before"] / k[cs[i] " before"] / runs
-      a = cpu[cs[i] " after"] / k[cs[i] " after"] / runs
-      printf "%s %.3f %.3f %.3f\n", cs[i], b, a, a / b
+      kb = cs[i] " before"; ka = cs[i] " after"
+      b = cpu[kb] / k[kb] / runs; a = cpu[ka] / k[ka] / runs
+      pb = plan[kb] / k[kb]; pa = plan[ka] / k[ka]
+      nb = b - pb / runs; na = a - pa / runs
+      printf "%s %.3f %.3f %.3f %.3f %.3f %.3f %.3f %.3f\n", cs[i], b, a, a / b, pb, pa, nb, na, na / nb
     }
   }' "$work/rows"
 echo "memory: build duration_s wall_s cpu_s max_rss_MB (one calm run, one thread)"

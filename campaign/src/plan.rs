@@ -261,6 +261,29 @@ mod tests {
         assert!(!lost_rank(&vec![]));
     }
 
+    /// The table `lost_rank` reads agrees with an SVD of E with the set's columns zeroed, for
+    /// every one of the 256 sets, whichever order the set lists its thrusters in.
+    #[test]
+    fn the_rank_table_is_the_svd_of_every_fault_set() {
+        let e = vehicle::thrusters::configuration_matrix(&vehicle::OdinParams::paper());
+        let mut lost = 0;
+        for mask in 0..1usize << 8 {
+            let set: Vec<usize> = (1..=8).filter(|t| mask & 1 << (t - 1) != 0).collect();
+            let mut faulted = e;
+            for &t in &set {
+                faulted.column_mut(t - 1).fill(0.0);
+            }
+            let svd = faulted.svd(false, false).singular_values;
+            let expected = svd.iter().filter(|s| **s > 1e-9).count() < 6;
+            assert_eq!(lost_rank(&set), expected, "{set:?}");
+            let reversed: Vec<usize> = set.iter().rev().copied().collect();
+            assert_eq!(lost_rank(&reversed), expected, "{reversed:?}");
+            lost += expected as usize;
+        }
+        // Not every set, not none: both branches of the table are read.
+        assert!(lost > 8 && lost < 256 - 8, "{lost} of 256 sets lose rank");
+    }
+
     /// The published FNV-1a 64 vectors of "", "a" and "foobar" (fnv.rs): the fingerprint is
     /// the hash of the metrics joined by ',' and the ids, nothing else.
     #[test]

@@ -10,7 +10,7 @@ use scenario::{Allocator, Case, ControllerKind, Law};
 use serde::ser::{SerializeStruct, Serializer};
 use serde::Serialize;
 use sim::master::{Coupling, ReferenceMode, RunSpec};
-use std::sync::Arc;
+use std::sync::{Arc, OnceLock};
 
 /// One run, with everything either runner needs (the Python runner reads this as JSON). Its
 /// JSON (`Serialize`) holds its ocean inline, as `--run-json` reads a run; in plan.json the
@@ -99,10 +99,21 @@ impl Serialize for Run {
     }
 }
 
+/// Whether the allocation loses rank with the thrusters of `set` (1-based) failed: E with their
+/// columns zeroed has rank < 6. Every run of a plan asks it (75,460 in campaigns/montecarlo.toml),
+/// and an SVD each was a third of expanding a plan; there are only 2^8 sets, so each is
+/// decomposed once per process, the first time any is asked.
 pub fn lost_rank(set: &FaultSet) -> bool {
+    static LOST: OnceLock<[bool; 1 << vehicle::N_THRUSTERS]> = OnceLock::new();
+    let lost = LOST.get_or_init(|| core::array::from_fn(rank_lost_by_svd));
+    lost[set.iter().fold(0, |mask, &t| mask | 1 << (t - 1))]
+}
+
+/// [`lost_rank`] of the thrusters whose bits are set in `mask` (bit i: thruster i + 1).
+fn rank_lost_by_svd(mask: usize) -> bool {
     let mut e = vehicle::thrusters::configuration_matrix(&vehicle::OdinParams::paper());
-    for &t in set {
-        e.column_mut(t - 1).fill(0.0);
+    for i in (0..vehicle::N_THRUSTERS).filter(|i| mask & 1 << i != 0) {
+        e.column_mut(i).fill(0.0);
     }
     e.rank(1e-9) < 6
 }
