@@ -10,7 +10,8 @@
 //! sub-step: [`Sensors::update`] takes every reading due in a sub-step (t₀, t₁], several when the
 //! rate is above the sub-step rate, from the truth interpolated linearly between the sub-step's
 //! start and end states (the plant knows the state only there; over a sub-step of 2.5 ms the
-//! interpolation is off by about h²/8 times the state's second derivative). Each group counts
+//! interpolation is off by about h²/8 times the state's second derivative), in the order of
+//! their instants, so that each reading draws the same noise whatever the sub-step. Each group counts
 //! its readings ([`Sensors::counts`]), so an observer can tell a new reading from a held one.
 //!
 //! The measured pose and velocity are η_m = [x, y, z, φ, θ, ψ] and ν_m = [u, v, w, p, q, r],
@@ -319,38 +320,56 @@ impl Sensors {
     /// Takes every reading due in (t0, t1], each at its own instant n / rate, from the truth
     /// interpolated linearly between `truth0` at t0 and `truth1` at t1 (a sub-step's start and
     /// end states); the held reading is the latest.
+    ///
+    /// The readings are taken in the order of their instants, and at one instant in the order of
+    /// [`GROUPS`], whichever sub-step holds them. The five groups draw from one stream, so the
+    /// order of the draws is which noise each reading gets: taking a group's readings of a
+    /// sub-step together, group by group, gave the readings other draws at a sub-step holding
+    /// two of a group (the 200 Hz rates at 0.01 s) than at one holding one, another noise
+    /// realization for another `max_substep`.
     pub fn update(&mut self, t0: f64, truth0: &[f64; 12], t1: f64, truth1: &[f64; 12]) {
         let end = due_by(t1);
         let at = |t: f64| -> [f64; 12] {
             let s = if t1 > t0 { ((t - t0) / (t1 - t0)).clamp(0.0, 1.0) } else { 1.0 };
             std::array::from_fn(|i| truth0[i] + s * (truth1[i] - truth0[i]))
         };
-        for g in 0..GROUPS.len() {
-            let period = 1.0 / self.config.groups[g].rate;
-            loop {
-                let next = self.count[g] as f64 * period;
-                if g == POSITION && self.config.position_latency > 0.0 {
-                    // The fix on its way arrives before the next is taken (latency < period).
-                    match self.pending {
-                        Some(x) if next + self.config.position_latency <= end => {
-                            self.pending = None;
-                            self.deliver(g, &x);
-                            continue;
-                        }
-                        Some(_) => break,
-                        None => {}
-                    }
+        let latency = self.config.position_latency;
+        let mut next: [f64; 5] = std::array::from_fn(|g| self.next_instant(g));
+        loop {
+            // The fix on its way arrives before the next is taken (latency < period); arriving
+            // draws nothing, so it is delivered as soon as it is due.
+            if let Some(x) = self.pending {
+                if next[POSITION] + latency <= end {
+                    self.pending = None;
+                    self.deliver(POSITION, &x);
+                    next[POSITION] = self.next_instant(POSITION);
                 }
-                if next > end {
-                    break;
+            }
+            // The group whose next reading is due first. A later group goes first only at an
+            // instant clearly earlier, not a rounding error of n / rate away (`due_by`'s slack):
+            // at one instant the order is that of GROUPS.
+            let mut first: Option<usize> = None;
+            for (g, &t) in next.iter().enumerate() {
+                let waiting = g == POSITION && self.pending.is_some();
+                if !waiting && t <= end && first.is_none_or(|f| due_by(t) < next[f]) {
+                    first = Some(g);
                 }
-                let x = self.read(g, &at(next));
-                match g == POSITION && self.config.position_latency > 0.0 {
-                    true => self.pending = Some([x[0], x[1]]),
-                    false => self.deliver(g, &x),
+            }
+            let Some(g) = first else { break };
+            let x = self.read(g, &at(next[g]));
+            match g == POSITION && latency > 0.0 {
+                true => self.pending = Some([x[0], x[1]]),
+                false => {
+                    self.deliver(g, &x);
+                    next[g] = self.next_instant(g);
                 }
             }
         }
+    }
+
+    /// The instant of group g's next reading, n / rate with n the readings it has delivered.
+    fn next_instant(&self, g: usize) -> f64 {
+        self.count[g] as f64 * (1.0 / self.config.groups[g].rate)
     }
 
     /// One reading of group g from `truth`: its entries' truth + bias + noise (the bias walks

@@ -347,6 +347,55 @@ fn position_outliers_come_with_their_probability_and_off_they_draw_nothing() {
     assert_eq!(run(0.0, 5.0), run(0.0, 0.0));
 }
 
+/// Which noise a reading gets does not depend on the sub-step. At rest (a constant truth, so
+/// that interpolating it is exact) sub-steps of 10, 5, 3.33, 2.5 and 1.25 ms leave the same
+/// readings, biases, counts, fix on its way and stream position after every 0.01 s step, bit for
+/// bit, with rates that put several groups' readings at different instants into one sub-step
+/// and with the latency, the outliers and the DVL's speed-dependent noise on.
+#[test]
+fn every_reading_gets_the_same_noise_at_every_sub_step() {
+    let rest = truth(0.3);
+    let config = SensorsConfig {
+        groups: std::array::from_fn(|g| Sensor {
+            sigma: 0.1 + 0.01 * g as f64,
+            bias_walk: 1e-3,
+            rate: RATES[g],
+        }),
+        seed: 7,
+        position_latency: 0.2,
+        position_outlier_probability: 0.3,
+        position_outlier_sigma: 1.0,
+        velocity_noise_per_speed: 0.01,
+        ..SensorsConfig::default()
+    };
+    // The snapshot after each of 300 steps of 0.01 s cut into n sub-steps, as the plant cuts it.
+    let run = |n: usize| -> Vec<Vec<f64>> {
+        let mut s = Sensors::new(config, &rest, &[0.0; 3]).unwrap();
+        let dt = 0.01 / n as f64;
+        (0..300)
+            .map(|step| {
+                let start = step as f64 * 0.01;
+                for k in 0..n {
+                    let t1 = if k + 1 == n {
+                        (step + 1) as f64 * 0.01
+                    } else {
+                        start + (k + 1) as f64 * dt
+                    };
+                    s.update(start + k as f64 * dt, &rest, t1, &rest);
+                }
+                s.snapshot()
+            })
+            .collect()
+    };
+    let reference = run(4);
+    assert!(reference[299][24..29].iter().sum::<f64>() > 1000.0, "readings were taken");
+    for n in [1, 2, 3, 8] {
+        for (k, (a, b)) in reference.iter().zip(&run(n)).enumerate() {
+            assert!(a == b, "{n} sub-steps a step: another sensor state after step {}", k + 1);
+        }
+    }
+}
+
 #[test]
 fn a_position_fix_arrives_its_latency_after_the_instant_it_measures() {
     // 1 Hz, latency 0.4 s, no noise: fix n measures x at t = n and is held from n + 0.4 on.
