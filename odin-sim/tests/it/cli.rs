@@ -570,6 +570,9 @@ fn law_1s_headline_names_its_baselines() {
             "{line}"
         );
         assert!(line.contains(" % (paper: -2.1 %); rms error after 60 s: "), "{line}");
+        // The runs end at 30 s, before any sample the rms error after 60 s is taken over.
+        assert!(line.ends_with("rms error after 60 s: n/a vs n/a"), "{line}");
+        assert!(!paper.contains("NaN") && !stdout.contains("NaN"), "{paper}\n{stdout}");
         assert!(!paper.contains("paper's tracking"), "{paper}");
         // Law 1 against its own tracking, the paper's figure named as law 0's.
         let line = line_of(&stdout, case, "region (law 1) vs conventional (law 1) total input: ");

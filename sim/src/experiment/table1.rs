@@ -141,15 +141,26 @@ fn table1_headline(conv: &RunSummary, region: &RunSummary) -> String {
     let change = percent_change(conv.metrics.total_input_ns, region.metrics.total_input_ns);
     let paper = 100.0 * (PAPER_TABLE1[2].1 - PAPER_TABLE1[2].0) / PAPER_TABLE1[2].0;
     let (rms_region, rms_conv) =
-        (region.metrics.rms_error_after_60s, conv.metrics.rms_error_after_60s);
+        (rms_text(region.metrics.rms_error_after_60s), rms_text(conv.metrics.rms_error_after_60s));
     if conv.law == Law::Paper && region.law == Law::Paper {
-        format!("region vs conventional total input: {change} (paper: {paper:+.1} %); rms error after 60 s: {rms_region:.4} vs {rms_conv:.4}\n")
+        format!("region vs conventional total input: {change} (paper: {paper:+.1} %); rms error after 60 s: {rms_region} vs {rms_conv}\n")
     } else {
         format!(
-            "region (law {}) vs conventional (law {}) total input: {change} (paper, both law 0: {paper:+.1} %); rms error after 60 s: {rms_region:.4} vs {rms_conv:.4}\n",
+            "region (law {}) vs conventional (law {}) total input: {change} (paper, both law 0: {paper:+.1} %); rms error after 60 s: {rms_region} vs {rms_conv}\n",
             region.law.index(),
             conv.law.index()
         )
+    }
+}
+
+/// An rms error of the headline (m, 4 decimals), or "n/a" where it is not a number: a run that
+/// ends before 60 s has no sample to take it over (`Metrics::rms_error_after_60s` is NaN), and
+/// "NaN" would read as a failed run.
+fn rms_text(rms: f64) -> String {
+    if rms.is_finite() {
+        format!("{rms:.4}")
+    } else {
+        "n/a".into()
     }
 }
 
