@@ -44,13 +44,6 @@ time_campaign() {
   echo "$wall $(echo "$user + $sys" | bc) $((rss / 1024))"
 }
 
-# time_check BINARY FILE: the CPU-s of expanding FILE's plan (`--check`).
-time_check() {
-  /usr/bin/time -f "%U %S" -o "$work/time" "$1" campaign "$2" --check >/dev/null
-  read -r user sys <"$work/time"
-  echo "$user + $sys" | bc
-}
-
 echo "load average before: $(cut -d' ' -f1-3 /proc/loadavg)"
 echo "round campaign build wall_s cpu_s cpu_s_per_run max_rss_MB plan_cpu_s"
 for r in $(seq "$rounds"); do
@@ -60,7 +53,7 @@ for r in $(seq "$rounds"); do
     for b in $order; do
       bin="$sim"; [[ $b == before ]] && bin="$before"
       read -r wall cpu rss < <(time_campaign "$b" "$bin" "$work/$c.toml" "$c-$b")
-      plan=$(time_check "$bin" "$work/$c.toml")
+      read -r _ plan _ < <(time_campaign "$b" "$bin" "$work/$c.toml" "$c-$b-check" --check)
       echo "$r $c $b $wall $cpu $(echo "scale=3; $cpu / $runs" | bc) $rss $plan" | tee -a "$work/rows"
     done
     # The same results but for the wall times (the last column).
